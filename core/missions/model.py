@@ -3,9 +3,11 @@
 Writers (QGC ``.plan``, ``QGC WPL 110``, ...) only translate a :class:`Mission`; every decision
 about positions, heights, headings, gimbal pitch, photos and holds is made here, once.
 
-Heights are relative to the take-off point's ground (``height_ref = "relative"``): a writer adds
-``takeoff[2]`` (the ground height at the take-off point in the model's vertical datum) wherever
-an absolute height is needed, e.g. QGC's ``plannedHomePosition``.
+Item heights are always stored relative to the take-off point's ground (what the planner and the
+autopilots' relative modes use).  ``Mission.height_ref`` names the reference the *files* are
+written in (``relative``, ``egm96`` orthometric, ``wgs84`` ellipsoidal); absolute heights come
+from :meth:`Mission.item_height`, which needs the vertical datum of ``takeoff[2]`` and, for a
+change of datum, the EGM96 geoid height ``geoid_n`` of each item (``h = H + N``).
 """
 
 from __future__ import annotations
@@ -16,9 +18,11 @@ import numpy as np
 
 from ..errors import InputError
 
-__all__ = ["ACTIONS", "MissionItem", "Mission", "mission_from_flight"]
+__all__ = ["ACTIONS", "HEIGHT_REFS", "MissionItem", "Mission", "mission_from_flight"]
 
 ACTIONS = ("takeoff", "climb", "transit", "detour", "view", "return", "land")
+#: height references of mission files: above the take-off ground, EGM96 orthometric, WGS84 ellipsoidal
+HEIGHT_REFS = ("relative", "egm96", "wgs84")
 
 
 @dataclass
@@ -41,6 +45,8 @@ class MissionItem:
         take one photo at this waypoint
     hold_s : float
         hover time at the waypoint, seconds
+    geoid_n : float or None
+        EGM96 geoid height N at the item (ellipsoidal h = orthometric H + N); None = unknown
     """
 
     action: str
@@ -51,6 +57,7 @@ class MissionItem:
     gimbal_pitch_deg: float | None = None
     photo: bool = False
     hold_s: float = 0.0
+    geoid_n: float | None = None
 
     def __post_init__(self) -> None:
         if self.action not in ACTIONS:
@@ -70,9 +77,14 @@ class Mission:
     items : list of MissionItem
         take-off (ground) first, landing (ground) last
     height_ref : str
-        ``"relative"``: item heights are above the take-off point's ground
+        one of :data:`HEIGHT_REFS`: the reference the mission files are written in (item
+        heights themselves are always above the take-off point's ground)
     takeoff : (lat, lon, ground_height)
-        take-off point; ``ground_height`` in the model's vertical datum (used as AMSL)
+        take-off point; ``ground_height`` in ``vertical_datum``
+    vertical_datum : str or None
+        ``"egm96"`` or ``"wgs84"``: the datum of ``takeoff[2]`` (the model's heights); None = unknown
+    takeoff_geoid_n : float or None
+        EGM96 geoid height N at the take-off point
     speed_m_s : float
         cruise speed
     drone_name : str
@@ -86,13 +98,57 @@ class Mission:
     speed_m_s: float = 5.0
     drone_name: str = ""
     stats: dict = field(default_factory=dict)
+    vertical_datum: str | None = None
+    takeoff_geoid_n: float | None = None
+
+    def __post_init__(self) -> None:
+        if self.height_ref not in HEIGHT_REFS:
+            raise InputError(f"height reference {self.height_ref!r} is not one of {', '.join(HEIGHT_REFS)}")
+        if self.vertical_datum not in (None, "egm96", "wgs84"):
+            raise InputError(f"vertical datum {self.vertical_datum!r} is not egm96 or wgs84")
 
     @property
     def photos(self) -> int:
         return sum(1 for it in self.items if it.photo)
 
+    def ground_height(self, ref: str | None = None) -> float:
+        """The take-off point's ground height in ``ref`` (default ``height_ref``); 0 for relative."""
+        ref = self.height_ref if ref is None else ref
+        if ref == "relative":
+            return 0.0
+        return self._absolute(0.0, self.takeoff_geoid_n, ref, "the take-off point")
 
-def mission_from_flight(flight, views, frame, speed: float, shot_time_s: float, drone_name: str = "") -> Mission:
+    def item_height(self, item: MissionItem, ref: str | None = None) -> float:
+        """Height of ``item`` in ``ref`` (default ``height_ref``).
+
+        Absolute heights are the take-off ground (``takeoff[2]`` in ``vertical_datum``) plus the
+        item's relative height, moved to ``ref`` with the item's geoid height when the datums
+        differ.
+        """
+        ref = self.height_ref if ref is None else ref
+        if ref == "relative":
+            return float(item.height)
+        return self._absolute(float(item.height), item.geoid_n, ref, f"a {item.action} waypoint")
+
+    def _absolute(self, rel: float, n: float | None, ref: str, what: str) -> float:
+        if ref not in HEIGHT_REFS:
+            raise InputError(f"height reference {ref!r} is not one of {', '.join(HEIGHT_REFS)}")
+        if self.vertical_datum is None:
+            raise InputError(f"flight {self.flight}: {ref} heights need the vertical datum of the site's heights; "
+                             "give it (egm96 or wgs84) or write relative heights")
+        h = float(self.takeoff[2]) + rel
+        if ref == self.vertical_datum:
+            return h
+        if n is None:
+            raise InputError(f"flight {self.flight}: {what} has no geoid height; {ref} heights need a geoid model (EGM96 grid)")
+        return h + n if ref == "wgs84" else h - n
+
+    def item_heights(self, ref: str | None = None) -> list[float]:
+        return [self.item_height(it, ref) for it in self.items]
+
+
+def mission_from_flight(flight, views, frame, speed: float, shot_time_s: float, drone_name: str = "",
+                        height_ref: str = "relative", vertical_datum: str | None = None, geoid=None) -> Mission:
     """The mission of one :class:`~ovp_planner.core.trajectory.Flight`.
 
     Parameters
@@ -107,7 +163,22 @@ def mission_from_flight(flight, views, frame, speed: float, shot_time_s: float, 
         cruise speed, m/s
     shot_time_s : float
         hover per view for the shot (the view items' ``hold_s``)
+    height_ref : str
+        reference the mission files are to be written in (:data:`HEIGHT_REFS`)
+    vertical_datum : str or None
+        datum of the model's heights (``egm96`` or ``wgs84``); required for absolute ``height_ref``
+    geoid : Geoid or None
+        geoid grid for each item's N; required for absolute ``height_ref`` (DJI WPML carries
+        both EGM96 and ellipsoidal heights)
     """
+    if height_ref not in HEIGHT_REFS:
+        raise InputError(f"--height-ref {height_ref!r} is not one of {', '.join(HEIGHT_REFS)}")
+    if height_ref != "relative":
+        if vertical_datum not in ("egm96", "wgs84"):
+            raise InputError(f"--height-ref {height_ref}: the vertical datum of the site's heights is unknown; "
+                             "give --vertical-datum egm96|wgs84 (the datum of the DSM/footprint heights) or use --height-ref relative")
+        if geoid is None:
+            raise InputError(f"--height-ref {height_ref} needs an EGM96 geoid grid (--geoid PATH, or install proj-data)")
     path = np.asarray(flight.path, dtype=float)
     if path.ndim != 2 or path.shape[1] != 3 or len(path) < 2:
         raise InputError(f"flight {flight.id}: path must be (m, 3) with m >= 2, got {path.shape}")
@@ -116,6 +187,7 @@ def mission_from_flight(flight, views, frame, speed: float, shot_time_s: float, 
     if speed <= 0 or shot_time_s < 0:
         raise InputError(f"speed must be > 0 and shot time >= 0 (got {speed}, {shot_time_s})")
     geo = frame.to_wgs84(path)  # lon, lat, h
+    n = geoid.height(geo[:, 1], geo[:, 0]) if geoid is not None else [None] * len(path)
     z0 = float(path[0, 2])
     items: list[MissionItem] = []
     for k in range(len(path)):
@@ -127,8 +199,13 @@ def mission_from_flight(flight, views, frame, speed: float, shot_time_s: float, 
             if not 0 <= vi < len(views):
                 raise InputError(f"flight {flight.id}: waypoint {k} is a view with index {vi} outside the {len(views)} views")
             items.append(MissionItem(kind, lat, lon, height, float(views.heading_deg[vi]) % 360.0,
-                                     float(views.pitch_deg[vi]), True, float(shot_time_s)))
+                                     float(views.pitch_deg[vi]), True, float(shot_time_s), _n(n[k])))
         else:
-            items.append(MissionItem(kind, lat, lon, height))
+            items.append(MissionItem(kind, lat, lon, height, geoid_n=_n(n[k])))
     lon0, lat0, h0 = (float(v) for v in geo[0])
-    return Mission(int(flight.zone), int(flight.id), items, "relative", (lat0, lon0, h0), float(speed), drone_name)
+    return Mission(int(flight.zone), int(flight.id), items, height_ref, (lat0, lon0, h0), float(speed), drone_name,
+                   vertical_datum=vertical_datum, takeoff_geoid_n=_n(n[0]))
+
+
+def _n(v) -> float | None:
+    return None if v is None else round(float(v), 4)
