@@ -11,6 +11,7 @@ import argparse
 import os
 import sys
 import time
+from dataclasses import dataclass
 
 from .config import SiteOptions
 from .errors import Cancelled, OvpError
@@ -101,42 +102,87 @@ def add_flight_arguments(p: argparse.ArgumentParser) -> None:
     f.add_argument("--photo-interval", type=float, default=3.0, metavar="S", help="seconds between interpolated photos (default 3)")
     f.add_argument("--shot-time", type=float, default=2.0, metavar="S", help="hover per view for the shot (default 2)")
     f.add_argument("--subzone-area", type=float, default=20000.0, metavar="M2", help="building footprint per sub-zone (default 20000 m²)")
+    add_mission_arguments(p)
+
+
+def add_mission_arguments(p: argparse.ArgumentParser) -> None:
+    """Mission-file flags of ``plan`` (formats, autopilot, height reference)."""
     m = p.add_argument_group("mission files")
-    m.add_argument("--formats", default="plan,wpl", metavar="LIST", help="mission formats: plan (QGroundControl), wpl (QGC WPL 110); default plan,wpl")
+    m.add_argument("--formats", default="auto", metavar="LIST",
+                   help="mission formats, comma-separated: kml, wpml (DJI KMZ), plan (QGroundControl), wpl "
+                        "(QGC WPL 110), or all; default auto = all the drone and camera can fly (wpml only for "
+                        "DJI drone/payload presets)")
     m.add_argument("--firmware", default="px4", choices=("px4", "ardupilot"), help="autopilot of the .plan/.waypoints files (default px4)")
+    m.add_argument("--height-ref", default="relative", choices=("relative", "egm96", "wgs84"),
+                   help="heights in the mission files: relative to the take-off point's ground (default), egm96 "
+                        "(orthometric/AMSL) or wgs84 (ellipsoidal; DJI WPML and KML only). Absolute heights need "
+                        "the vertical datum of the site's heights and an EGM96 geoid grid")
+    m.add_argument("--vertical-datum", choices=("egm96", "wgs84"),
+                   help="datum of the site's heights (DSM/DTM/footprint/mesh); default: from a compound or 3D input CRS, else unknown")
+    m.add_argument("--geoid", metavar="PATH",
+                   help="EGM96 geoid grid (.gtx or GeoTIFF; default /usr/share/proj/egm96_15.gtx from Debian's proj-data)")
 
 
-MISSION_FORMATS = ("plan", "wpl")
+@dataclass
+class MissionArgs:
+    formats: list
+    firmware: str
+    height_ref: str
+    vertical_datum: str | None
+    geoid: object | None
+    drone: str
+    camera: str
 
 
-def _formats(text: str) -> list[str]:
+def mission_args(a: argparse.Namespace, inputs, camera_name: str) -> MissionArgs:
+    """Check the mission flags before any planning: formats, datum and geoid grid."""
+    from .drones import drone_key
     from .errors import InputError
+    from .missions.export import default_formats, parse_formats, vertical_datum_of
+    from .missions.geoid import find_geoid
 
-    fmts = [f.strip().lower() for f in text.split(",") if f.strip()]
-    bad = [f for f in fmts if f not in MISSION_FORMATS]
-    if bad:
-        raise InputError(f"--formats: {', '.join(bad)} not available; choose from {', '.join(MISSION_FORMATS)}")
-    return fmts
+    drone = drone_key(a.drone)
+    fmt = getattr(a, "formats", "auto")
+    formats = default_formats(drone, camera_name) if fmt.strip().lower() == "auto" else parse_formats(fmt)
+    height_ref = getattr(a, "height_ref", "relative")
+    datum = getattr(a, "vertical_datum", None) or _inputs_datum(inputs, vertical_datum_of)
+    geoid = None
+    if height_ref != "relative":
+        if datum is None:
+            raise InputError(f"--height-ref {height_ref}: the vertical datum of the site's heights is unknown; "
+                             "give --vertical-datum egm96|wgs84 or use --height-ref relative")
+        if height_ref == "wgs84" and set(formats) & {"plan", "wpl"}:
+            raise InputError("--height-ref wgs84: MAVLink missions (.plan/.waypoints) take AMSL heights; use --height-ref egm96 "
+                             "or --formats kml,wpml")
+        geoid = find_geoid(getattr(a, "geoid", None))
+    elif getattr(a, "geoid", None):
+        find_geoid(a.geoid)  # a bad --geoid is an error even when not needed
+    return MissionArgs(formats, a.firmware, height_ref, datum, geoid, drone, camera_name)
 
 
-def write_missions(site, plan, fplan, fopts, out: str, formats: list[str], firmware: str) -> int:
-    """``out/missions/zone_<k>/flight_<j>.{plan,waypoints}``; returns the number of files."""
-    from .missions.model import mission_from_flight
-    from .missions.qgc import write_plan, write_wpl
+def _inputs_datum(inputs, vertical_datum_of) -> str | None:
+    from .geo import parse_crs
+
+    for src in (inputs.dtm, inputs.dsm, inputs.footprints):
+        if src is not None:
+            d = vertical_datum_of(src.crs)
+            if d:
+                return d
+    if inputs.mesh_crs:
+        return vertical_datum_of(parse_crs(inputs.mesh_crs, "--mesh-crs"))
+    return None
+
+
+def write_missions(site, views, fplan, fopts, out: str, margs: MissionArgs) -> list[str]:
+    """``out/missions/...`` (see :mod:`.missions.export`); returns the written paths relative to ``out``."""
+    from .missions.export import missions_from_plan
+    from .missions.export import write_missions as write
 
     speed = fopts.flight.speed or fopts.drone.cruise_speed
-    n = 0
-    for f in fplan.flights:
-        d = os.path.join(out, "missions", f"zone_{f.zone}")
-        os.makedirs(d, exist_ok=True)
-        mission = mission_from_flight(f, plan.views, site.model.frame, speed, fopts.flight.shot_time_s, fopts.drone.name)
-        if "plan" in formats:
-            write_plan(mission, os.path.join(d, f"flight_{f.id}.plan"), firmware)
-            n += 1
-        if "wpl" in formats:
-            write_wpl(mission, os.path.join(d, f"flight_{f.id}.waypoints"), firmware)
-            n += 1
-    return n
+    missions = missions_from_plan(site, fplan, views, speed, fopts.flight.shot_time_s, fopts.drone.name,
+                                  margs.height_ref, margs.vertical_datum, margs.geoid)
+    files = write(missions, os.path.join(out, "missions"), margs.formats, margs.firmware, margs.drone, margs.camera)
+    return ["missions/" + f for f in files]
 
 
 def flight_options_from_args(a: argparse.Namespace, site):
@@ -171,9 +217,7 @@ def flight_options_from_args(a: argparse.Namespace, site):
     from .missions.qgc import max_views
 
     # A flight must fit one mission: the drone's waypoint limit and the autopilot's item limit.
-    limit = drone.max_waypoints - 10
-    if set(_formats(getattr(a, "formats", "plan,wpl"))) & {"plan", "wpl"}:
-        limit = min(limit, max_views(getattr(a, "firmware", "px4")))
+    limit = min(drone.max_waypoints - 10, max_views(getattr(a, "firmware", "px4")))
     return FlightPlanOptions(
         drone=drone, n_drones=a.drones,
         flight=FlightOptions(speed=a.speed, photo_interval_s=a.photo_interval, shot_time_s=a.shot_time, max_views=limit),
@@ -447,7 +491,9 @@ def cmd_plan(a: argparse.Namespace) -> int:
     bar = _Bar(a.quiet, "plan")
     try:
         t = time.perf_counter()
-        site = build_site(site_from_args(a), options_from_args(a), Progress(bar).sub(0.0, 0.05))
+        inputs = site_from_args(a)
+        margs = mission_args(a, inputs, options.camera.name)
+        site = build_site(inputs, options_from_args(a), Progress(bar).sub(0.0, 0.05))
         timings["rough_model"] = round(time.perf_counter() - t, 3)
         fopts = flight_options_from_args(a, site)
         with atomic_output_dir(a.out, a.overwrite) as tmp:
@@ -456,7 +502,10 @@ def cmd_plan(a: argparse.Namespace) -> int:
             fplan = plan_flights(site, plan.views, fopts, Progress(bar).sub(0.95, 1.0))
             timings["flights"] = round(time.perf_counter() - t, 3)
             write_flights(site, plan, fplan, fopts.drone.name, tmp)
-            report["mission_files"] = write_missions(site, plan, fplan, fopts, tmp, _formats(a.formats), a.firmware)
+            report["mission_files"] = write_missions(site, plan.views, fplan, fopts, tmp, margs)
+            report["missions"] = {"formats": margs.formats, "firmware": margs.firmware, "height_ref": margs.height_ref,
+                                  "vertical_datum": margs.vertical_datum,
+                                  "geoid": None if margs.geoid is None else margs.geoid.path}
             report.update(fplan.report)
             report["timings_s"].update(timings)
             write_json(os.path.join(tmp, "report.json"), report)
@@ -576,7 +625,10 @@ def cmd_demo(a: argparse.Namespace) -> int:
             fplan = plan_flights(site, plan.views, fopts)
             timings["flights"] = round(time.perf_counter() - t, 3)
             write_flights(site, plan, fplan, drone.name, tmp)
-            report["mission_files"] = write_missions(site, plan, fplan, fopts, tmp, ["plan", "wpl"], "px4")
+            from .missions.export import default_formats
+
+            margs = MissionArgs(default_formats("M300", "P1"), "px4", "relative", None, None, "M300", "P1")
+            report["mission_files"] = write_missions(site, plan.views, fplan, fopts, tmp, margs)
             report.update(fplan.report)
             report["timings_s"].update(timings)
             report["pipeline"] = ["sample", "rough_model", "safe_zone", "views", "zones", "tours", "flights"]
@@ -632,7 +684,9 @@ def build_parser() -> argparse.ArgumentParser:
         "sub-zones by building area, clusters and tours (eq. 9), collision-free flights per "
         "battery with explicit take-off, transit and return legs. Adds site.gpkg layers zones, "
         "subzones, flights (LineStringZ) and waypoints (PointZ), zones[] to report.json, and "
-        "OUT/missions/zone_<k>/flight_<j>.{plan,waypoints} (QGroundControl, PX4 or ArduPilot).",
+        "mission files: OUT/missions/zone_<k>/flight_<j>.{kmz,plan,waypoints,kml} (DJI WPML, "
+        "QGroundControl for PX4 or ArduPilot, QGC WPL 110, KML), OUT/missions/zone_<k>/zone_<k>.kml "
+        "(the zone's drone) and OUT/missions/site.kml.",
     )
     add_site_arguments(pl)
     add_view_arguments(pl)
@@ -652,8 +706,9 @@ def build_parser() -> argparse.ArgumentParser:
         description="Run what exists of the pipeline on the embedded sample campus (DJI P1, 1 cm "
         "GSD, 85%% overlap, two M300 drones): OUT/sample/ (inputs), OUT/model/, OUT/site.gpkg "
         "(buildings, safe_zone, model_points, initial_views, views, evaluation_points, zones, "
-        "subzones, flights, waypoints), OUT/missions/zone_<k>/flight_<j>.{plan,waypoints} (PX4), "
-        "OUT/report.json.",
+        "subzones, flights, waypoints), OUT/missions/zone_<k>/flight_<j>.{kmz,plan,waypoints,kml} "
+        "(DJI WPML for M300 + P1, PX4 .plan, WPL 110, KML; heights relative to the take-off point), "
+        "OUT/missions/zone_<k>/zone_<k>.kml, OUT/missions/site.kml, OUT/report.json.",
     )
     add_output_arguments(d)
     d.set_defaults(func=cmd_demo)

@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 from .errors import InputError
 
-__all__ = ["Drone", "DRONES", "drone_preset"]
+__all__ = ["Drone", "DRONES", "drone_preset", "drone_key"]
 
 
 @dataclass(frozen=True)
@@ -71,9 +71,14 @@ DRONES: dict[str, Drone] = {
 }
 
 
-def drone_preset(name: str) -> Drone:
-    """A preset by name, case-insensitive (``P4RTK``, ``M300``, ``M350``, ``M3E``, ``QUAD``)."""
+def drone_key(name: str) -> str:
+    """The preset key of ``name``, case-insensitive (``p4rtk`` → ``P4RTK``)."""
     key = str(name).strip().upper().replace(" ", "").replace("-", "")
     if key not in DRONES:
         raise InputError(f"unknown drone {name!r}; presets are {', '.join(DRONES)}")
-    return DRONES[key]
+    return key
+
+
+def drone_preset(name: str) -> Drone:
+    """A preset by name, case-insensitive (``P4RTK``, ``M300``, ``M350``, ``M3E``, ``QUAD``)."""
+    return DRONES[drone_key(name)]

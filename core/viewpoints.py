@@ -33,6 +33,10 @@ class ViewOptions:
     distance_factors: tuple[float, ...] = (1.0, 0.85, 1.15, 0.7)
     #: highest view above the ground under it (m); None = no limit
     max_agl: float | None = 200.0
+    #: views closer than this (m) and within ``duplicate_angle_deg`` of each other's direction
+    #: are one camera station: keep one (DJI also refuses waypoints closer than 0.5 m)
+    duplicate_distance: float = 0.5
+    duplicate_angle_deg: float = 5.0
 
 
 @dataclass
@@ -106,6 +110,28 @@ def _candidate_offsets(opts: ViewOptions) -> np.ndarray:
     return np.array(rows)
 
 
+def _duplicates(pos: np.ndarray, fwd: np.ndarray, valid: np.ndarray, opts: ViewOptions) -> np.ndarray:
+    """``(n,) bool``: views that repeat an earlier one (same station, nearly the same direction)."""
+    from scipy.spatial import cKDTree
+
+    dup = np.zeros(len(pos), dtype=bool)
+    idx = np.nonzero(valid)[0]
+    if len(idx) < 2 or opts.duplicate_distance <= 0:
+        return dup
+    pairs = cKDTree(pos[idx]).query_pairs(opts.duplicate_distance, output_type="ndarray")
+    if len(pairs) == 0:
+        return dup
+    a, b = idx[pairs[:, 0]], idx[pairs[:, 1]]
+    same = np.einsum("ij,ij->i", fwd[a], fwd[b]) >= np.cos(np.radians(opts.duplicate_angle_deg))
+    a, b = np.minimum(a[same], b[same]), np.maximum(a[same], b[same])
+    order = np.lexsort((b, a))
+    # greedy in index order: a view is dropped when an earlier *kept* view repeats it
+    for i, j in zip(a[order], b[order]):
+        if not dup[i]:
+            dup[j] = True
+    return dup
+
+
 def initial_views(
     points: SurfacePoints,
     zone: SafeZone,
@@ -164,17 +190,22 @@ def initial_views(
         pos[idx] = p[ok]
         todo = todo[~ok]
     valid = chosen >= 0
+    fwd_all = np.zeros_like(pos)
+    fwd_all[valid] = s[valid] - pos[valid]
+    fwd_all[valid] /= np.linalg.norm(fwd_all[valid], axis=1)[:, None]
+    dup = _duplicates(pos, fwd_all, valid, opts)
+    valid &= ~dup
     position = pos[valid]
-    fwd = s[valid] - position
-    fwd /= np.linalg.norm(fwd, axis=1)[:, None]
+    fwd = fwd_all[valid]
     heading, pitch = orientation(fwd)
     n_primary = len(opts.distance_factors)
     stats = {
         "model_points": int(n),
         "views": int(valid.sum()),
-        "as_placed": int(np.sum(chosen == 0)),
-        "moved": int(np.sum((chosen > 0) & (chosen < n_primary))),
-        "rotated": int(np.sum(chosen >= n_primary)),
-        "dropped": int(n - valid.sum()),
+        "as_placed": int(np.sum((chosen == 0) & valid)),
+        "moved": int(np.sum((chosen > 0) & (chosen < n_primary) & valid)),
+        "rotated": int(np.sum((chosen >= n_primary) & valid)),
+        "dropped": int(np.sum(chosen < 0)),
+        "duplicates": int(dup.sum()),
     }
     return Views(position, fwd, heading, pitch, np.nonzero(valid)[0], stats)

@@ -101,10 +101,11 @@ class Geoid:
 def _read_gtx(path: str) -> Geoid:
     size = os.path.getsize(path)
     with open(path, "rb") as fh:
-        head = np.frombuffer(fh.read(_GTX_HEADER.itemsize), dtype=_GTX_HEADER)
-        if len(head) != 1:
+        raw = fh.read(_GTX_HEADER.itemsize)
+        if len(raw) != _GTX_HEADER.itemsize:
             raise InputError(f"--geoid {path}: not a GTX grid (short header)")
-        lat0, lon0, dlat, dlon, rows, cols = (head[0][k] for k in range(6))
+        head = np.frombuffer(raw, dtype=_GTX_HEADER)[0]
+        lat0, lon0, dlat, dlon, rows, cols = (head[k] for k in range(6))
         if not (rows > 1 and cols > 1 and dlat > 0 and dlon > 0) or size != _GTX_HEADER.itemsize + 4 * int(rows) * int(cols):
             raise InputError(f"--geoid {path}: not a GTX grid (header {rows}x{cols}, {size} bytes)")
         values = np.frombuffer(fh.read(), dtype=">f4").astype(float).reshape(int(rows), int(cols))

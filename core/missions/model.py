@@ -179,7 +179,7 @@ def mission_from_flight(flight, views, frame, speed: float, shot_time_s: float, 
                              "give --vertical-datum egm96|wgs84 (the datum of the DSM/footprint heights) or use --height-ref relative")
         if geoid is None:
             raise InputError(f"--height-ref {height_ref} needs an EGM96 geoid grid (--geoid PATH, or install proj-data)")
-    path = np.asarray(flight.path, dtype=float)
+    path = np.array(flight.path, dtype=float)  # a copy: stations may be merged below
     if path.ndim != 2 or path.shape[1] != 3 or len(path) < 2:
         raise InputError(f"flight {flight.id}: path must be (m, 3) with m >= 2, got {path.shape}")
     if len(flight.kind) != len(path) or len(flight.view) != len(path):
@@ -202,9 +202,32 @@ def mission_from_flight(flight, views, frame, speed: float, shot_time_s: float, 
                                      float(views.pitch_deg[vi]), True, float(shot_time_s), _n(n[k])))
         else:
             items.append(MissionItem(kind, lat, lon, height, geoid_n=_n(n[k])))
+    merged = _one_station(items, path)
     lon0, lat0, h0 = (float(v) for v in geo[0])
     return Mission(int(flight.zone), int(flight.id), items, height_ref, (lat0, lon0, h0), float(speed), drone_name,
-                   vertical_datum=vertical_datum, takeoff_geoid_n=_n(n[0]))
+                   vertical_datum=vertical_datum, takeoff_geoid_n=_n(n[0]), stats={"merged_views": merged})
+
+
+#: consecutive views closer than this (m) are shot from one station (DJI refuses waypoints
+#: closer than 0.5 m; a hover with two gimbal settings is what a pilot would fly)
+STATION_M = 0.5
+
+
+def _one_station(items: list[MissionItem], path: np.ndarray) -> int:
+    """Move each view that is within :data:`STATION_M` of the view before it onto that view's
+    station, so that every format carries the same waypoints; returns how many moved.
+
+    The moved view takes a position the flight already holds (the previous view), so no leg
+    gets closer to the safe zone than the flight's own legs.
+    """
+    moved = 0
+    for k in range(1, len(items)):
+        a, b = items[k - 1], items[k]
+        if a.action == "view" and b.action == "view" and np.linalg.norm(path[k] - path[k - 1]) < STATION_M:
+            b.lat, b.lon, b.height, b.geoid_n = a.lat, a.lon, a.height, a.geoid_n
+            path[k] = path[k - 1]
+            moved += 1
+    return moved
 
 
 def _n(v) -> float | None:

@@ -25,6 +25,7 @@ import math
 import os
 from dataclasses import dataclass
 
+import numpy as np
 from pymavlink.dialects.v20 import common as mavlink
 
 from ..errors import InputError, OutputError
@@ -39,6 +40,9 @@ __all__ = [
     "write_wpl",
     "read_plan",
     "read_wpl",
+    "read_plan_mission",
+    "read_wpl_mission",
+    "wpl_text",
     "validate_plan",
 ]
 
@@ -54,6 +58,7 @@ def max_views(firmware: str = "px4", reserve: int = 20) -> int:
     fw = _firmware(firmware)
     return (MAX_ITEMS[fw] - reserve) // ITEMS_PER_VIEW[fw]
 FIRST_WP_MAX_M = 900.0  # PX4 MIS_DIST_1WP default
+DIST_WPS_M = 900.0  # PX4 MIS_DIST_WPS default: longest leg between consecutive waypoints
 ALT_MODE_RELATIVE = 1  # QGC QGroundControlQmlGlobal::AltitudeModeRelative
 ALT_MODE_ABSOLUTE = 2
 _ALT_KEYS = ("Altitude", "AltitudeMode", "AMSLAltAboveTerrain")
@@ -111,31 +116,57 @@ def _opt(v) -> float:
     return _NAN if v is None else float(v)
 
 
+def _ref(mission: Mission) -> str:
+    if mission.height_ref == "wgs84":
+        raise InputError("--height-ref wgs84: MAVLink missions take AMSL heights, not ellipsoidal ones; "
+                         "use --height-ref egm96 or relative for .plan/.waypoints (or --formats kml,wpml)")
+    return mission.height_ref
+
+
+def _legs_split(points: list[tuple[float, float, float]], max_m: float) -> list[list[tuple[float, float, float]]]:
+    """Intermediate points that cut each leg longer than ``max_m`` into equal parts (same straight line)."""
+    out = []
+    for (la1, lo1, h1), (la2, lo2, h2) in zip(points[:-1], points[1:]):
+        n = int(math.ceil(_metres(la1, lo1, la2, lo2) / max_m - 1e-9))
+        out.append([(la1 + (la2 - la1) * t, lo1 + (lo2 - lo1) * t, h1 + (h2 - h1) * t) for t in (np.arange(1, n) / n)] if n > 1 else [])
+    return out
+
+
 def mission_items(mission: Mission, firmware: str = "px4") -> list[RawItem]:
-    """The MAVLink mission items (home excluded) of ``mission`` for ``firmware``."""
+    """The MAVLink mission items (home excluded) of ``mission`` for ``firmware``.
+
+    Heights: ``relative`` → frame ``GLOBAL_RELATIVE_ALT``; ``egm96`` → frame ``GLOBAL`` (AMSL).
+    Legs longer than PX4's ``MIS_DIST_WPS`` get intermediate waypoints on the same line.
+    """
     fw = _firmware(firmware)
     px4 = fw == mavlink.MAV_AUTOPILOT_PX4
-    if mission.height_ref != "relative":
-        raise InputError(f"mission height reference {mission.height_ref!r} is not supported; only 'relative'")
+    ref = _ref(mission)
+    frame = REL if ref == "relative" else GLOBAL
     items = list(mission.items)
     if len(items) < 2:
         raise InputError(f"flight {mission.flight}: a mission needs at least a take-off and a landing")
     lat0, lon0, _ = mission.takeoff
+    ground = mission.ground_height(ref)
     out: list[RawItem] = []
 
     # Take-off: at the take-off point, up to the climb height (the climb waypoints straight above it).
     k = 1 if items[0].action == "takeoff" else 0
     climb = None
     while k < len(items) and items[k].action == "climb" and _metres(lat0, lon0, items[k].lat, items[k].lon) < _SAME_POINT_M:
-        climb = items[k].height
+        climb = items[k]
         k += 1
     if climb is None:
-        climb = items[k].height if k < len(items) else items[-1].height
-    out.append(RawItem(mavlink.MAV_CMD_NAV_TAKEOFF, REL, (0.0, 0.0, 0.0, _NAN, lat0, lon0, float(climb))))
+        climb = items[k] if k < len(items) else items[-1]
+    out.append(RawItem(mavlink.MAV_CMD_NAV_TAKEOFF, frame, (0.0, 0.0, 0.0, _NAN, lat0, lon0, mission.item_height(climb, ref))))
 
     end = len(items) - 1 if items[-1].action == "land" else len(items)
     seq = 0
+    prev = (lat0, lon0, mission.item_height(climb, ref))
     for it in items[k:end]:
+        alt = mission.item_height(it, ref)
+        for la, lo, h in _legs_split([prev, (it.lat, it.lon, alt)], DIST_WPS_M)[0]:
+            out.append(RawItem(mavlink.MAV_CMD_NAV_WAYPOINT, frame, (0.0, 0.0, 0.0, _NAN if px4 else 0.0, la, lo, h)))
+        prev = (it.lat, it.lon, alt)
         hold = float(it.hold_s)
         if not px4:
             hold = float(math.ceil(hold - 1e-9)) if hold > 0 else 0.0  # ArduPilot: whole seconds
@@ -147,8 +178,8 @@ def mission_items(mission: Mission, firmware: str = "px4") -> list[RawItem]:
         if not px4 and it.heading_deg is not None:
             # p1 heading 0..360, p2 rate (0 = default), p3 direction (0 = shortest), p4 0 = absolute
             out.append(RawItem(mavlink.MAV_CMD_CONDITION_YAW, MISSION, (yaw, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)))
-        out.append(RawItem(mavlink.MAV_CMD_NAV_WAYPOINT, REL,
-                           (hold, 0.0, 0.0, yaw if px4 else 0.0, float(it.lat), float(it.lon), float(it.height))))
+        out.append(RawItem(mavlink.MAV_CMD_NAV_WAYPOINT, frame,
+                           (hold, 0.0, 0.0, yaw if px4 else 0.0, float(it.lat), float(it.lon), alt)))
         if it.photo:
             seq += 1
             if px4:
@@ -162,8 +193,10 @@ def mission_items(mission: Mission, firmware: str = "px4") -> list[RawItem]:
     above = last.command == mavlink.MAV_CMD_NAV_WAYPOINT and _metres(lat0, lon0, last.params[4], last.params[5]) < _SAME_POINT_M
     if not above:
         h = float(last.params[6])
-        out.append(RawItem(mavlink.MAV_CMD_NAV_WAYPOINT, REL, (0.0, 0.0, 0.0, _NAN if px4 else 0.0, lat0, lon0, float(h))))
-    out.append(RawItem(mavlink.MAV_CMD_NAV_LAND, REL, (0.0, 0.0, 0.0, _NAN, lat0, lon0, 0.0)))
+        for la, lo, hh in _legs_split([(last.params[4], last.params[5], h), (lat0, lon0, h)], DIST_WPS_M)[0]:
+            out.append(RawItem(mavlink.MAV_CMD_NAV_WAYPOINT, frame, (0.0, 0.0, 0.0, _NAN if px4 else 0.0, la, lo, hh)))
+        out.append(RawItem(mavlink.MAV_CMD_NAV_WAYPOINT, frame, (0.0, 0.0, 0.0, _NAN if px4 else 0.0, lat0, lon0, float(h))))
+    out.append(RawItem(mavlink.MAV_CMD_NAV_LAND, frame, (0.0, 0.0, 0.0, _NAN, lat0, lon0, ground)))
     return out
 
 
@@ -191,6 +224,7 @@ def plan_dict(mission: Mission, firmware: str = "px4", vehicle_type: int = mavli
     """The QGroundControl ``.plan`` document of ``mission`` as a dict (JSON-ready, no NaN)."""
     fw = _firmware(firmware)
     raw = mission_items(mission, firmware)
+    mode = ALT_MODE_RELATIVE if mission.height_ref == "relative" else ALT_MODE_ABSOLUTE
     items = []
     for n, it in enumerate(raw, start=1):
         d = {"autoContinue": True, "command": int(it.command), "doJumpId": n, "frame": int(it.frame),
@@ -198,9 +232,10 @@ def plan_dict(mission: Mission, firmware: str = "px4", vehicle_type: int = mavli
         if it.positional:
             d["AMSLAltAboveTerrain"] = None
             d["Altitude"] = _json_num(it.params[6], 4)
-            d["AltitudeMode"] = ALT_MODE_RELATIVE
+            d["AltitudeMode"] = mode
         items.append(d)
-    lat0, lon0, h0 = mission.takeoff
+    lat0, lon0 = mission.takeoff[:2]
+    h0 = _home_amsl(mission)
     speed = float(mission.speed_m_s)
     return {
         "fileType": "Plan",
@@ -209,7 +244,7 @@ def plan_dict(mission: Mission, firmware: str = "px4", vehicle_type: int = mavli
         "mission": {
             "cruiseSpeed": _json_num(speed, 4),
             "firmwareType": int(fw),
-            "globalPlanAltitudeMode": ALT_MODE_RELATIVE,
+            "globalPlanAltitudeMode": mode,
             "hoverSpeed": _json_num(hover_speed if hover_speed is not None else speed, 4),
             "items": items,
             "plannedHomePosition": [_json_num(lat0, 8), _json_num(lon0, 8), _json_num(h0, 4)],
@@ -219,6 +254,14 @@ def plan_dict(mission: Mission, firmware: str = "px4", vehicle_type: int = mavli
         "rallyPoints": {"points": [], "version": 2},
         "version": 1,
     }
+
+
+def _home_amsl(mission: Mission) -> float:
+    """Home altitude AMSL: the EGM96 ground when the datum allows, else the model's ground height."""
+    try:
+        return mission.ground_height("egm96")
+    except InputError:
+        return float(mission.takeoff[2])
 
 
 def _write_text(path, text: str) -> None:
@@ -269,10 +312,11 @@ def _wpl_num(v: float, decimals: int) -> str:
     return "0" + s[2:] if s.startswith("-0") and float(s) == 0 else s
 
 
-def write_wpl(mission: Mission, path, firmware: str = "px4") -> list[RawItem]:
-    """Write ``mission`` as ``QGC WPL 110`` text (line 0 = home, frame 0, AMSL); returns the items."""
+def wpl_text(mission: Mission, firmware: str = "px4") -> str:
+    """``mission`` as ``QGC WPL 110`` text (line 0 = home, frame 0, AMSL)."""
     raw = mission_items(mission, firmware)
-    lat0, lon0, h0 = mission.takeoff
+    lat0, lon0 = mission.takeoff[:2]
+    h0 = _home_amsl(mission)
     rows = [RawItem(mavlink.MAV_CMD_NAV_WAYPOINT, GLOBAL, (0.0, 0.0, 0.0, 0.0, lat0, lon0, float(h0)))] + raw
     lines = ["QGC WPL 110"]
     for i, it in enumerate(rows):
@@ -283,8 +327,14 @@ def write_wpl(mission: Mission, path, firmware: str = "px4") -> list[RawItem]:
         fields += [_wpl_num(v, 8 if j in (4, 5) and it.positional else 6) for j, v in enumerate(p)]
         fields.append("1")
         lines.append("\t".join(fields))
-    _write_text(path, "\n".join(lines) + "\n")
-    return raw
+    return "\n".join(lines) + "\n"
+
+
+def write_wpl(mission: Mission, path, firmware: str = "px4") -> str:
+    """Write ``mission`` as ``QGC WPL 110`` text; returns the text."""
+    text = wpl_text(mission, firmware)
+    _write_text(path, text)
+    return text
 
 
 def read_wpl(path, include_home: bool = False) -> list[dict]:
@@ -303,6 +353,87 @@ def read_wpl(path, include_home: bool = False) -> list[dict]:
             continue
         out.append(_item_dict(w.command, w.frame, (w.param1, w.param2, w.param3, w.param4, w.x, w.y, w.z)))
     return out
+
+
+# -- read back into the mission model ---------------------------------------------------------
+def _mission_from_raw(raw: list[dict], home: tuple[float, float, float], path, zone: int = 0, flight: int = 0) -> Mission:
+    """A :class:`Mission` from MAVLink items (as :func:`read_plan` / :func:`read_wpl` give them).
+
+    MAVLink does not say why a waypoint is there: a waypoint followed by a capture command is a
+    ``view``, the last plain waypoint above home before the landing is the ``return``, the other
+    plain waypoints are ``transit``.
+    """
+    from .model import MissionItem
+
+    lat0, lon0, h_home = (float(v) for v in home)
+    frames = {it["frame"] for it in raw if it["command"] in POSITIONAL}
+    if frames - {REL, GLOBAL}:
+        raise InputError(f"{path}: positional frames {sorted(frames - {REL, GLOBAL})} are not read (relative or AMSL only)")
+    if len(frames) > 1:
+        raise InputError(f"{path}: mixes relative and AMSL waypoints; give a mission in one height reference")
+    absolute = frames == {GLOBAL}
+    base = h_home if absolute else 0.0
+    items: list[MissionItem] = []
+    pitch = yaw = None
+    captures = (mavlink.MAV_CMD_IMAGE_START_CAPTURE, mavlink.MAV_CMD_DO_DIGICAM_CONTROL)
+    for it in raw:
+        cmd, p = it["command"], it["params"]
+        if cmd == mavlink.MAV_CMD_NAV_TAKEOFF:
+            items.append(MissionItem("takeoff", lat0, lon0, 0.0))
+            items.append(MissionItem("climb", float(p[4]), float(p[5]), float(p[6]) - base))
+        elif cmd == mavlink.MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW or cmd == mavlink.MAV_CMD_DO_MOUNT_CONTROL:
+            pitch = float(p[0])
+            if cmd == mavlink.MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW and not math.isnan(p[1]):
+                yaw = float(p[1])
+        elif cmd == mavlink.MAV_CMD_CONDITION_YAW:
+            yaw = float(p[0])
+        elif cmd == mavlink.MAV_CMD_NAV_WAYPOINT:
+            head = float(p[3]) if not math.isnan(p[3]) and p[3] != 0.0 else yaw
+            items.append(MissionItem("transit", float(p[4]), float(p[5]), float(p[6]) - base,
+                                     None if head is None else head % 360.0, pitch, False, float(p[0])))
+            pitch = yaw = None
+        elif cmd in captures and items and items[-1].action == "transit":
+            items[-1].action, items[-1].photo = "view", True
+        elif cmd == mavlink.MAV_CMD_NAV_LAND:
+            if items and items[-1].action == "transit" and _metres(lat0, lon0, items[-1].lat, items[-1].lon) < _SAME_POINT_M:
+                items[-1].action = "return"
+            items.append(MissionItem("land", float(p[4]), float(p[5]), float(p[6]) - base))
+    for it in items:
+        if it.action != "view":  # heading/pitch only mean something where a photo is taken
+            it.heading_deg = it.gimbal_pitch_deg = None
+            it.hold_s = 0.0 if it.action != "transit" else it.hold_s
+    if len(items) < 2:
+        raise InputError(f"{path}: no take-off and landing found; not a mission written by a planner")
+    return Mission(zone, flight, items, "egm96" if absolute else "relative", (lat0, lon0, h_home),
+                   vertical_datum="egm96" if absolute else None)
+
+
+def _ids_from_path(path) -> tuple[int, int]:
+    import re
+
+    m_f = re.search(r"flight_(\d+)", os.path.basename(os.fspath(path)))
+    m_z = re.search(r"zone_(\d+)", os.fspath(path))
+    return (int(m_z.group(1)) if m_z else 0, int(m_f.group(1)) if m_f else 0)
+
+
+def read_plan_mission(path) -> Mission:
+    """A ``.plan`` file back into the mission model (zone/flight ids from ``zone_<k>/flight_<j>``)."""
+    try:
+        with open(os.fspath(path), encoding="utf-8") as fh:
+            home = json.load(fh)["mission"]["plannedHomePosition"]
+    except (OSError, ValueError, KeyError, TypeError) as exc:
+        raise InputError(f"cannot read QGC plan {path}: {exc}") from None
+    m = _mission_from_raw(read_plan(path), tuple(home), path, *_ids_from_path(path))
+    return m
+
+
+def read_wpl_mission(path) -> Mission:
+    """A ``QGC WPL 110`` file back into the mission model (line 0 is home)."""
+    rows = read_wpl(path, include_home=True)
+    if not rows:
+        raise InputError(f"{path}: no waypoints")
+    h = rows[0]
+    return _mission_from_raw(rows[1:], (h["lat"], h["lon"], h["alt"]), path, *_ids_from_path(path))
 
 
 # -- validation -----------------------------------------------------------------------------
@@ -338,6 +469,7 @@ def validate_plan(data: dict) -> list[str]:
     seqs: dict = {}
     jump_ids = []
     first_wp = None
+    prev_pos = None
     for n, it in enumerate(items, start=1):
         where = f"item {n}"
         if not isinstance(it, dict):
@@ -387,8 +519,14 @@ def validate_plan(data: dict) -> list[str]:
                 problems.append(f"{where}: IMAGE_START_CAPTURE sequence {s} already used by item {seqs[s]}")
             else:
                 seqs[s] = n
-        if first_wp is None and positional and params is not None and None not in params[4:6]:
-            first_wp = (n, params[4], params[5])
+        if positional and params is not None and None not in params[4:6]:
+            if first_wp is None:
+                first_wp = (n, params[4], params[5])
+            if prev_pos is not None:
+                d = _metres(prev_pos[0], prev_pos[1], params[4], params[5])
+                if d > DIST_WPS_M + 1e-6:
+                    problems.append(f"item {n}: {d:.0f} m from the previous waypoint exceeds PX4 MIS_DIST_WPS {DIST_WPS_M:.0f} m")
+            prev_pos = (params[4], params[5])
     if len(set(jump_ids)) != len(jump_ids):
         problems.append("doJumpId values are not unique")
     if home is not None and first_wp is not None:

@@ -1,0 +1,241 @@
+"""Mission files of a flight plan: one folder per zone (= drone), one file per flight and format.
+
+Layout (``out/missions``)::
+
+    zone_<k>/flight_<j>.kmz        DJI WPML (wpmz/template.kml + wpmz/waylines.wpml)
+    zone_<k>/flight_<j>.plan       QGroundControl plan (PX4 or ArduPilot)
+    zone_<k>/flight_<j>.waypoints  QGC WPL 110
+    zone_<k>/flight_<j>.kml        KML of the flight
+    zone_<k>/zone_<k>.kml          KML of every flight of the zone's drone
+    site.kml                       KML of the whole site
+
+Every mission is translated and checked in memory before the first file is written, so a mission
+that would be rejected leaves no partial output behind.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Sequence
+
+import numpy as np
+
+from ..errors import InputError
+from .model import HEIGHT_REFS, Mission, MissionItem, mission_from_flight
+
+__all__ = [
+    "MISSION_FORMATS",
+    "EXTENSIONS",
+    "VERTICAL_DATUMS",
+    "parse_formats",
+    "default_formats",
+    "vertical_datum_of",
+    "missions_from_plan",
+    "missions_from_waypoints",
+    "write_missions",
+]
+
+MISSION_FORMATS = ("kml", "wpml", "plan", "wpl")
+EXTENSIONS = {"kml": "kml", "wpml": "kmz", "plan": "plan", "wpl": "waypoints"}
+VERTICAL_DATUMS = ("egm96", "wgs84")
+
+
+def parse_formats(text: str | Sequence[str], what: str = "--formats") -> list[str]:
+    """Mission formats from ``"kml,wpml,plan,wpl"`` (any order, case-insensitive; ``all`` = every one)."""
+    items = text.split(",") if isinstance(text, str) else list(text)
+    fmts = [str(f).strip().lower() for f in items if str(f).strip()]
+    if fmts == ["all"]:
+        return list(MISSION_FORMATS)
+    bad = [f for f in fmts if f not in MISSION_FORMATS]
+    if bad or not fmts:
+        raise InputError(f"{what}: {', '.join(bad) or 'empty'} not a mission format; choose from {', '.join(MISSION_FORMATS)} or all")
+    return [f for f in MISSION_FORMATS if f in fmts]
+
+
+def _wpml_ok(drone: str, camera: str) -> bool:
+    from .wpml import wpml_enums
+
+    try:
+        wpml_enums(drone, camera)
+    except InputError:
+        return False
+    return True
+
+
+def default_formats(drone: str, camera: str) -> list[str]:
+    """Every format the drone and camera can fly: WPML only for DJI drone/payload pairs."""
+    return [f for f in MISSION_FORMATS if f != "wpml" or _wpml_ok(drone, camera)]
+
+
+def vertical_datum_of(crs) -> str | None:
+    """``egm96``/``wgs84`` when ``crs`` (pyproj CRS or None) says what its heights are, else None.
+
+    A compound CRS with an EGM96 vertical part gives ``egm96``; a 3D geographic CRS on WGS84
+    (ellipsoidal heights) gives ``wgs84``.  A plain 2D CRS says nothing about heights.
+    """
+    if crs is None:
+        return None
+    subs = list(getattr(crs, "sub_crs_list", None) or [])
+    for sub in subs:
+        if sub.is_vertical:
+            name = (sub.datum.name if sub.datum is not None else "") + " " + sub.name
+            return "egm96" if "EGM96" in name.upper().replace(" ", "") else None
+    if crs.is_geographic and len(crs.axis_info) == 3 and crs.datum is not None and "WGS" in crs.datum.name.upper().replace(" ", ""):
+        return "wgs84"
+    return None
+
+
+def _check_ref(height_ref: str, vertical_datum: str | None) -> None:
+    if height_ref not in HEIGHT_REFS:
+        raise InputError(f"--height-ref {height_ref!r} is not one of {', '.join(HEIGHT_REFS)}")
+    if vertical_datum is not None and vertical_datum not in VERTICAL_DATUMS:
+        raise InputError(f"--vertical-datum {vertical_datum!r} is not one of {', '.join(VERTICAL_DATUMS)}")
+
+
+def missions_from_plan(site, fplan, views, speed: float, shot_time_s: float, drone_name: str = "",
+                       height_ref: str = "relative", vertical_datum: str | None = None, geoid=None) -> list[Mission]:
+    """One :class:`Mission` per flight of ``fplan`` (a :class:`~ovp_planner.core.plan.FlightPlan`)."""
+    _check_ref(height_ref, vertical_datum)
+    return [mission_from_flight(f, views, site.model.frame, speed, shot_time_s, drone_name,
+                                height_ref, vertical_datum, geoid) for f in fplan.flights]
+
+
+def missions_from_waypoints(lon, lat, z, zone, flight, sequence, action, heading_deg, pitch_deg, *,
+                            speed: float, shot_time_s: float, drone_name: str = "",
+                            height_ref: str = "relative", vertical_datum: str | None = None,
+                            geoid=None) -> list[Mission]:
+    """Missions from a ``waypoints`` layer (``ovp plan`` / ``ovp:trajectories``), in WGS84.
+
+    Parameters
+    ----------
+    lon, lat : (n,) float
+        WGS84 degrees
+    z : (n,) float
+        absolute heights in the site's vertical datum (the layer's Z)
+    zone, flight, sequence : (n,) int
+        the flight each waypoint belongs to and its order in it
+    action : (n,) str
+        ``takeoff``, ``climb``, ``transit``, ``detour``, ``photo`` (a view), ``return``, ``land``
+    heading_deg, pitch_deg : (n,) float
+        view heading and gimbal pitch (used for ``photo`` waypoints)
+    """
+    _check_ref(height_ref, vertical_datum)
+    cols = [np.asarray(c) for c in (lon, lat, z, zone, flight, sequence, heading_deg, pitch_deg)]
+    action = np.asarray(action, dtype=object)
+    n = len(action)
+    if any(len(c) != n for c in cols):
+        raise InputError("waypoints: every column needs one value per waypoint")
+    if n == 0:
+        raise InputError("waypoints: the layer is empty; give the Waypoints output of ovp:trajectories or ovp:planflights")
+    lon, lat, z, zone, flight, sequence, heading_deg, pitch_deg = (c.astype(float) for c in cols)
+    if not np.isfinite(np.column_stack([lon, lat, z])).all():
+        raise InputError("waypoints: every waypoint needs a longitude, latitude and Z (a PointZ layer)")
+    if height_ref != "relative":
+        if vertical_datum is None:
+            raise InputError(f"--height-ref {height_ref}: the vertical datum of the waypoints' heights is unknown; "
+                             "give it (egm96 or wgs84) or use relative heights")
+        if geoid is None:
+            raise InputError(f"--height-ref {height_ref} needs an EGM96 geoid grid (--geoid PATH, or install proj-data)")
+    n_geoid = geoid.height(lat, lon) if geoid is not None else None
+    missions = []
+    keys = sorted({(int(a), int(b)) for a, b in zip(zone, flight)})
+    for zk, fj in keys:
+        idx = np.nonzero((zone == zk) & (flight == fj))[0]
+        idx = idx[np.argsort(sequence[idx], kind="stable")]
+        if len(idx) < 2:
+            raise InputError(f"waypoints: zone {zk} flight {fj} has {len(idx)} waypoint; a flight needs a take-off and a landing")
+        z0 = float(z[idx[0]])
+        items = []
+        for k in idx:
+            act = str(action[k])
+            kind = "view" if act in ("photo", "view") else act
+            gn = None if n_geoid is None else round(float(n_geoid[k]), 4)
+            if kind == "view":
+                items.append(MissionItem("view", float(lat[k]), float(lon[k]), float(z[k]) - z0,
+                                         float(heading_deg[k]) % 360.0, float(pitch_deg[k]), True, float(shot_time_s), gn))
+            else:
+                items.append(MissionItem(kind, float(lat[k]), float(lon[k]), float(z[k]) - z0, geoid_n=gn))
+        k0 = idx[0]
+        missions.append(Mission(zk, fj, items, height_ref, (float(lat[k0]), float(lon[k0]), z0), float(speed), drone_name,
+                                vertical_datum=vertical_datum,
+                                takeoff_geoid_n=None if n_geoid is None else round(float(n_geoid[k0]), 4)))
+    return missions
+
+
+def _render(missions: list[Mission], formats: list[str], firmware: str, drone: str, camera: str) -> dict[str, bytes]:
+    """Every file's bytes by relative path; raises before anything is written."""
+    import json
+
+    files: dict[str, bytes] = {}
+    by_zone: dict[int, list[Mission]] = {}
+    for m in missions:
+        by_zone.setdefault(m.zone, []).append(m)
+        stem = f"zone_{m.zone}/flight_{m.flight}"
+        if "wpml" in formats:
+            from .wpml import check_wpml, kmz_bytes
+
+            check_wpml(m, drone)
+            files[f"{stem}.kmz"] = kmz_bytes(m, drone, camera, template_id=0)
+        if "plan" in formats or "wpl" in formats:
+            from .qgc import plan_dict, validate_plan, wpl_text
+
+            if "plan" in formats:
+                data = plan_dict(m, firmware)
+                problems = validate_plan(data)
+                if problems:
+                    raise InputError(f"zone {m.zone} flight {m.flight}: the {firmware} mission would be rejected: " + "; ".join(problems))
+                files[f"{stem}.plan"] = (json.dumps(data, indent=4, sort_keys=True, allow_nan=False) + "\n").encode()
+            if "wpl" in formats:
+                files[f"{stem}.waypoints"] = wpl_text(m, firmware).encode()
+        if "kml" in formats:
+            from .kml import kml_document
+
+            files[f"{stem}.kml"] = kml_document([m], f"zone {m.zone} flight {m.flight}")
+    if "kml" in formats:
+        from .kml import kml_document
+
+        for zk, ms in sorted(by_zone.items()):
+            files[f"zone_{zk}/zone_{zk}.kml"] = kml_document(ms, f"zone {zk} ({ms[0].drone_name or 'drone'})")
+        files["site.kml"] = kml_document(missions, "OVP Planner site")
+    return files
+
+
+def write_missions(missions: list[Mission], out_dir, formats: Sequence[str], firmware: str = "px4",
+                   drone: str = "M300", camera: str = "P1") -> list[str]:
+    """Write the mission files of ``missions`` under ``out_dir`` (see the module docstring).
+
+    Parameters
+    ----------
+    missions : list of Mission
+    out_dir : path
+        the ``missions`` folder; created if missing
+    formats : sequence of str
+        any of :data:`MISSION_FORMATS`
+    firmware : str
+        ``px4`` or ``ardupilot`` for ``.plan``/``.waypoints``
+    drone, camera : str
+        drone and camera preset names for DJI WPML (drone and payload enums)
+
+    Returns
+    -------
+    list of str
+        the written paths relative to ``out_dir``, sorted
+    """
+    from ..errors import OutputError
+
+    formats = parse_formats(list(formats))
+    if not missions:
+        raise InputError("no flights to write missions for")
+    files = _render(missions, formats, firmware, drone, camera)
+    out_dir = os.fspath(out_dir)
+    for rel, data in sorted(files.items()):
+        path = os.path.join(out_dir, *rel.split("/"))
+        try:
+            os.makedirs(os.path.dirname(path), exist_ok=True)
+            tmp = path + ".part"
+            with open(tmp, "wb") as fh:
+                fh.write(data)
+            os.replace(tmp, path)
+        except OSError as exc:
+            raise OutputError(f"cannot write mission file {path}: {exc.strerror}; choose a writable output folder") from None
+    return sorted(files)

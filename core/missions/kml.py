@@ -1,0 +1,427 @@
+"""KML 2.2 of planned missions for 3D viewing (Google Earth, QGIS), and its read-back.
+
+One KML ``Document`` holds any number of missions (one flight, one drone's flights, the whole
+site).  Per mission a ``Folder`` named ``zone <z> flight <f>`` holds
+
+* a ``Placemark`` with a 3D ``LineString`` of the whole flight, one coordinate per mission item
+  (take-off to landing), extruded to the ground;
+* one Point ``Placemark`` per mission item in flight order: the take-off, the landing, every view
+  with a ``Camera`` looking where the photo looks (``heading`` clockwise from north, ``tilt =
+  90 + gimbal pitch``: 0 = nadir, 90 = horizon), and the climb / transit / detour / return
+  waypoints (hidden by default, ``visibility`` 0: the path already shows them).
+
+Every item Placemark carries ``ExtendedData/Data`` (``seq``, ``action``, ``height_m`` above the
+take-off ground, ``heading_deg``, ``pitch_deg``, ``hold_s``, ``photo``, ``geoid_n``), which QGIS
+shows as attributes; the Folder's ``ExtendedData`` keeps the mission itself (zone, flight, drone,
+height reference, vertical datum, take-off point, speed), so :func:`read_kml` restores the
+:class:`~.model.Mission`.  There is one ``Style`` per zone (= drone), colour by zone id, so a
+zone has the same colour in its own file and in the site file.
+
+Heights.  All altitudes are written with ``altitudeMode`` ``absolute``, which KML defines as
+above sea level:
+
+* ``egm96`` and ``wgs84`` missions: ``mission.item_height(item, "egm96")``, EGM96 orthometric
+  heights (the folder's ``altitudes`` is ``egm96``);
+* ``relative`` missions: the take-off ground height ``takeoff[2]`` plus the item's height above
+  it, i.e. heights in the *site datum*, the datum of the model's heights (the folder's
+  ``altitudes`` is ``site datum``).  Planners' DSMs normally give heights above sea level, so this
+  is what Google Earth expects; with an ellipsoidal (``wgs84``) DSM the drawing floats by the
+  geoid height N (about 50 m in Europe) — export with ``--height-ref egm96`` to correct it.
+
+Precision: longitude/latitude 8 decimals (≤ 1.1 mm), altitudes 3 decimals, so a written and read
+mission keeps its waypoints within 1 cm.  The file is deterministic: fixed element and attribute
+order, fixed number formats, no timestamps.  The output validates against the OGC KML 2.2 XSD
+(no ``gx`` extension is used); style ids are NCNames (``zone-3``, not ``3``).
+"""
+
+from __future__ import annotations
+
+import colorsys
+import math
+import os
+import xml.etree.ElementTree as ET
+
+from ..errors import InputError, OutputError
+from .model import ACTIONS, HEIGHT_REFS, Mission, MissionItem
+
+__all__ = ["KML_NS", "kml_document", "write_kml", "read_kml"]
+
+KML_NS = "http://www.opengis.net/kml/2.2"
+_K = "{" + KML_NS + "}"
+#: marker (and format version) of an OVP Planner mission folder
+FORMAT_VERSION = "1"
+SITE_DATUM = "site datum"
+_ICON = "http://maps.google.com/mapfiles/kml/shapes/placemark_circle.png"
+# matplotlib tab10, RGB: distinct colours for the first ten zones
+_TAB10 = ("1f77b4", "ff7f0e", "2ca02c", "d62728", "9467bd", "8c564b", "e377c2", "7f7f7f", "bcbd22", "17becf")
+_HIDDEN = ("climb", "transit", "detour", "return")
+# ExtendedData height_m (0.1 mm) wins over the 1 mm altitude unless the geometry was moved
+_EDIT_TOL_M = 0.005
+
+
+# -- formatting -------------------------------------------------------------------------------
+def _num(v: float, decimals: int) -> str:
+    """``v`` with ``decimals`` fixed decimals, never ``-0.000``."""
+    v = float(v)
+    if not math.isfinite(v):
+        raise InputError(f"cannot write a non-finite number ({v}) to KML; check the mission's positions and heights")
+    s = f"{v:.{decimals}f}"
+    return s[1:] if s.startswith("-") and float(s) == 0.0 else s
+
+
+def _opt(v: float | None, decimals: int) -> str:
+    return "" if v is None else _num(v, decimals)
+
+
+def _heading(h: float) -> float:
+    """Heading in [0, 360) at 4 decimals (359.99996 would print as 360.0000)."""
+    v = round(float(h) % 360.0, 4)
+    return 0.0 if v >= 360.0 else v
+
+
+def _tilt(pitch: float, mission: Mission) -> float:
+    tilt = 90.0 + float(pitch)
+    if not 0.0 <= tilt <= 180.0:
+        raise InputError(f"flight {mission.flight}: gimbal pitch {pitch} is outside -90..90 degrees; "
+                         "fix the view's pitch (negative down, -90 = nadir)")
+    return tilt
+
+
+def _lonlatalt(lon: float, lat: float, alt: float) -> str:
+    return f"{_num(lon, 8)},{_num(lat, 8)},{_num(alt, 3)}"
+
+
+def zone_color(zone: int) -> str:
+    """KML colour ``aabbggrr`` of ``zone``: tab10 for zones 0-9, golden-angle hues beyond."""
+    zone = int(zone)
+    if 0 <= zone < len(_TAB10):
+        rgb = _TAB10[zone]
+    else:
+        r, g, b = colorsys.hsv_to_rgb((zone * 0.6180339887) % 1.0, 0.75, 0.9)
+        rgb = "".join(f"{round(c * 255):02x}" for c in (r, g, b))
+    return "ff" + rgb[4:6] + rgb[2:4] + rgb[0:2]
+
+
+def style_id(zone: int) -> str:
+    """The Style id of ``zone``: an NCName (XSD ``ID``), so never purely numeric."""
+    return f"zone-{int(zone)}"
+
+
+def folder_name(mission: Mission) -> str:
+    return f"zone {mission.zone} flight {mission.flight}"
+
+
+# -- writing ----------------------------------------------------------------------------------
+def _sub(parent: ET.Element, tag: str, text: str | None = None, **attrib: str) -> ET.Element:
+    e = ET.SubElement(parent, tag, attrib)
+    if text is not None:
+        e.text = text
+    return e
+
+
+def _extended(parent: ET.Element, pairs: list[tuple[str, str]]) -> None:
+    ext = _sub(parent, "ExtendedData")
+    for key, value in pairs:
+        _sub(_sub(ext, "Data", name=key), "value", value)
+
+
+def _style(doc: ET.Element, zone: int) -> None:
+    color = zone_color(zone)
+    st = _sub(doc, "Style", id=style_id(zone))
+    icon = _sub(st, "IconStyle")
+    _sub(icon, "color", color)
+    _sub(icon, "scale", "0.8")
+    _sub(_sub(icon, "Icon"), "href", _ICON)
+    _sub(_sub(st, "LabelStyle"), "scale", "0.7")
+    line = _sub(st, "LineStyle")
+    _sub(line, "color", color)
+    _sub(line, "width", "2")
+    # the path's curtain to the ground: the zone colour, mostly transparent
+    _sub(_sub(st, "PolyStyle"), "color", "40" + color[2:])
+
+
+def _altitudes(mission: Mission) -> tuple[list[float], str]:
+    """Absolute altitude per item and the folder's ``altitudes`` label (see the module docstring)."""
+    if mission.height_ref == "relative":
+        ground = float(mission.takeoff[2])
+        return [ground + float(it.height) for it in mission.items], SITE_DATUM
+    return [mission.item_height(it, "egm96") for it in mission.items], "egm96"
+
+
+def _item_name(it: MissionItem, seq: int, view_no: int) -> str:
+    if it.action == "takeoff":
+        return "take-off"
+    if it.action == "land":
+        return "landing"
+    if it.action == "view":
+        return f"view {view_no}"
+    return f"{it.action} {seq}"
+
+
+def _folder(doc: ET.Element, mission: Mission) -> None:
+    items = mission.items
+    if len(items) < 2:
+        raise InputError(f"flight {mission.flight}: a mission needs at least a take-off and a landing to be written as KML")
+    alts, label = _altitudes(mission)
+    lat0, lon0, ground = mission.takeoff
+    name = folder_name(mission)
+    views = sum(1 for it in items if it.action == "view")
+    folder = _sub(doc, "Folder")
+    _sub(folder, "name", name)
+    _sub(folder, "open", "0")
+    _sub(folder, "description", f"{mission.drone_name or 'drone'}: {len(items)} waypoints, {views} views, "
+                                f"{mission.photos} photos; altitudes absolute, {label}")
+    _extended(folder, [
+        ("ovp_kml", FORMAT_VERSION),
+        ("zone", str(int(mission.zone))),
+        ("flight", str(int(mission.flight))),
+        ("drone_name", mission.drone_name),
+        ("height_ref", mission.height_ref),
+        ("altitudes", label),
+        ("vertical_datum", mission.vertical_datum or ""),
+        ("takeoff_lat", _num(lat0, 8)),
+        ("takeoff_lon", _num(lon0, 8)),
+        ("takeoff_ground_m", _num(ground, 4)),
+        ("takeoff_geoid_n", _opt(mission.takeoff_geoid_n, 4)),
+        ("speed_m_s", _num(mission.speed_m_s, 4)),
+        ("items", str(len(items))),
+    ])
+    url = "#" + style_id(mission.zone)
+
+    path = _sub(folder, "Placemark")
+    _sub(path, "name", f"{name} path")
+    _sub(path, "styleUrl", url)
+    line = _sub(path, "LineString")
+    _sub(line, "extrude", "1")
+    _sub(line, "tessellate", "0")
+    _sub(line, "altitudeMode", "absolute")
+    _sub(line, "coordinates", " ".join(_lonlatalt(it.lon, it.lat, a) for it, a in zip(items, alts)))
+
+    view_no = 0
+    for seq, (it, alt) in enumerate(zip(items, alts)):
+        view_no += it.action == "view"
+        heading = None if it.heading_deg is None else _heading(it.heading_deg)
+        pm = _sub(folder, "Placemark")
+        _sub(pm, "name", _item_name(it, seq, view_no))
+        if it.action in _HIDDEN:
+            _sub(pm, "visibility", "0")
+        if it.photo or it.action == "view":
+            # XSD order: longitude, latitude, altitude, heading, tilt, roll, altitudeMode
+            cam = _sub(pm, "Camera")
+            _sub(cam, "longitude", _num(it.lon, 8))
+            _sub(cam, "latitude", _num(it.lat, 8))
+            _sub(cam, "altitude", _num(alt, 3))
+            if heading is not None:
+                _sub(cam, "heading", _num(heading, 4))
+            if it.gimbal_pitch_deg is not None:
+                _sub(cam, "tilt", _num(_tilt(it.gimbal_pitch_deg, mission), 4))
+            _sub(cam, "roll", "0")
+            _sub(cam, "altitudeMode", "absolute")
+        _sub(pm, "styleUrl", url)
+        _extended(pm, [
+            ("seq", str(seq)),
+            ("action", it.action),
+            ("height_m", _num(it.height, 4)),
+            ("heading_deg", _opt(heading, 4)),
+            ("pitch_deg", _opt(it.gimbal_pitch_deg, 4)),
+            ("hold_s", _num(it.hold_s, 3)),
+            ("photo", "true" if it.photo else "false"),
+            ("geoid_n", _opt(it.geoid_n, 4)),
+        ])
+        pt = _sub(pm, "Point")
+        _sub(pt, "altitudeMode", "absolute")
+        _sub(pt, "coordinates", _lonlatalt(it.lon, it.lat, alt))
+
+
+def kml_document(missions: list[Mission], name: str) -> bytes:
+    """One KML document (UTF-8 bytes, XML declaration, pretty-printed) of ``missions``.
+
+    Parameters
+    ----------
+    missions : list of Mission
+        any number >= 1 (one flight, one drone's flights, the whole site), written in this order
+    name : str
+        the Document's name
+
+    Returns
+    -------
+    bytes
+        identical for identical missions and name
+    """
+    missions = list(missions)
+    if not missions:
+        raise InputError(f"KML {name!r}: no missions to write; plan at least one flight")
+    root = ET.Element("kml", {"xmlns": KML_NS})
+    doc = _sub(root, "Document")
+    _sub(doc, "name", name)
+    _sub(doc, "open", "1")
+    _sub(doc, "description",
+         "OVP Planner missions. Altitudes are absolute (above sea level): EGM96 heights for egm96/wgs84 missions, "
+         "take-off ground + height above take-off in the site's vertical datum for relative missions "
+         "(each folder's 'altitudes' says which). Views: Camera tilt = 90 + gimbal pitch.")
+    for zone in sorted({int(m.zone) for m in missions}):
+        _style(doc, zone)
+    _extended(doc, [("generator", "OVP Planner"), ("ovp_kml", FORMAT_VERSION)])
+    for m in missions:
+        _folder(doc, m)
+    ET.indent(root, space="  ")
+    return b'<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="utf-8", xml_declaration=False) + b"\n"
+
+
+def write_kml(missions: list[Mission], path, name: str = "") -> None:
+    """Write ``missions`` as one KML file at ``path`` (the bytes of :func:`kml_document`, written once).
+
+    ``name`` defaults to the flight's folder name for one mission, else ``OVP Planner missions``.
+    """
+    missions = list(missions)
+    if not name:
+        name = folder_name(missions[0]) if len(missions) == 1 else "OVP Planner missions"
+    data = kml_document(missions, name)
+    try:
+        with open(os.fspath(path), "wb") as fh:
+            fh.write(data)
+    except OSError as exc:
+        raise OutputError(f"cannot write KML file {path}: {exc.strerror}; choose a writable output path") from None
+
+
+# -- reading ----------------------------------------------------------------------------------
+def _data(elem: ET.Element) -> dict[str, str]:
+    """``name -> value`` of the ``ExtendedData/Data`` directly under ``elem`` (empty value = "")."""
+    out: dict[str, str] = {}
+    ext = elem.find(_K + "ExtendedData")
+    if ext is None:
+        return out
+    for d in ext.findall(_K + "Data"):
+        v = d.find(_K + "value")
+        out[d.get("name", "")] = (v.text or "").strip() if v is not None else ""
+    return out
+
+
+class _Fields:
+    """Typed access to one Data dict, errors naming the file and the place."""
+
+    def __init__(self, data: dict[str, str], path, where: str) -> None:
+        self.data, self.path, self.where = data, path, where
+
+    def _raw(self, key: str) -> str:
+        if key not in self.data:
+            raise InputError(f"{self.path}: {self.where} has no ExtendedData {key!r}; read only KML written by OVP Planner")
+        return self.data[key]
+
+    def text(self, key: str) -> str:
+        return self._raw(key)
+
+    def num(self, key: str) -> float:
+        v = self.opt(key)
+        if v is None:
+            raise InputError(f"{self.path}: {self.where}: ExtendedData {key!r} is empty")
+        return v
+
+    def opt(self, key: str) -> float | None:
+        s = self._raw(key)
+        if s == "":
+            return None
+        try:
+            v = float(s)
+        except ValueError:
+            raise InputError(f"{self.path}: {self.where}: ExtendedData {key!r} = {s!r} is not a number") from None
+        if not math.isfinite(v):
+            raise InputError(f"{self.path}: {self.where}: ExtendedData {key!r} = {s!r} is not finite")
+        return v
+
+    def integer(self, key: str) -> int:
+        v = self.num(key)
+        if v != int(v):
+            raise InputError(f"{self.path}: {self.where}: ExtendedData {key!r} = {v} is not an integer")
+        return int(v)
+
+    def flag(self, key: str) -> bool:
+        s = self._raw(key).lower()
+        if s not in ("true", "false", "1", "0"):
+            raise InputError(f"{self.path}: {self.where}: ExtendedData {key!r} = {s!r} is not true/false")
+        return s in ("true", "1")
+
+
+def _point(pm: ET.Element, path, where: str) -> tuple[float, float, float]:
+    coords = pm.find(f"{_K}Point/{_K}coordinates")
+    mode = pm.find(f"{_K}Point/{_K}altitudeMode")
+    if coords is None or not (coords.text or "").strip():
+        raise InputError(f"{path}: {where} has no Point coordinates")
+    if mode is None or (mode.text or "").strip() != "absolute":
+        raise InputError(f"{path}: {where}: the Point's altitudeMode must be absolute (OVP Planner writes absolute altitudes)")
+    parts = (coords.text or "").split()[0].split(",")
+    try:
+        lon, lat, alt = (float(v) for v in parts)
+    except ValueError:
+        raise InputError(f"{path}: {where}: Point coordinates {coords.text.strip()!r} are not 'lon,lat,alt'") from None
+    return lon, lat, alt
+
+
+def _mission(folder: ET.Element, path) -> Mission:
+    meta = _Fields(_data(folder), path, "a mission folder")
+    zone, flight = meta.integer("zone"), meta.integer("flight")
+    where = f"zone {zone} flight {flight}"
+    meta.where = where
+    height_ref = meta.text("height_ref")
+    if height_ref not in HEIGHT_REFS:
+        raise InputError(f"{path}: {where}: height_ref {height_ref!r} is not one of {', '.join(HEIGHT_REFS)}")
+    label = meta.text("altitudes")
+    datum = meta.text("vertical_datum") or None
+    ground = meta.num("takeoff_ground_m")
+    if label not in (SITE_DATUM, "egm96"):
+        raise InputError(f"{path}: {where}: altitudes {label!r} are neither {SITE_DATUM!r} nor 'egm96'")
+    if label == "egm96" and datum not in ("egm96", "wgs84"):
+        raise InputError(f"{path}: {where}: egm96 altitudes need the vertical datum egm96 or wgs84, got {datum!r}")
+
+    rows = []
+    for pm in folder.findall(_K + "Placemark"):
+        d = _data(pm)
+        if "seq" in d:
+            rows.append((_Fields(d, path, f"{where}: a waypoint"), pm))
+    rows.sort(key=lambda r: r[0].integer("seq"))
+    n = meta.integer("items")
+    seqs = [r[0].integer("seq") for r in rows]
+    if seqs != list(range(n)):
+        raise InputError(f"{path}: {where}: waypoints {seqs[:5]}... are not the sequence 0..{n - 1}; the file was edited or truncated")
+
+    items = []
+    for f, pm in rows:
+        f.where = f"{where}: waypoint {f.integer('seq')}"
+        lon, lat, alt = _point(pm, path, f.where)
+        n_item = f.opt("geoid_n")
+        if label == "egm96" and datum == "wgs84":
+            if n_item is None:
+                raise InputError(f"{path}: {f.where}: egm96 altitudes over a wgs84 datum need the item's geoid_n")
+            rel = alt + n_item - ground
+        else:
+            rel = alt - ground
+        action = f.text("action")
+        if action not in ACTIONS:
+            raise InputError(f"{path}: {f.where}: action {action!r} is not one of {', '.join(ACTIONS)}")
+        stored = f.num("height_m")
+        height = stored if abs(stored - rel) <= _EDIT_TOL_M else round(rel, 4)
+        items.append(MissionItem(action, lat, lon, height, f.opt("heading_deg"), f.opt("pitch_deg"),
+                                 f.flag("photo"), f.num("hold_s"), n_item))
+    return Mission(zone, flight, items, height_ref, (meta.num("takeoff_lat"), meta.num("takeoff_lon"), ground),
+                   meta.num("speed_m_s"), meta.text("drone_name"), vertical_datum=datum,
+                   takeoff_geoid_n=meta.opt("takeoff_geoid_n"))
+
+
+def read_kml(path) -> list[Mission]:
+    """The missions of a KML file written by :func:`write_kml`, in file order.
+
+    Positions and altitudes come from the Point geometries (an edited point moves its waypoint);
+    everything else from the ExtendedData.  Heights are restored above the take-off ground.
+    """
+    try:
+        root = ET.parse(os.fspath(path)).getroot()
+    except OSError as exc:
+        raise InputError(f"cannot read KML file {path}: {exc.strerror}") from None
+    except ET.ParseError as exc:
+        raise InputError(f"KML file {path} is not well-formed XML: {exc}") from None
+    if root.tag != _K + "kml":
+        raise InputError(f"{path}: the root element is {root.tag!r}, not KML 2.2 <kml xmlns=\"{KML_NS}\">")
+    folders = [f for f in root.iter(_K + "Folder") if "ovp_kml" in _data(f)]
+    if not folders:
+        raise InputError(f"{path}: no OVP Planner mission folders; read only KML written by OVP Planner")
+    return [_mission(f, path) for f in folders]

@@ -1,0 +1,797 @@
+"""DJI WPML missions: a KMZ holding ``wpmz/template.kml`` and ``wpmz/waylines.wpml``, and its reader.
+
+Both files are written (FlightHub 2 rejects a waylines-only KMZ), with the same ``templateId``,
+in the element order of real DJI Pilot 2 exports (``../shared/reference/formats.md`` §1; the
+order table the tests check is ``tests/data/wpml/structure.json``).
+
+Mission mapping
+---------------
+* DJI takes off by itself (``takeOffSecurityHeight`` = the climb height), so the ground take-off
+  and landing items are not waypoints: the WPML route starts at the climb point straight above
+  the take-off, flies the transit/detour/view waypoints and ends at the return point above the
+  take-off (both are added when the mission lacks them).  Consecutive exact duplicates are merged,
+  and so are consecutive views less than 0.5 m apart (one waypoint, several shots; see
+  :func:`wpml_route`); any other pair closer than 0.5 m is refused.
+* ``finishAction`` = ``autoLand``: the aircraft lands where the route ends, above the take-off
+  point.  Never ``goHome``: RTH climbs to the RTH height and flies a path nobody planned.
+* ``exitOnRCLost`` = ``executeLostAction`` + ``executeRCLostAction`` = ``goBack``: a 3D close-range
+  flight next to buildings must not carry on with nobody able to intervene (``goContinue``); going
+  back brings the aircraft to the take-off point, where the pilot is.  ``globalRTHHeight`` (the
+  height it climbs to first) is the flight's highest waypoint, rounded up.
+* ``flyToWaylineMode`` = ``safely``: climb vertically, then fly level to the first waypoint.
+* Every waypoint: ``toPointAndStopWithDiscontinuityCurvature`` + ``useStraightLine`` 1 (stop and
+  shoot on straight, collision-checked segments; curved turns would leave them), the mission speed
+  as ``waypointSpeed``, heading ``smoothTransition`` with an explicit angle in [-180, 180]: the
+  view's heading at a view, the next view's heading elsewhere (so the aircraft arrives at every
+  view already facing it).  The gimbal pitch is ``manual`` (as in Pilot 2 exports) and set at each
+  view by its action group.
+* View waypoints: one ``reachPoint`` action group, in sequence per shot: ``rotateYaw`` (only for a
+  later shot from the same spot facing elsewhere), ``gimbalRotate`` (absolute, yaw
+  base north, pitch; gimbal yaw = view heading on the M300/M350 payload gimbals, aircraft heading
+  only on the M3E whose gimbal does not yaw), ``hover`` for ``hold_s`` when > 0, ``takePhoto``
+  (``fileSuffix`` ``z<zone>f<flight>v<k>`` names the view in the photo file).
+* Heights: ``relative`` → template ``heightMode`` and waylines ``executeHeightMode``
+  ``relativeToStartPoint``, ``height`` = ``ellipsoidHeight`` = ``executeHeight`` = item height.
+  ``egm96``/``wgs84`` → template ``EGM96`` (``height`` = EGM96, ``ellipsoidHeight`` = WGS84) and
+  waylines ``WGS84`` (``executeHeight`` = ellipsoidal); ``takeOffRefPoint`` = take-off lat, lon,
+  ellipsoidal ground height (written for relative files too when the datum allows it).
+* Numbers: lon/lat 8 decimals (~1 mm), heights 3 decimals, no timestamps unless asked for, fixed
+  ZIP entry dates: the same mission gives the same bytes.
+
+Drone and payload enums (``droneEnumValue``/``droneSubEnumValue``, ``payloadEnumValue``):
+dji-sdk/Cloud-API-Doc ``docs/en/60.api-reference/00.dji-wpml/40.common-element.md`` and
+``docs/en/10.overview/30.product-support.md``; P1 = 50 and PSDK = 65534 also in DJI MSDK v5
+``dji.sdk.wpmz.value.mission.WaylinePayloadType``.  The Phantom 4 RTK is refused: DJI's WPML
+documentation and product tables list no enum for it (Cloud API: "does not support ... P4R"), and
+no DJI app or SDK that flies WPML supports it (Pilot 2 and MSDK v5 product lists exclude it; it flies
+DJI GS RTK missions); the only number, ``Phantom4RTK(59)`` in the MSDK v5 wpmz library enum
+``WaylineDroneType``, appears in no WPML document.
+"""
+
+from __future__ import annotations
+
+import io
+import math
+import os
+import re
+import zipfile
+from dataclasses import dataclass, replace
+from xml.etree import ElementTree as ET
+from xml.sax.saxutils import escape
+
+import numpy as np
+
+from ..errors import InputError, OutputError
+from .model import Mission, MissionItem
+
+__all__ = [
+    "WPML_NS",
+    "KML_NS",
+    "WPML_DRONES",
+    "WPML_PAYLOADS",
+    "wpml_enums",
+    "wpml_waypoints",
+    "max_views",
+    "check_wpml",
+    "kmz_bytes",
+    "write_kmz",
+    "read_kmz",
+]
+
+KML_NS = "http://www.opengis.net/kml/2.2"
+#: Pilot 2 / FlightHub 2 exports declare 1.0.6 (the docs' samples 1.0.2); the reader takes any version
+WPML_NS = "http://www.dji.com/wpmz/1.0.6"
+TEMPLATE = "wpmz/template.kml"
+WAYLINES = "wpmz/waylines.wpml"
+AUTHOR = "OVP Planner"
+
+SPEED_RANGE = (1.0, 15.0)  # WPML waypointSpeed / autoFlightSpeed / globalTransitionalSpeed, m/s
+MIN_SPACING_M = 0.5  # DJI POINTS_TOO_CLOSE: exact WPML limit unpublished, keep >= 0.5 m
+SECURITY_HEIGHT_RANGE = (2.0, 1500.0)  # takeOffSecurityHeight [2, 1500] m (docs; [1.2, ...] in some copies)
+RTH_HEIGHT_RANGE = (2.0, 1500.0)
+MAX_INDEX = 65535
+_DUP_M = 1e-3  # consecutive waypoints closer than this are the same point
+_ABOVE_M = 0.5  # horizontally closer than this to the take-off = straight above it
+_EARTH_R = 6371008.8
+_TURN = "toPointAndStopWithDiscontinuityCurvature"
+_ZIP_DATE = (1980, 1, 1, 0, 0, 0)
+_SUFFIX = re.compile(r"^z(\d+)f(\d+)v(\d+)$")  # takePhoto fileSuffix: zone, flight, view
+
+
+@dataclass(frozen=True)
+class WpmlDrone:
+    """WPML identity of a drone preset (``droneInfo``) and what its gimbal can do."""
+
+    enum: int
+    sub_enum: int
+    name: str
+    gimbal_yaw: bool  # the payload gimbal yaws on its own (M300/M350 payload ports)
+
+
+@dataclass(frozen=True)
+class WpmlPayload:
+    """WPML identity of a camera preset (``payloadInfo``) and the drones that carry it."""
+
+    enum: int
+    name: str
+    drones: tuple[str, ...]
+
+
+#: drone presets of :data:`~ovp_planner.core.drones.DRONES` -> WPML enums (None = no WPML)
+WPML_DRONES: dict[str, WpmlDrone | None] = {
+    "M300": WpmlDrone(60, 0, "Matrice 300 RTK", True),
+    "M350": WpmlDrone(89, 0, "Matrice 350 RTK", True),
+    "M3E": WpmlDrone(77, 0, "Mavic 3 Enterprise (M3E)", False),
+    "P4RTK": None,
+    "QUAD": None,
+}
+#: camera presets of :data:`~ovp_planner.core.camera.CAMERAS` -> WPML payload enums (None = no WPML)
+WPML_PAYLOADS: dict[str, WpmlPayload | None] = {
+    "P1": WpmlPayload(50, "Zenmuse P1", ("M300", "M350")),
+    # third-party PSDK cameras on the M300/M350 gimbal ports: "PSDK Payload Device" (whether Pilot 2
+    # triggers them with takePhoto is unconfirmed)
+    "PSDK102S": WpmlPayload(65534, "PSDK payload (PSDK 102S)", ("M300", "M350")),
+    "IXM-RS150F": WpmlPayload(65534, "PSDK payload (Phase One iXM-RS150F)", ("M300", "M350")),
+    "M3E": WpmlPayload(66, "Mavic 3E camera", ("M3E",)),
+    "FC6310R": None,
+}
+_NO_WPML = {
+    "P4RTK": "drone P4RTK: DJI publishes no WPML drone enum for the Phantom 4 RTK and no WPML app flies it; "
+             "export KML or .plan and plan it in DJI GS RTK instead (--formats kml,plan)",
+    "QUAD": "drone QUAD is not a DJI drone: WPML (KMZ) is DJI-only; use --formats plan,wpl,kml",
+    "FC6310R": "camera FC6310R is the Phantom 4 RTK camera, which has no WPML payload; "
+               "export KML or .plan and plan it in DJI GS RTK instead (--formats kml,plan)",
+}
+
+
+def _key(name: str) -> str:
+    return str(name).strip().upper().replace(" ", "").replace("-", "").replace("_", "")
+
+
+def _drone(drone: str) -> tuple[str, WpmlDrone]:
+    k = _key(drone)
+    keys = {_key(n): n for n in WPML_DRONES}
+    if k not in keys:
+        raise InputError(f"unknown drone {drone!r} for DJI WPML; presets are {', '.join(WPML_DRONES)}")
+    name = keys[k]
+    info = WPML_DRONES[name]
+    if info is None:
+        raise InputError(_NO_WPML.get(name, f"drone {name} has no DJI WPML drone enum; use --formats kml,plan"))
+    return name, info
+
+
+def _payload(camera: str) -> tuple[str, WpmlPayload]:
+    k = _key(camera)
+    keys = {_key(n): n for n in WPML_PAYLOADS}
+    if k not in keys:
+        raise InputError(f"unknown camera {camera!r} for DJI WPML; presets are {', '.join(WPML_PAYLOADS)}")
+    name = keys[k]
+    info = WPML_PAYLOADS[name]
+    if info is None:
+        raise InputError(_NO_WPML.get(name, f"camera {name} has no DJI WPML payload enum; use --formats kml,plan"))
+    return name, info
+
+
+def wpml_enums(drone: str, camera: str) -> tuple[int, int, int]:
+    """``(droneEnumValue, droneSubEnumValue, payloadEnumValue)`` of a drone and camera preset.
+
+    Raises
+    ------
+    InputError
+        unknown preset, a preset DJI WPML has no enum for (P4RTK, QUAD, FC6310R), or a camera the
+        drone does not carry (e.g. M3E + P1)
+    """
+    dname, d = _drone(drone)
+    cname, p = _payload(camera)
+    if dname not in p.drones:
+        raise InputError(f"camera {cname} does not fit drone {dname} (it flies on {', '.join(p.drones)}); "
+                         "choose a matching --camera")
+    return d.enum, d.sub_enum, p.enum
+
+
+# -- mission -> WPML waypoints --------------------------------------------------------------
+def _steps(lat: np.ndarray, lon: np.ndarray, h: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Horizontal and 3D lengths of the legs between consecutive points, metres.
+
+    Parameters
+    ----------
+    lat, lon, h : (n,) float
+        degrees, degrees, metres
+
+    Returns
+    -------
+    horizontal, full : (n - 1,) float
+    """
+    la, lo = np.radians(lat), np.radians(lon)
+    mid = 0.5 * (la[1:] + la[:-1])
+    dx = _EARTH_R * np.cos(mid) * np.diff(lo)
+    dy = _EARTH_R * np.diff(la)
+    hor = np.hypot(dx, dy)
+    return hor, np.hypot(hor, np.diff(h))
+
+
+def _horizontal(lat1: float, lon1: float, lat2: float, lon2: float) -> float:
+    return float(_steps(np.array([lat1, lat2]), np.array([lon1, lon2]), np.zeros(2))[0][0])
+
+
+def _weight(it: MissionItem) -> int:
+    """How much a waypoint carries: the one whose attributes a merged waypoint takes."""
+    return 4 * bool(it.photo) + 2 * (it.gimbal_pitch_deg is not None) + (it.hold_s > 0)
+
+
+def wpml_route(mission: Mission) -> list[list[MissionItem]]:
+    """The WPML route of ``mission``: per waypoint, the mission items it flies (first = position).
+
+    The ground take-off and landing items are dropped (DJI takes off by itself and lands with
+    ``finishAction autoLand``); a climb/return point above the take-off is added when missing.
+    Consecutive items within 1 mm of the kept waypoint are merged into it (the take-off/climb
+    pair, a transit on a view), and so are consecutive views within 0.5 m of it (two
+    orientations from one spot: the later views are shot from the first one's position, at most
+    0.5 m off, after a ``rotateYaw``), since DJI refuses waypoints closer than that.
+
+    Returns
+    -------
+    list of list of MissionItem
+        waypoint ``index`` k -> its items in flight order; heights above the take-off ground
+
+    Raises
+    ------
+    InputError
+        no waypoint between the take-off and the landing
+    """
+    items = list(mission.items)
+    if items and items[0].action == "takeoff":
+        items = items[1:]
+    if items and items[-1].action == "land":
+        items = items[:-1]
+    if not items:
+        raise InputError(f"flight {mission.flight}: no waypoint between the take-off and the landing")
+    lat0, lon0, _ = mission.takeoff
+    n0 = mission.takeoff_geoid_n
+    if _horizontal(lat0, lon0, items[0].lat, items[0].lon) >= _ABOVE_M:
+        items.insert(0, MissionItem("climb", lat0, lon0, float(items[0].height), geoid_n=n0))
+    if _horizontal(lat0, lon0, items[-1].lat, items[-1].lon) >= _ABOVE_M:
+        items.append(MissionItem("return", lat0, lon0, float(items[-1].height), geoid_n=n0))
+    route = [[items[0]]]
+    for it in items[1:]:
+        head = route[-1][0]
+        _, d = _steps(np.array([head.lat, it.lat]), np.array([head.lon, it.lon]), np.array([head.height, it.height]))
+        if d[0] < _DUP_M or (d[0] < MIN_SPACING_M and it.photo and all(m.photo for m in route[-1])):
+            route[-1].append(it)
+        else:
+            route.append([it])
+    return route
+
+
+def wpml_waypoints(mission: Mission) -> list[MissionItem]:
+    """One item per WPML waypoint (see :func:`wpml_route`): at the waypoint's position, with the
+    attributes (action, heading, pitch, photo, hold) of its first view, else of its busiest item."""
+    out = []
+    for group in wpml_route(mission):
+        first = group[0]
+        rep = next((m for m in group if m.photo), max(group, key=_weight))
+        out.append(replace(rep, lat=first.lat, lon=first.lon, height=first.height, geoid_n=first.geoid_n))
+    return out
+
+
+def max_views(drone: str, reserve: int = 20) -> int:
+    """Views one WPML mission of ``drone`` can hold (one waypoint each; ``reserve`` waypoints for
+    the climb, transit, detours and return)."""
+    from ..drones import drone_preset
+
+    name, _ = _drone(drone)
+    return max(1, drone_preset(name).max_waypoints - int(reserve))
+
+
+def check_wpml(mission: Mission, drone: str) -> None:
+    """Raise :class:`InputError` when DJI would reject or mis-fly ``mission`` on ``drone``.
+
+    Checks: a DJI WPML drone preset; speed within [1, 15] m/s and the preset's
+    [min_speed, max_speed]; at most the preset's ``max_waypoints`` WPML waypoints (and 2 at
+    least); consecutive waypoints at least 0.5 m apart after merging duplicates.
+
+    Raises
+    ------
+    InputError
+        one line naming the flight, the limit and the fix (``--speed``, ``--max-views`` or a
+        smaller sub-zone, views further apart; KML/.plan for drones without WPML)
+    """
+    from ..drones import drone_preset
+
+    name, _ = _drone(drone)
+    preset = drone_preset(name)
+    f = mission.flight
+    v = float(mission.speed_m_s)
+    lo, hi = max(SPEED_RANGE[0], preset.min_speed), min(SPEED_RANGE[1], preset.max_speed)
+    if not (math.isfinite(v) and lo <= v <= hi):
+        raise InputError(f"flight {f}: speed {v:g} m/s is outside the {name} WPML range [{lo:g}, {hi:g}] m/s; "
+                         "give a --speed within it")
+    wps = wpml_waypoints(mission)
+    limit = min(preset.max_waypoints, MAX_INDEX + 1)
+    if len(wps) > limit:
+        raise InputError(f"flight {f}: {len(wps)} WPML waypoints exceed the {name} limit of {limit}; "
+                         f"split the flight: --max-views {max_views(name)} or a smaller sub-zone")
+    if len(wps) < 2:
+        raise InputError(f"flight {f}: a DJI route needs at least 2 waypoints, got {len(wps)}")
+    _, d = _steps(np.array([w.lat for w in wps]), np.array([w.lon for w in wps]),
+                  np.array([w.height for w in wps], dtype=float))
+    bad = np.flatnonzero(d < MIN_SPACING_M)
+    if len(bad):
+        k = int(bad[0])
+        raise InputError(f"flight {f}: WPML waypoints {k} ({wps[k].action}) and {k + 1} ({wps[k + 1].action}) are "
+                         f"{d[k]:.2f} m apart; DJI needs >= {MIN_SPACING_M} m: re-plan with views further apart")
+
+
+# -- XML -----------------------------------------------------------------------------------
+def _num(v: float, digits: int = 3) -> str:
+    """A decimal without trailing zeros (``5``, ``-45.2``); never ``-0``."""
+    s = f"{float(v):.{digits}f}".rstrip("0").rstrip(".")
+    return "0" if s in ("-0", "", "-") else s
+
+
+def _fixed(v: float, digits: int) -> str:
+    s = f"{float(v):.{digits}f}"
+    return s[1:] if s.startswith("-") and float(s) == 0 else s
+
+
+def _deg180(heading: float) -> float:
+    """0..360 clockwise from north -> WPML's [-180, 180]."""
+    a = (float(heading) + 180.0) % 360.0 - 180.0
+    return 180.0 if a == -180.0 else a
+
+
+def _render(node, depth: int = 0) -> list[str]:
+    """``(tag, text)`` or ``(tag, [children])`` -> indented XML lines (2 spaces)."""
+    tag, body = node
+    pad = "  " * depth
+    if isinstance(body, list):
+        return [f"{pad}<{tag}>", *(line for child in body for line in _render(child, depth + 1)), f"{pad}</{tag}>"]
+    return [f"{pad}<{tag}>{escape(str(body))}</{tag}>"]
+
+
+def _doc(children: list) -> bytes:
+    lines = ['<?xml version="1.0" encoding="UTF-8"?>', f'<kml xmlns="{KML_NS}" xmlns:wpml="{WPML_NS}">']
+    lines += _render(("Document", children), 1)
+    lines.append("</kml>")
+    return ("\n".join(lines) + "\n").encode("utf-8")
+
+
+def _w(tag: str, body) -> tuple:
+    return (f"wpml:{tag}", body)
+
+
+def _headings(wps: list[MissionItem]) -> list[float | None]:
+    """Heading target per waypoint: the view's own, else the next view's (the last view's after it)."""
+    own = [it.heading_deg if it.photo and it.heading_deg is not None else None for it in wps]
+    out: list[float | None] = [None] * len(wps)
+    nxt = None
+    for k in range(len(wps) - 1, -1, -1):
+        nxt = own[k] if own[k] is not None else nxt
+        out[k] = nxt
+    last = None
+    for k in range(len(wps)):
+        last = own[k] if own[k] is not None else last
+        if out[k] is None:
+            out[k] = last
+    return out
+
+
+def _actions(group: list[MissionItem], k: int, gid: int, yaw0: float | None, gimbal_yaw: bool, zf: str,
+             view0: int) -> tuple | None:
+    """The ``reachPoint`` action group of waypoint ``k`` (None when it has no action).
+
+    Per item, in order: ``rotateYaw`` (a later shot from the same spot facing elsewhere),
+    ``gimbalRotate`` (pitch; gimbal yaw too when the gimbal yaws by itself), ``hover``, ``takePhoto``.
+    """
+    acts = []
+    heading = yaw0
+    view = view0
+    for it in group:
+        yaw = None if it.heading_deg is None else _deg180(it.heading_deg)
+        if it.photo and yaw is not None and heading is not None and abs((yaw - heading + 180.0) % 360.0 - 180.0) > 1e-6:
+            turn = (yaw - heading + 180.0) % 360.0 - 180.0
+            acts.append(("rotateYaw", [_w("aircraftHeading", _num(yaw)),
+                                       _w("aircraftPathMode", "clockwise" if turn > 0 else "counterClockwise")]))
+        if it.photo and yaw is not None:
+            heading = yaw
+        if it.gimbal_pitch_deg is not None:
+            yaw_on = gimbal_yaw and yaw is not None
+            acts.append(("gimbalRotate", [
+                _w("gimbalHeadingYawBase", "north"),
+                _w("gimbalRotateMode", "absoluteAngle"),
+                _w("gimbalPitchRotateEnable", 1),
+                _w("gimbalPitchRotateAngle", _num(it.gimbal_pitch_deg)),
+                _w("gimbalRollRotateEnable", 0),
+                _w("gimbalRollRotateAngle", 0),
+                _w("gimbalYawRotateEnable", int(yaw_on)),
+                _w("gimbalYawRotateAngle", _num(yaw) if yaw_on else 0),
+                _w("gimbalRotateTimeEnable", 0),
+                _w("gimbalRotateTime", 0),
+                _w("payloadPositionIndex", 0),
+            ]))
+        if it.hold_s > 0:
+            acts.append(("hover", [_w("hoverTime", _num(it.hold_s))]))
+        if it.photo:
+            view += 1
+            acts.append(("takePhoto", [
+                _w("fileSuffix", f"{zf}v{view}"),
+                _w("payloadPositionIndex", 0),
+                _w("useGlobalPayloadLensIndex", 0),
+            ]))
+    if not acts:
+        return None
+    return _w("actionGroup", [
+        _w("actionGroupId", gid),
+        _w("actionGroupStartIndex", k),
+        _w("actionGroupEndIndex", k),
+        _w("actionGroupMode", "sequence"),
+        _w("actionTrigger", [_w("actionTriggerType", "reachPoint")]),
+        *[_w("action", [_w("actionId", a), _w("actionActuatorFunc", func), _w("actionActuatorFuncParam", params)])
+          for a, (func, params) in enumerate(acts)],
+    ])
+
+
+def _mission_config(mission: Mission, wps: list[MissionItem], enums: tuple[int, int, int], ref_point: str | None) -> list:
+    """``missionConfig`` children (template: with ``takeOffRefPoint`` when known; waylines: without)."""
+    climb = min(max(float(wps[0].height), SECURITY_HEIGHT_RANGE[0]), SECURITY_HEIGHT_RANGE[1])
+    rth = min(max(max(float(w.height) for w in wps), RTH_HEIGHT_RANGE[0]), RTH_HEIGHT_RANGE[1])
+    cfg = [
+        _w("flyToWaylineMode", "safely"),
+        _w("finishAction", "autoLand"),
+        _w("exitOnRCLost", "executeLostAction"),
+        _w("executeRCLostAction", "goBack"),
+        _w("takeOffSecurityHeight", _num(climb)),
+    ]
+    if ref_point is not None:
+        cfg.append(_w("takeOffRefPoint", ref_point))
+    cfg += [
+        _w("globalTransitionalSpeed", _num(mission.speed_m_s)),
+        _w("globalRTHHeight", _num(math.ceil(rth))),
+        _w("droneInfo", [_w("droneEnumValue", enums[0]), _w("droneSubEnumValue", enums[1])]),
+        _w("payloadInfo", [_w("payloadEnumValue", enums[2]), _w("payloadSubEnumValue", 0), _w("payloadPositionIndex", 0)]),
+    ]
+    return cfg
+
+
+def kmz_bytes(mission: Mission, drone: str, camera: str, template_id: int = 0, *,
+              create_time_ms: int | None = None) -> bytes:
+    """The KMZ (ZIP) bytes of ``mission`` for a DJI ``drone`` and ``camera`` preset.
+
+    Parameters
+    ----------
+    mission : Mission
+    drone, camera : str
+        preset names (``M300``/``M350``/``M3E``; ``P1``/``PSDK102S``/``IXM-RS150F``/``M3E``)
+    template_id : int
+        ``templateId`` of both files, [0, 65535]
+    create_time_ms : int or None
+        ``createTime``/``updateTime`` (Unix ms) in the template; None = no timestamp (the bytes
+        then depend on the mission only)
+
+    Returns
+    -------
+    bytes
+        a ZIP holding exactly ``wpmz/template.kml`` and ``wpmz/waylines.wpml``
+    """
+    from ..camera import camera_preset
+
+    enums = wpml_enums(drone, camera)
+    _, dinfo = _drone(drone)
+    cam = camera_preset(_payload(camera)[0])
+    if not (isinstance(template_id, int) and 0 <= template_id <= MAX_INDEX):
+        raise InputError(f"templateId {template_id!r} must be an integer in [0, {MAX_INDEX}]")
+    check_wpml(mission, drone)
+    route = wpml_route(mission)
+    wps = wpml_waypoints(mission)
+    for k, it in ((k, m) for k, g in enumerate(route) for m in g):
+        p = it.gimbal_pitch_deg
+        if p is not None and not cam.pitch_min_deg - 1e-6 <= p <= cam.pitch_max_deg + 1e-6:
+            raise InputError(f"flight {mission.flight}: waypoint {k} gimbal pitch {p:g}° is outside the {cam.name} range "
+                             f"[{cam.pitch_min_deg:g}, {cam.pitch_max_deg:g}]°; re-plan the views for this camera")
+    relative = mission.height_ref == "relative"
+    if relative:
+        tpl_h = ell_h = exe_h = [float(w.height) for w in wps]
+    else:
+        tpl_h = [mission.item_height(w, "egm96") for w in wps]
+        ell_h = exe_h = [mission.item_height(w, "wgs84") for w in wps]
+    try:
+        ground_ell = mission.ground_height("wgs84") if not relative or mission.vertical_datum else None
+    except InputError:
+        if not relative:
+            raise
+        ground_ell = None
+    lat0, lon0, _ = mission.takeoff
+    ref_point = None if ground_ell is None else f"{_fixed(lat0, 8)},{_fixed(lon0, 8)},{_fixed(ground_ell, 3)}"
+    headings = _headings(wps)
+    speed = _num(mission.speed_m_s)
+    heights_mode = "relativeToStartPoint" if relative else "EGM96"
+    exec_mode = "relativeToStartPoint" if relative else "WGS84"
+
+    tpl_marks, wl_marks = [], []
+    gid = 0
+    view = 0
+    for k, it in enumerate(wps):
+        point = ("Point", [("coordinates", f"{_fixed(it.lon, 8)},{_fixed(it.lat, 8)}")])
+        yaw = None if headings[k] is None else _deg180(headings[k])
+        if yaw is None:
+            heading = [_w("waypointHeadingMode", "followWayline"), _w("waypointHeadingPathMode", "followBadArc")]
+        else:
+            heading = [_w("waypointHeadingMode", "smoothTransition"), _w("waypointHeadingAngle", _num(yaw)),
+                       _w("waypointHeadingAngleEnable", 1), _w("waypointHeadingPathMode", "followBadArc")]
+        turn = [_w("waypointTurnMode", _TURN), _w("waypointTurnDampingDist", 0)]
+        group = _actions(route[k], k, gid, yaw, dinfo.gimbal_yaw, f"z{mission.zone}f{mission.flight}", view)
+        view += sum(1 for m in route[k] if m.photo)
+        groups = [] if group is None else [group]
+        gid += len(groups)
+        tpl_marks.append(("Placemark", [
+            point, _w("index", k),
+            _w("ellipsoidHeight", _fixed(ell_h[k], 3)), _w("height", _fixed(tpl_h[k], 3)),
+            _w("waypointSpeed", speed), _w("waypointHeadingParam", heading), _w("waypointTurnParam", turn),
+            _w("useGlobalHeight", 0), _w("useGlobalSpeed", 0), _w("useGlobalHeadingParam", 0),
+            _w("useGlobalTurnParam", 0), _w("useStraightLine", 1),
+            *groups, _w("isRisky", 0),
+        ]))
+        wl_marks.append(("Placemark", [
+            point, _w("index", k), _w("executeHeight", _fixed(exe_h[k], 3)), _w("waypointSpeed", speed),
+            _w("waypointHeadingParam", heading), _w("waypointTurnParam", turn), _w("useStraightLine", 1), *groups,
+        ]))
+    _, legs = _steps(np.array([w.lat for w in wps]), np.array([w.lon for w in wps]), np.array(exe_h))
+    distance = float(legs.sum())
+    # straight legs at cruise speed plus the holds: a lower bound (no acceleration or turns)
+    duration = distance / float(mission.speed_m_s) + sum(float(m.hold_s) for g in route for m in g)
+
+    head = [_w("author", AUTHOR)]
+    if create_time_ms is not None:
+        head += [_w("createTime", int(create_time_ms)), _w("updateTime", int(create_time_ms))]
+    template = _doc(head + [
+        _w("missionConfig", _mission_config(mission, wps, enums, ref_point)),
+        ("Folder", [
+            _w("templateType", "waypoint"),
+            _w("templateId", template_id),
+            _w("waylineCoordinateSysParam", [_w("coordinateMode", "WGS84"), _w("heightMode", heights_mode)]),
+            _w("autoFlightSpeed", speed),
+            _w("globalHeight", _fixed(wps[0].height, 3)),
+            _w("gimbalPitchMode", "manual"),
+            _w("globalWaypointHeadingParam", [_w("waypointHeadingMode", "followWayline"),
+                                              _w("waypointHeadingPathMode", "followBadArc")]),
+            _w("globalWaypointTurnMode", _TURN),
+            _w("globalUseStraightLine", 1),
+            *tpl_marks,
+        ]),
+    ])
+    waylines = _doc([
+        _w("missionConfig", _mission_config(mission, wps, enums, None)),
+        ("Folder", [
+            _w("templateId", template_id),
+            _w("executeHeightMode", exec_mode),
+            _w("waylineId", 0),
+            _w("distance", _num(distance)),
+            _w("duration", _num(duration)),
+            _w("autoFlightSpeed", speed),
+            *wl_marks,
+        ]),
+    ])
+    buf = io.BytesIO()
+    with zipfile.ZipFile(buf, "w") as zf:
+        for name, data in ((TEMPLATE, template), (WAYLINES, waylines)):
+            info = zipfile.ZipInfo(name, date_time=_ZIP_DATE)
+            info.compress_type = zipfile.ZIP_DEFLATED
+            info.create_system = 3  # fixed: the default depends on the OS writing it
+            info.external_attr = 0o644 << 16
+            zf.writestr(info, data, compresslevel=9)
+    return buf.getvalue()
+
+
+def write_kmz(mission: Mission, path, drone: str, camera: str, *, create_time_ms: int | None = None) -> None:
+    """Write ``mission`` as a DJI WPML ``.kmz`` at ``path`` (see :func:`kmz_bytes`)."""
+    data = kmz_bytes(mission, drone, camera, create_time_ms=create_time_ms)
+    try:
+        with open(os.fspath(path), "wb") as fh:
+            fh.write(data)
+    except OSError as exc:
+        raise OutputError(f"cannot write DJI KMZ {path}: {exc.strerror}; choose a writable output path") from None
+
+
+# -- reader --------------------------------------------------------------------------------
+def _local(tag: str) -> str:
+    return tag.rsplit("}", 1)[-1]
+
+
+def _child(el, name: str):
+    for c in el:
+        if _local(c.tag) == name:
+            return c
+    return None
+
+
+def _children(el, name: str) -> list:
+    return [c for c in el if _local(c.tag) == name]
+
+
+def _text(el, name: str, path, default=None):
+    c = _child(el, name) if el is not None else None
+    if c is None or c.text is None:
+        if default is not None:
+            return default
+        raise InputError(f"{path}: <wpml:{name}> missing; not a DJI WPML file")
+    return c.text.strip()
+
+
+def _float(el, name: str, path, default=None) -> float:
+    s = _text(el, name, path, None if default is None else str(default))
+    try:
+        return float(s)
+    except ValueError:
+        raise InputError(f"{path}: <wpml:{name}> {s!r} is not a number") from None
+
+
+@dataclass
+class _Shot:
+    heading: float | None
+    pitch: float | None
+    hold: float
+    suffix: str
+
+
+@dataclass
+class _Mark:
+    index: int
+    lon: float
+    lat: float
+    h: float  # executeHeight (waylines) / height (template)
+    ell: float | None  # template ellipsoidHeight
+    shots: list[_Shot]  # photos taken at the waypoint, in order
+    pitch: float | None  # gimbal pitch / hover left after the last photo (or of a waypoint without one)
+    hold: float
+
+
+def _marks(folder, path, template: bool) -> list[_Mark]:
+    out = []
+    for pm in _children(folder, "Placemark"):
+        pt = _child(pm, "Point")
+        coords = _text(pt, "coordinates", path) if pt is not None else ""
+        try:
+            lon, lat = (float(v) for v in coords.replace(" ", "").split(",")[:2])
+        except ValueError:
+            raise InputError(f"{path}: placemark coordinates {coords!r} are not 'lon,lat'") from None
+        hp = _child(pm, "waypointHeadingParam")
+        mode = _text(hp, "waypointHeadingMode", path, "followWayline") if hp is not None else "followWayline"
+        heading = None
+        if hp is not None and _child(hp, "waypointHeadingAngle") is not None and mode in ("smoothTransition", "fixed", "manually"):
+            heading = _float(hp, "waypointHeadingAngle", path)
+        shots: list[_Shot] = []
+        pitch = gyaw = turn = None  # the gimbal keeps its pitch from one photo to the next
+        hold = 0.0
+        for grp in _children(pm, "actionGroup"):
+            for act in _children(grp, "action"):
+                func = _text(act, "actionActuatorFunc", path)
+                par = _child(act, "actionActuatorFuncParam")
+                if par is None:
+                    continue
+                if func == "rotateYaw":
+                    turn = _float(par, "aircraftHeading", path)
+                elif func == "gimbalRotate":
+                    if _text(par, "gimbalPitchRotateEnable", path, "0") == "1":
+                        pitch = _float(par, "gimbalPitchRotateAngle", path)
+                    if _text(par, "gimbalYawRotateEnable", path, "0") == "1":
+                        gyaw = _float(par, "gimbalYawRotateAngle", path)
+                elif func == "hover":
+                    hold += _float(par, "hoverTime", path)
+                elif func in ("takePhoto", "orientedShoot"):
+                    if func == "orientedShoot":
+                        pitch = _float(par, "gimbalPitchRotateAngle", path, pitch if pitch is not None else 0.0)
+                        turn = _float(par, "aircraftHeading", path, turn if turn is not None else 0.0)
+                    prev = shots[-1].heading if shots else heading
+                    h = turn if turn is not None else prev if prev is not None else gyaw
+                    shots.append(_Shot(h, pitch, hold, _text(par, "fileSuffix", path, "")))
+                    turn, gyaw, hold = None, None, 0.0
+        if template:
+            h, ell = _float(pm, "height", path), _float(pm, "ellipsoidHeight", path)
+        else:
+            h, ell = _float(pm, "executeHeight", path), None
+        out.append(_Mark(int(_float(pm, "index", path)), lon, lat, h, ell, shots, None if shots else pitch, hold))
+    idx = [m.index for m in out]
+    if idx != list(range(len(out))):
+        raise InputError(f"{path}: waypoint indexes {idx[:8]}... are not 0, 1, 2, ... in order; not a valid DJI route")
+    return out
+
+
+def read_kmz(path) -> Mission:
+    """The :class:`Mission` of a DJI WPML ``.kmz`` (waylines.wpml, cross-checked with template.kml).
+
+    Raises :class:`InputError` (one line) for a file that is not a KMZ, has no waylines.wpml,
+    non-contiguous indexes, terrain-following heights, or a template that disagrees with it.
+
+    Restored: waypoint positions; heights relative to the take-off (and for absolute files the
+    EGM96 datum, each item's geoid height and the take-off ground from ``takeOffRefPoint``);
+    views (``takePhoto``/``orientedShoot``, one view item per photo) with heading (``rotateYaw``,
+    else the waypoint heading, else the gimbal yaw), gimbal pitch and hover.  The ground
+    take-off and landing items are rebuilt at the take-off point; the first/last waypoints above it
+    become ``climb``/``return``, every other waypoint without a photo ``transit`` (detours are not
+    told apart; headings of non-view waypoints are dropped).  Zone and flight come from the photos'
+    ``fileSuffix`` written by :func:`kmz_bytes` (``z<zone>f<flight>v<k>``), else 0.
+    """
+    try:
+        with zipfile.ZipFile(os.fspath(path)) as zf:
+            names = set(zf.namelist())
+            if WAYLINES not in names:
+                raise InputError(f"{path}: no {WAYLINES} in the KMZ; not a DJI WPML mission")
+            wl_root = ET.fromstring(zf.read(WAYLINES))
+            tpl_root = ET.fromstring(zf.read(TEMPLATE)) if TEMPLATE in names else None
+    except (OSError, zipfile.BadZipFile, ET.ParseError) as exc:
+        raise InputError(f"cannot read DJI KMZ {path}: {exc}") from None
+    doc = _child(wl_root, "Document")
+    folders = _children(doc, "Folder") if doc is not None else []
+    if not folders:
+        raise InputError(f"{path}: waylines.wpml has no wayline Folder")
+    folder = folders[0]
+    mode = _text(folder, "executeHeightMode", path)
+    if mode not in ("relativeToStartPoint", "WGS84"):
+        raise InputError(f"{path}: executeHeightMode {mode!r} is not relativeToStartPoint or WGS84 (terrain following is not read)")
+    marks = _marks(folder, path, template=False)
+    if len(marks) < 1:
+        raise InputError(f"{path}: the wayline has no waypoint")
+    cfg = _child(doc, "missionConfig")
+    speed = _float(folder, "autoFlightSpeed", path)
+    drone_enum = int(_float(_child(cfg, "droneInfo"), "droneEnumValue", path, -1)) if cfg is not None and _child(cfg, "droneInfo") is not None else -1
+    drone_name = next((k for k, v in WPML_DRONES.items() if v is not None and v.enum == drone_enum), "")
+
+    tmarks = None
+    ref = None
+    if tpl_root is not None:
+        tdoc = _child(tpl_root, "Document")
+        tfolder = _child(tdoc, "Folder") if tdoc is not None else None
+        if tfolder is None:
+            raise InputError(f"{path}: template.kml has no Folder")
+        if _text(tfolder, "templateId", path) != _text(folder, "templateId", path):
+            raise InputError(f"{path}: template.kml and waylines.wpml have different templateIds")
+        tmode = _text(_child(tfolder, "waylineCoordinateSysParam"), "heightMode", path)
+        if (tmode == "relativeToStartPoint") != (mode == "relativeToStartPoint"):
+            raise InputError(f"{path}: template heightMode {tmode} does not match waylines executeHeightMode {mode}")
+        tmarks = _marks(tfolder, path, template=True)
+        if len(tmarks) != len(marks):
+            raise InputError(f"{path}: template.kml has {len(tmarks)} waypoints, waylines.wpml {len(marks)}")
+        for a, b in zip(marks, tmarks):
+            same_h = abs(a.h - (b.h if mode == "relativeToStartPoint" else b.ell)) < 2e-3
+            if abs(a.lat - b.lat) > 1e-7 or abs(a.lon - b.lon) > 1e-7 or not same_h:
+                raise InputError(f"{path}: template.kml and waylines.wpml disagree at waypoint {a.index}")
+        tcfg = _child(tdoc, "missionConfig")
+        rp = _child(tcfg, "takeOffRefPoint") if tcfg is not None else None
+        if rp is not None and rp.text:
+            try:
+                ref = tuple(float(v) for v in rp.text.strip().split(","))
+            except ValueError:
+                raise InputError(f"{path}: takeOffRefPoint {rp.text!r} is not 'lat,lon,height'") from None
+            if len(ref) != 3:
+                raise InputError(f"{path}: takeOffRefPoint {rp.text!r} is not 'lat,lon,height'")
+
+    lat0, lon0 = (ref[0], ref[1]) if ref is not None else (marks[0].lat, marks[0].lon)
+    if mode == "relativeToStartPoint":
+        rel = [m.h for m in marks]
+        geoid = [None] * len(marks)
+        height_ref, datum, ground, n0 = "relative", ("wgs84" if ref is not None else None), (ref[2] if ref else 0.0), None
+    else:
+        if tmarks is None or ref is None:
+            raise InputError(f"{path}: ellipsoidal heights need template.kml with takeOffRefPoint to be made relative")
+        geoid = [t.ell - t.h for t in tmarks]
+        near = int(np.argmin([_horizontal(lat0, lon0, m.lat, m.lon) for m in marks]))
+        n0 = geoid[near]  # the climb point is straight above the take-off: same geoid height
+        ground = ref[2] - n0
+        rel = [t.h - ground for t in tmarks]
+        height_ref, datum = "egm96", "egm96"
+    items = [MissionItem("takeoff", lat0, lon0, 0.0, geoid_n=n0)]
+    last = len(marks) - 1
+    for k, m in enumerate(marks):
+        above = _horizontal(lat0, lon0, m.lat, m.lon) < _ABOVE_M
+        for sh in m.shots:
+            items.append(MissionItem("view", m.lat, m.lon, rel[k], None if sh.heading is None else sh.heading % 360.0,
+                                     sh.pitch, True, sh.hold, geoid[k]))
+        if not m.shots:
+            action = "climb" if k == 0 and above else "return" if k == last and above else "transit"
+            items.append(MissionItem(action, m.lat, m.lon, rel[k], None, m.pitch, False, m.hold, geoid[k]))
+    items.append(MissionItem("land", lat0, lon0, 0.0, geoid_n=n0))
+    ids = {_SUFFIX.match(sh.suffix).groups()[:2] for m in marks for sh in m.shots if _SUFFIX.match(sh.suffix)}
+    zone, flight = (int(v) for v in ids.pop()) if len(ids) == 1 else (0, 0)
+    return Mission(zone, flight, items, height_ref, (lat0, lon0, float(ground)), speed, drone_name,
+                   vertical_datum=datum, takeoff_geoid_n=n0)
+

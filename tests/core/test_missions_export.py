@@ -1,0 +1,125 @@
+"""`ovp plan` mission files: layout, every format read back, agreement, determinism, height flags."""
+
+from __future__ import annotations
+
+import json
+import re
+
+import pytest
+from ovp_planner.core.missions.kml import read_kml
+from ovp_planner.core.missions.qgc import (
+    _metres,
+    read_plan_mission,
+    read_wpl_mission,
+    validate_plan,
+)
+from ovp_planner.core.missions.wpml import read_kmz
+
+from .test_plan import FAST, run, small_files  # noqa: F401  (small_files is a fixture)
+
+M300 = [*FAST, "--drone", "M300", "--drones", "2"]
+
+
+@pytest.fixture(scope="module")
+def planned_out(tmp_path_factory, small_files):  # noqa: F811
+    outs = []
+    for k in range(2):
+        out = tmp_path_factory.mktemp("export") / f"run{k}"
+        r = run("plan", "--footprints", small_files["fp"], *M300, "--out", out, "-q")
+        assert r.returncode == 0, r.stderr
+        outs.append(out)
+    return outs
+
+
+def test_layout_and_report(planned_out):
+    out = planned_out[0]
+    report = json.loads((out / "report.json").read_text())
+    flights = [(z["id"], f["id"]) for z in report["zones"] for f in z["flights"]]
+    assert len({z for z, _ in flights}) == 2
+    expected = {"missions/site.kml"}
+    for z, f in flights:
+        expected |= {f"missions/zone_{z}/flight_{f}.{ext}" for ext in ("kmz", "plan", "waypoints", "kml")}
+        expected.add(f"missions/zone_{z}/zone_{z}.kml")
+    written = {p.relative_to(out).as_posix() for p in (out / "missions").rglob("*") if p.is_file()}
+    assert written == expected == set(report["mission_files"])
+    assert report["missions"]["formats"] == ["kml", "wpml", "plan", "wpl"]
+    assert report["missions"]["height_ref"] == "relative"
+
+
+def test_every_format_reads_back_the_same_waypoints(planned_out):
+    out = planned_out[0] / "missions"
+    for plan in sorted(out.glob("zone_*/flight_*.plan")):
+        assert validate_plan(json.loads(plan.read_text())) == []
+        ref = read_plan_mission(plan)
+        views_ref = [it for it in ref.items if it.photo]
+        for other in (read_wpl_mission(plan.with_suffix(".waypoints")), read_kmz(plan.with_suffix(".kmz")),
+                      _one(read_kml(plan.with_suffix(".kml")))):
+            views = [it for it in other.items if it.photo]
+            assert len(views) == len(views_ref) > 0
+            for a, b in zip(views_ref, views):
+                assert _metres(a.lat, a.lon, b.lat, b.lon) < 0.01
+                assert b.height == pytest.approx(a.height, abs=0.05)
+                assert b.heading_deg == pytest.approx(a.heading_deg, abs=0.01) or abs(abs(b.heading_deg - a.heading_deg) - 360) < 0.01
+                assert b.gimbal_pitch_deg == pytest.approx(a.gimbal_pitch_deg, abs=0.01)
+    site = read_kml(out / "site.kml")
+    assert len(site) == len(list(out.glob("zone_*/flight_*.plan")))
+
+
+def _one(missions):
+    assert len(missions) == 1
+    return missions[0]
+
+
+def test_mission_files_are_byte_identical_across_runs(planned_out):
+    a, b = (sorted(p for p in (o / "missions").rglob("*") if p.is_file()) for o in planned_out)
+    assert [p.relative_to(planned_out[0]) for p in a] == [p.relative_to(planned_out[1]) for p in b]
+    for pa, pb in zip(a, b):
+        assert pa.read_bytes() == pb.read_bytes(), pa.name
+
+
+def _fails(tmp_path, small_files, args, message):  # noqa: F811
+    out = tmp_path / "out"
+    r = run("plan", "--footprints", small_files["fp"], *M300, *args, "--out", out, "-q")
+    assert r.returncode == 1, r.stderr
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("ovp: error: "), r.stderr
+    assert re.search(message, lines[0]), lines[0]
+    assert not out.exists()
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--height-ref", "egm96"], "vertical datum .* unknown.*--vertical-datum"),
+        (["--height-ref", "wgs84", "--vertical-datum", "egm96", "--formats", "plan"], "AMSL"),
+        (["--height-ref", "egm96", "--vertical-datum", "egm96", "--geoid", "/nonexistent/egm.gtx"], "--geoid .*no such file"),
+        (["--formats", "plan,kmz"], "--formats: kmz not a mission format"),
+        (["--drone", "P9"], "unknown drone 'P9'"),
+    ],
+)
+def test_bad_mission_flags(tmp_path, small_files, args, message):  # noqa: F811
+    _fails(tmp_path, small_files, args, message)
+
+
+def test_absolute_heights_egm96(tmp_path, small_files):  # noqa: F811
+    out = tmp_path / "abs"
+    r = run("plan", "--footprints", small_files["fp"], *M300, "--height-ref", "egm96", "--vertical-datum", "egm96",
+            "--formats", "plan,wpml", "--out", out, "-q")
+    assert r.returncode == 0, r.stderr
+    report = json.loads((out / "report.json").read_text())
+    assert report["missions"]["geoid"].endswith(".gtx") or report["missions"]["geoid"].endswith(".tif")
+    for plan in sorted((out / "missions").glob("zone_*/flight_*.plan")):
+        data = json.loads(plan.read_text())
+        assert data["mission"]["globalPlanAltitudeMode"] == 2
+        home = data["mission"]["plannedHomePosition"][2]
+        m = read_plan_mission(plan)
+        k = read_kmz(plan.with_suffix(".kmz"))
+        assert m.height_ref == "egm96" and k.height_ref in ("egm96", "wgs84")
+        # same relative heights above the take-off in both files
+        pv = [it for it in m.items if it.photo]
+        kv = [it for it in k.items if it.photo]
+        assert len(pv) == len(kv) > 0
+        for a, b in zip(pv, kv):
+            assert b.height == pytest.approx(a.height, abs=0.05)
+        # ground 5 m (--ground-elevation) in EGM96 is the home altitude
+        assert home == pytest.approx(5.0, abs=0.01)
