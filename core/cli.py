@@ -144,6 +144,10 @@ def mission_args(a: argparse.Namespace, inputs, camera_name: str) -> MissionArgs
     drone = drone_key(a.drone)
     fmt = getattr(a, "formats", "auto")
     formats = default_formats(drone, camera_name) if fmt.strip().lower() == "auto" else parse_formats(fmt)
+    if "wpml" in formats:
+        from .missions.wpml import wpml_enums
+
+        wpml_enums(drone, camera_name)  # an unsupported drone/payload fails before the planning
     height_ref = getattr(a, "height_ref", "relative")
     datum = getattr(a, "vertical_datum", None) or _inputs_datum(inputs, vertical_datum_of)
     geoid = None
@@ -204,6 +208,9 @@ def flight_options_from_args(a: argparse.Namespace, site):
         raise InputError(f"number of drones must be >= 1, got {a.drones}; give --drones N")
     if not a.photo_interval > 0:
         raise InputError(f"--photo-interval must be > 0 s, got {a.photo_interval}")
+    if a.speed is not None and not drone.min_speed <= a.speed <= drone.max_speed:
+        raise InputError(f"--speed {a.speed:g} m/s is outside the {drone.name}'s range "
+                         f"{drone.min_speed:g}-{drone.max_speed:g} m/s; give a speed in that range")
     frame = site.model.frame
     zones = None
     if a.zones:
@@ -429,12 +436,28 @@ def write_views(plan, site, out: str) -> None:
     write_layers(os.path.join(out, "site.gpkg"), {k: (v.geometries, v.columns, v.crs_wkt) for k, v in layers.items()})
 
 
-def _run_views(a: argparse.Namespace, site, options, bar, tmp: str, timings: dict) -> dict:
-    from .planviews import plan_views
+def _run_views(a: argparse.Namespace, site, options, bar, tmp: str, timings: dict, fopts=None):
+    """Plan the views (and with ``fopts`` the flights), write the site and view layers.
+
+    Returns ``(report, view plan)`` or, with ``fopts``, ``(report, view plan, flight plan)``;
+    views the flight planner moved to keep drones apart are the ones written and evaluated.
+    """
+    from .planviews import plan_views, reevaluate
 
     t = time.perf_counter()
-    plan = plan_views(site, options, Progress(bar).sub(0.1, 1.0))
+    plan = plan_views(site, options, Progress(bar).sub(0.1, 0.95 if fopts else 1.0))
     timings["plan_views"] = round(time.perf_counter() - t, 3)
+    fplan = None
+    if fopts is not None:
+        from .plan import plan_flights
+
+        t = time.perf_counter()
+        fplan = plan_flights(site, plan.views, fopts, Progress(bar).sub(0.95, 1.0))
+        timings["flights"] = round(time.perf_counter() - t, 3)
+        if fplan.views is not None:
+            t = time.perf_counter()
+            plan = reevaluate(site, plan, fplan.views, options.camera)
+            timings["evaluate_flown"] = round(time.perf_counter() - t, 3)
     report = write_site(site, tmp, timings)
     t = time.perf_counter()
     write_views(plan, site, tmp)
@@ -442,7 +465,7 @@ def _run_views(a: argparse.Namespace, site, options, bar, tmp: str, timings: dic
     out = dict(plan.report)
     out["timings_s"] = {**plan.report["timings_s"], **timings}
     out["site"] = report
-    return out, plan
+    return (out, plan) if fopts is None else (out, plan, fplan)
 
 
 def cmd_views(a: argparse.Namespace) -> int:
@@ -481,7 +504,6 @@ def write_flights(site, plan, fplan, drone_name: str, out: str) -> None:
 
 def cmd_plan(a: argparse.Namespace) -> int:
     from .io import atomic_output_dir, check_output_dir, write_json
-    from .plan import plan_flights
     from .site import build_site
 
     check_output_dir(a.out, a.overwrite)
@@ -497,10 +519,7 @@ def cmd_plan(a: argparse.Namespace) -> int:
         timings["rough_model"] = round(time.perf_counter() - t, 3)
         fopts = flight_options_from_args(a, site)
         with atomic_output_dir(a.out, a.overwrite) as tmp:
-            report, plan = _run_views(a, site, options, bar, tmp, timings)
-            t = time.perf_counter()
-            fplan = plan_flights(site, plan.views, fopts, Progress(bar).sub(0.95, 1.0))
-            timings["flights"] = round(time.perf_counter() - t, 3)
+            report, plan, fplan = _run_views(a, site, options, bar, tmp, timings, fopts)
             write_flights(site, plan, fplan, fopts.drone.name, tmp)
             report["mission_files"] = write_missions(site, plan.views, fplan, fopts, tmp, margs)
             report["missions"] = {"formats": margs.formats, "firmware": margs.firmware, "height_ref": margs.height_ref,
@@ -595,7 +614,7 @@ def cmd_demo(a: argparse.Namespace) -> int:
     from .camera import camera_preset
     from .drones import drone_preset
     from .io import atomic_output_dir, check_output_dir, read_footprints, read_raster, write_json
-    from .plan import FlightPlanOptions, plan_flights
+    from .plan import FlightPlanOptions
     from .planviews import ViewPlanOptions
     from .sample import write_campus
     from .site import SiteInputs, build_site
@@ -614,16 +633,13 @@ def cmd_demo(a: argparse.Namespace) -> int:
             timings["rough_model"] = round(time.perf_counter() - t, 3)
             final = os.path.abspath(a.out)
             site.model.sources = {k: v.replace(tmp, final) if isinstance(v, str) else v for k, v in site.model.sources.items()}
-            report, plan = _run_views(a, site, ViewPlanOptions(camera=camera_preset("P1")), bar, tmp, timings)
-            t = time.perf_counter()
             from .missions.qgc import max_views
             from .trajectory import FlightOptions
 
             drone = drone_preset("M300")
             fopts = FlightPlanOptions(drone=drone, n_drones=2,
                                       flight=FlightOptions(max_views=min(drone.max_waypoints - 10, max_views("px4"))))
-            fplan = plan_flights(site, plan.views, fopts)
-            timings["flights"] = round(time.perf_counter() - t, 3)
+            report, plan, fplan = _run_views(a, site, ViewPlanOptions(camera=camera_preset("P1")), bar, tmp, timings, fopts)
             write_flights(site, plan, fplan, drone.name, tmp)
             from .missions.export import default_formats
 

@@ -1,11 +1,32 @@
 """Flights from optimised views (paper 3.4 and 4.4.2): zones -> sub-zones -> clusters ->
-tours -> collision-free flights per battery, with Table 7 statistics per zone."""
+tours -> collision-free flights per battery, with Table 7 statistics per zone.
+
+Drones of different zones fly at the same time, so their paths are kept ``2 x margin`` apart
+(``margin`` = the safe zone's horizontal margin) by construction, in plan:
+
+1. zone cuts go where few views lie within ``margin`` of them (``ZoneOptions.border_margin``);
+2. every zone gets a *flight area* (:func:`~ovp_planner.core.zones.flight_areas`): any point of
+   one zone's area is ``2 x margin`` from any point of another's;
+3. a view outside its zone's area is moved into it, looking the same way: forward along its
+   viewing axis when that is short enough (the line of sight stays a part of the old one), else
+   the shortest plan move, else the nearest free spot within ``max_view_shift``; each new
+   position is outside the safe-flying zone (so above min AGL) and reached by a clear segment.
+   A view that cannot move into its own area is handed to a neighbouring zone that can take it;
+4. take-off points are chosen inside the areas and legs leaving an area are routed through its
+   interior (:class:`~ovp_planner.core.trajectory.FlightArea`); up-and-over detours are vertical.
+
+The finished paths are checked against the areas; ``report["separation"]`` says whether the
+guarantee holds (it does not for user take-off points outside their zone's area, or a zone whose
+area falls apart into pieces that no route inside it connects) and what the moves cost.
+"""
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
+import shapely
 from scipy.spatial import cKDTree
 
 from .cluster import ClusterOptions, cluster_views
@@ -14,11 +35,18 @@ from .errors import InputError
 from .progress import as_progress
 from .site import Site
 from .tour import plan_tour
-from .trajectory import Flight, FlightOptions, build_flights, choose_takeoff, validate_takeoff
+from .trajectory import (
+    Flight,
+    FlightArea,
+    FlightOptions,
+    build_flights,
+    choose_takeoff,
+    validate_takeoff,
+)
 from .viewpoints import Views
-from .zones import ZoneOptions, ZonePlan, make_zones, user_zones
+from .zones import ZoneOptions, ZonePlan, flight_areas, make_zones, user_zones
 
-__all__ = ["FlightPlanOptions", "FlightPlan", "plan_flights", "view_work", "min_separation"]
+__all__ = ["FlightPlanOptions", "FlightPlan", "plan_zones", "plan_flights", "view_work", "min_separation"]
 
 
 @dataclass(frozen=True)
@@ -33,14 +61,39 @@ class FlightPlanOptions:
     #: take-off points per zone (local plan ``(2,)``); one for all zones, or one per zone
     takeoffs: list | None = None
     seed: int = 0
+    #: keep the paths of different zones ``2 x margin`` apart (module docstring)
+    separate: bool = True
+    #: farthest plan move (m) of a view off a zone border; None = 1.5 x margin (a view on a
+    #: border needs margin, one in the corner of two borders up to 1.41 x margin)
+    max_view_shift: float | None = None
 
 
 @dataclass
 class FlightPlan:
+    """Zones, flights and take-off points of a plan.
+
+    Attributes
+    ----------
+    views : Views or None
+        the views as flown, in the input order (``Flight.view`` indexes them and the input
+        alike; only positions differ), or None when no view was moved
+    areas : dict of int to shapely geometry, or None
+        each zone's flight area (plan, local), when the zones were kept apart
+    """
+
     zones: ZonePlan
     flights: list[Flight]
     takeoffs: dict[int, np.ndarray]
     report: dict
+    views: Views | None = None
+    areas: dict | None = None
+
+
+#: flights keep this much (m) beyond the margin from a zone border, so that rounding never
+#: brings two zones' paths below 2 x margin
+_SEP_SLACK = 0.01
+#: views move this far (m) inside their new area, clear of its edge
+_INSET = 0.01
 
 
 def view_work(views: Views, drone: Drone, options: FlightOptions) -> np.ndarray:
@@ -73,6 +126,31 @@ def _order_subzone(pos: np.ndarray, dirs: np.ndarray, takeoff: np.ndarray, opts:
     return np.concatenate(out)
 
 
+def plan_zones(site: Site, views: Views, options: FlightPlanOptions, work: np.ndarray | None = None) -> ZonePlan:
+    """The zones and sub-zones :func:`plan_flights` flies ``views`` in.
+
+    Automatic zones balance ``work`` (default :func:`view_work`); when the drones are kept
+    apart (``options.separate``) the cuts go where few views lie within the safe zone's margin.
+    ``options.user_zones`` are checked and split into sub-zones instead.
+    """
+    if options.n_drones < 1:
+        raise InputError(f"number of drones must be >= 1, got {options.n_drones}; give --drones N")
+    if len(views) == 0:
+        raise InputError("no views to fly; plan views first")
+    model = site.model
+    margin = float(site.zone.margin)
+    xy = views.position[:, :2]
+    if work is None:
+        work = view_work(views, options.drone, options.flight)
+    footprints = [b.footprint for b in model.buildings]
+    zopts = options.zones
+    if options.separate and margin > 0 and zopts.border_margin is None:
+        zopts = dataclasses.replace(zopts, border_margin=margin + _SEP_SLACK)
+    if options.user_zones is not None:
+        return user_zones(options.user_zones, xy, None, work=work, buildings=footprints, options=zopts)
+    return make_zones(model.extent, xy, work, options.n_drones, footprints, zopts)
+
+
 def plan_flights(site: Site, views: Views, options: FlightPlanOptions, progress=None) -> FlightPlan:
     """Zones, sub-zones, tours and flights for ``views`` over ``site``."""
     opts = options
@@ -81,14 +159,22 @@ def plan_flights(site: Site, views: Views, options: FlightPlanOptions, progress=
         raise InputError(f"number of drones must be >= 1, got {opts.n_drones}; give --drones N")
     if len(views) == 0:
         raise InputError("no views to fly; plan views first")
-    model, zone = site.model, site.zone
-    xy = views.position[:, :2]
+    if opts.max_view_shift is not None and not opts.max_view_shift >= 0:
+        raise InputError(f"largest view move must be >= 0 m, got {opts.max_view_shift}")
+    zone = site.zone
+    margin = float(zone.margin)
     work = view_work(views, opts.drone, opts.flight)
-    footprints = [b.footprint for b in model.buildings]
-    if opts.user_zones is not None:
-        zp = user_zones(opts.user_zones, xy, None, work=work, buildings=footprints, options=opts.zones)
-    else:
-        zp = make_zones(model.extent, xy, work, opts.n_drones, footprints, opts.zones)
+    zp = plan_zones(site, views, opts, work)
+    keep_apart = opts.separate and margin > 0 and len(zp.zones) > 1
+    pos = views.position
+    areas: dict[int, object] = {}
+    moves = _no_moves()
+    if keep_apart:
+        polys = flight_areas(zp, margin + _SEP_SLACK)
+        areas = {z.id: a for z, a in zip(zp.zones, polys)}
+        shift = 1.5 * margin if opts.max_view_shift is None else float(opts.max_view_shift)
+        pos, moves = _keep_views_apart(zp, areas, views, zone, shift, work)
+    routers = {zid: FlightArea(a) for zid, a in areas.items() if not a.is_empty}
     prog(0.1)
     takeoffs: dict[int, np.ndarray] = {}
     flights: list[Flight] = []
@@ -99,25 +185,157 @@ def plan_flights(site: Site, views: Views, options: FlightPlanOptions, progress=
             given = opts.takeoffs[0] if len(opts.takeoffs) == 1 else opts.takeoffs[zi]
             takeoffs[z.id] = validate_takeoff(zone, zp.region, given, what=f"take-off point of zone {z.id}")
         else:
-            takeoffs[z.id] = choose_takeoff(zone, z.polygon, xy[in_zone])
+            takeoffs[z.id] = _takeoff(zone, z, routers.get(z.id), pos[in_zone, :2])
         next_id = 1
         for sz in z.subzones:
             members = in_zone[zp.view_subzone[in_zone] == sz.id]
             if len(members) == 0:
                 continue
-            order = members[_order_subzone(views.position[members], views.direction[members], takeoffs[z.id], opts)]
-            fl = build_flights(views.position, order, takeoffs[z.id], zone, opts.drone, opts.flight, z.id, sz.id, next_id)
+            order = members[_order_subzone(pos[members], views.direction[members], takeoffs[z.id], opts)]
+            fl = build_flights(pos, order, takeoffs[z.id], zone, opts.drone, opts.flight, z.id, sz.id, next_id,
+                               area=routers.get(z.id))
             flights.extend(fl)
             next_id += len(fl)
         prog(0.1 + 0.9 * (zi + 1) / n_zone)
     report = {"zones": [_zone_report(site, z, [f for f in flights if f.zone == z.id], takeoffs[z.id], opts) for z in zp.zones]}
     sep = min_separation(flights)
+    outside = [f for f in flights if f.zone in areas and not _path_inside(areas[f.zone], f.path)]
     report["separation"] = {
         "min_between_drones_m": None if sep is None else round(sep, 2),
-        "required_m": 2.0 * zone.margin,
-        "ok": None if sep is None else bool(sep >= 2.0 * zone.margin),
+        "required_m": 2.0 * margin,
+        "ok": None if sep is None else bool(sep >= 2.0 * margin),
+        # by construction: every path inside its zone's flight area (checked on the paths)
+        "guaranteed": None if sep is None else bool(keep_apart and not outside),
+        "flights_outside_area": len(outside),
+        **moves,
     }
-    return FlightPlan(zp, flights, takeoffs, report)
+    flown = None
+    if moves["moved_views"]:
+        flown = Views(pos, views.direction, views.heading_deg, views.pitch_deg, views.target, dict(views.stats))
+    return FlightPlan(zp, flights, takeoffs, report, flown, areas or None)
+
+
+def _takeoff(zone, z, area: FlightArea | None, view_xy: np.ndarray) -> np.ndarray:
+    """Open ground in the zone's flight area, else (no open ground there) anywhere in the zone."""
+    if area is not None:
+        try:
+            return choose_takeoff(zone, area.polygon, view_xy)
+        except InputError:
+            pass
+    return choose_takeoff(zone, z.polygon, view_xy)
+
+
+def _path_inside(area, path: np.ndarray) -> bool:
+    """The plan projection of ``path (m, 3)`` lies in ``area`` (1e-6 m tolerance)."""
+    if area.is_empty:
+        return False
+    line = shapely.LineString(path[:, :2]) if len(path) > 1 else shapely.Point(path[0, :2])
+    return bool(area.buffer(1e-6).covers(line))
+
+
+def _no_moves() -> dict:
+    return {"moved_views": 0, "along_axis_views": 0, "reassigned_views": 0, "unresolved_views": 0,
+            "max_move_m": 0.0, "max_plan_move_m": 0.0}
+
+
+def _nudge(p: np.ndarray, d: np.ndarray, target, zone, max_shift: float) -> tuple[np.ndarray, bool] | None:
+    """A new position for the view at ``p (3,)`` looking along ``d (3,)`` with its plan position
+    in ``target`` (a polygon), at most ``max_shift`` away in plan; and whether it moved along
+    the viewing axis.  None when no candidate is clear."""
+    if target.is_empty:
+        return None
+    here = shapely.Point(p[:2])
+    cands, axis = [], []
+    dxy = d[:2]
+    L = float(np.hypot(*dxy))
+    if L > 1e-6:
+        # forward along the axis: the same target in the middle of the image, a little closer
+        ray = shapely.LineString([p[:2], p[:2] + dxy * (max_shift / L)])
+        hit = ray.intersection(target)
+        if not hit.is_empty:
+            s = float(shapely.distance(here, hit))
+            cands.append(p + d * (s / L))
+            axis.append(True)
+    q = shapely.get_coordinates(shapely.shortest_line(target, here))[0]
+    if np.hypot(*(q - p[:2])) <= max_shift:
+        cands.append(np.array([q[0], q[1], p[2]]))
+        axis.append(False)
+    # then the nearest free spot around it (a building next to the border may block the above)
+    step = 0.5
+    r = np.arange(-max_shift, max_shift + step / 2, step)
+    off = np.stack(np.meshgrid(r, r), axis=-1).reshape(-1, 2)
+    off = off[np.hypot(off[:, 0], off[:, 1]) <= max_shift]
+    off = off[np.argsort(np.hypot(off[:, 0], off[:, 1]), kind="stable")]
+    xy = p[:2] + off
+    xy = xy[shapely.contains_xy(target, xy[:, 0], xy[:, 1])]
+    cands.extend(np.column_stack([xy, np.full(len(xy), p[2])]))
+    axis.extend([False] * len(xy))
+    if not cands:
+        return None
+    c = np.array(cands)
+    ok = ~zone.contains(c)
+    ok[ok] &= zone.segments_clear(np.broadcast_to(p, (int(ok.sum()), 3)), c[ok])
+    k = np.flatnonzero(ok)
+    return (c[k[0]], axis[k[0]]) if len(k) else None
+
+
+def _keep_views_apart(zp: ZonePlan, areas: dict, views: Views, zone, max_shift: float, work: np.ndarray):
+    """Views moved into their zone's flight area (or a neighbour's): positions ``(n, 3)`` and
+    the counts for the report.  ``zp``'s view assignment and counts are updated in place."""
+    pos = views.position.copy()
+    stats = _no_moves()
+    targets = {zid: a.buffer(-_INSET, join_style="mitre") if not a.is_empty else a for zid, a in areas.items()}
+    reassigned = False
+    for z in zp.zones:
+        idx = np.flatnonzero(zp.view_zone == z.id)
+        a = areas[z.id]
+        inside = shapely.intersects_xy(a, pos[idx, 0], pos[idx, 1]) if not a.is_empty else np.zeros(len(idx), bool)
+        for v in idx[~inside]:
+            p = pos[v].copy()
+            got = _nudge(p, views.direction[v], targets[z.id], zone, max_shift)
+            to = z.id
+            if got is None:
+                here = shapely.Point(p[:2])
+                near = sorted((float(shapely.distance(here, t)), zid) for zid, t in targets.items()
+                              if zid != z.id and not t.is_empty)
+                for dist, zid in near:
+                    if dist > max_shift:
+                        break
+                    got = _nudge(p, views.direction[v], targets[zid], zone, max_shift)
+                    if got is not None:
+                        to = zid
+                        break
+            if got is None:
+                stats["unresolved_views"] += 1
+                continue
+            pos[v], along = got
+            stats["moved_views"] += 1
+            stats["along_axis_views"] += int(along)
+            stats["max_move_m"] = max(stats["max_move_m"], round(float(np.linalg.norm(pos[v] - p)), 3))
+            stats["max_plan_move_m"] = max(stats["max_plan_move_m"], round(float(np.hypot(*(pos[v, :2] - p[:2]))), 3))
+            if to != z.id:
+                stats["reassigned_views"] += 1
+                reassigned = True
+                zp.view_zone[v] = to
+                zp.view_subzone[v] = _subzone_of(zp.zones[to - 1], pos[v, :2])
+    if reassigned:
+        _recount(zp, work)
+    return pos, stats
+
+
+def _subzone_of(z, xy: np.ndarray) -> int:
+    """The sub-zone of ``z`` holding (or nearest to) the plan point ``xy``."""
+    pt = shapely.Point(xy)
+    return min(z.subzones, key=lambda s: float(shapely.distance(s.polygon, pt))).id
+
+
+def _recount(zp: ZonePlan, work: np.ndarray) -> None:
+    for z in zp.zones:
+        mine = zp.view_zone == z.id
+        z.n_views, z.work_s = int(mine.sum()), float(work[mine].sum())
+        for s in z.subzones:
+            sm = mine & (zp.view_subzone == s.id)
+            s.n_views, s.work_s = int(sm.sum()), float(work[sm].sum())
 
 
 def _samples(path: np.ndarray, step: float) -> np.ndarray:

@@ -210,6 +210,30 @@ def plan_views(site: Site, options: ViewPlanOptions, progress=None) -> ViewPlan:
 
 
 
+def reevaluate(site: Site, plan: ViewPlan, views: Views, camera: Camera) -> ViewPlan:
+    """``plan`` with ``views`` (e.g. the views as flown, moved to keep drones apart) and every
+    level figure measured again on them; the planned figures stay in ``report["planned"]``."""
+    import dataclasses
+
+    if len(views) != len(plan.views):
+        raise InputError(f"re-evaluation needs the same {len(plan.views)} views, got {len(views)}")
+    params = plan.params
+    occ = Occluder(site.model.vertices, site.model.faces)
+    every = np.ones(len(views), dtype=bool)
+    h = {}
+    for key, pts in (("evaluation", plan.evaluation), ("model", plan.model_points), ("constraint", plan.constraint)):
+        vis = compute_visibility(views, pts, camera, params.d_max, occ, params.max_normal_angle)
+        h[key] = point_h(vis, every, params)
+    surf = np.asarray(["roof", "facade", "ground"], dtype=object)
+    report = dict(plan.report)
+    report["planned"] = {k: plan.report[k] for k in ("levels", "levels_by_surface", "levels_constraint", "levels_constraint_by_surface")}
+    report["levels"] = level_table(h["evaluation"], params.t_h)
+    report["levels_by_surface"] = level_table(h["evaluation"], params.t_h, surf[plan.evaluation.surface])["by_group"]
+    report["levels_constraint"] = level_table(h["constraint"], params.t_h)
+    report["levels_constraint_by_surface"] = level_table(h["constraint"], params.t_h, surf[plan.constraint.surface])["by_group"]
+    return dataclasses.replace(plan, views=views, h_model=h["model"], h_evaluation=h["evaluation"], report=report)
+
+
 def _points_z(model, xyz: np.ndarray) -> list:
     """PointZ geometries in the frame's projected CRS (absolute heights)."""
     import shapely

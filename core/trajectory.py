@@ -10,6 +10,11 @@ only straight above the take-off point, clear of every building.
 
 A sub-zone's tour is cut into flights that fit one battery: leg times at cruise speed (climb and
 descent at their own speeds), a hover per view for the shot, transit out and back included.
+
+With a :class:`FlightArea` (a zone's plan polygon the flight must stay in), a leg whose plan
+projection leaves the area is replaced by the shortest route through the area's interior (a
+visibility graph over its reflex corners); each piece is then checked against the safe-flying
+zone as above.  Up-and-over detours are vertical, so they keep the plan projection.
 """
 
 from __future__ import annotations
@@ -20,6 +25,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import shapely
+from scipy.sparse.csgraph import dijkstra
 
 from .drones import Drone
 from .errors import InputError
@@ -28,6 +34,7 @@ from .safezone import SafeZone
 __all__ = [
     "FlightOptions",
     "Flight",
+    "FlightArea",
     "RouteError",
     "connect",
     "safe_height_over",
@@ -89,6 +96,108 @@ class Flight:
     @property
     def view_ids(self) -> np.ndarray:
         return self.view[self.view >= 0]
+
+
+class FlightArea:
+    """A plan polygon a flight must stay in, with shortest routes through its interior.
+
+    Parameters
+    ----------
+    polygon : shapely Polygon or MultiPolygon
+        local plan metres
+    inset : float
+        route corners are taken this far (m) inside the polygon, so that routes along an edge
+        stay strictly inside
+
+    Notes
+    -----
+    A shortest route inside a polygon bends only at reflex corners, so the graph holds those
+    (of the polygon shrunk by ``inset``), joined where the straight segment stays inside.  It is
+    built on the first route asked for: ``O(k²)`` segment tests for ``k`` reflex corners.
+    """
+
+    def __init__(self, polygon, inset: float = 0.01):
+        if polygon is None or polygon.is_empty or polygon.geom_type not in ("Polygon", "MultiPolygon"):
+            raise InputError("a flight area must be a polygon with area; check the zone polygons")
+        self.polygon = polygon
+        self.inset = float(inset)
+        # covers() on the exact polygon, with a hair of tolerance for points computed onto its edge
+        self._cover = polygon.buffer(1e-7, join_style="mitre")
+        shapely.prepare(self._cover)
+        self._nodes: np.ndarray | None = None
+        self._graph: np.ndarray | None = None
+
+    def segments_inside(self, a, b) -> np.ndarray:
+        """``(n,) bool``: which plan segments ``a -> b`` (``(n, 2+)`` each) stay inside."""
+        a = np.atleast_2d(np.asarray(a, dtype=float))[:, :2]
+        b = np.atleast_2d(np.asarray(b, dtype=float))[:, :2]
+        if not len(a):
+            return np.zeros(0, dtype=bool)
+        return shapely.covers(self._cover, _plan_segments(a, b))
+
+    def _build(self) -> None:
+        inner = self.polygon.buffer(-self.inset, join_style="mitre")
+        nodes = []
+        for part in shapely.get_parts(inner):
+            part = shapely.geometry.polygon.orient(part, 1.0)  # interior on the left of every ring
+            for ring in [part.exterior, *part.interiors]:
+                c = np.asarray(ring.coords)[:-1, :2]
+                if len(c) < 3:
+                    continue
+                e_in = c - np.roll(c, 1, axis=0)
+                e_out = np.roll(c, -1, axis=0) - c
+                turn = e_in[:, 0] * e_out[:, 1] - e_in[:, 1] * e_out[:, 0]
+                nodes.append(c[turn < -1e-12])
+        self._nodes = np.vstack(nodes) if nodes else np.zeros((0, 2))
+        n = len(self._nodes)
+        g = np.zeros((n, n))
+        if n > 1:
+            i, j = np.triu_indices(n, k=1)
+            ok = self.segments_inside(self._nodes[i], self._nodes[j])
+            d = np.maximum(np.hypot(*(self._nodes[j[ok]] - self._nodes[i[ok]]).T), 1e-12)
+            g[i[ok], j[ok]] = d
+            g[j[ok], i[ok]] = d
+        self._graph = g
+
+    def route(self, a, b) -> np.ndarray | None:
+        """Plan corners ``(k, 2)`` strictly between ``a`` and ``b`` of the shortest route inside
+        the area: empty when the straight segment stays inside, None when no route exists (the
+        ends lie in different parts of the area, or outside it)."""
+        a = np.asarray(a, dtype=float)[:2]
+        b = np.asarray(b, dtype=float)[:2]
+        if self.segments_inside(a, b)[0]:
+            return np.zeros((0, 2))
+        if self._graph is None:
+            self._build()
+        nodes, n = self._nodes, len(self._nodes)
+        if n == 0:
+            return None
+        g = np.zeros((n + 2, n + 2))
+        g[:n, :n] = self._graph
+        for k, end in ((n, a), (n + 1, b)):
+            ok = self.segments_inside(np.broadcast_to(end, nodes.shape), nodes)
+            # zero means "no edge" to csgraph: an end on a corner is a hair away from it
+            d = np.maximum(np.hypot(*(nodes[ok] - end).T), 1e-12)
+            g[k, :n][ok] = d
+            g[:n, k][ok] = d
+        dist, pred = dijkstra(g, directed=False, indices=n, return_predecessors=True)
+        if not np.isfinite(dist[n + 1]):
+            return None
+        out = []
+        k = pred[n + 1]
+        while k != n and k >= 0:
+            out.append(nodes[k])
+            k = pred[k]
+        return np.array(out[::-1]).reshape(-1, 2)
+
+
+def _plan_segments(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Shapely LineStrings for plan ends ``(n, 2)`` (a Point where both ends coincide)."""
+    geoms = shapely.linestrings(np.stack([a, b], axis=1))
+    same = np.all(np.abs(a - b) < 1e-12, axis=1)
+    if same.any():
+        geoms[same] = shapely.points(a[same])
+    return geoms
 
 
 def _buildings_only(zone: SafeZone) -> SafeZone:
@@ -164,21 +273,69 @@ def interpolated_images(length_m, speed: float, interval_s: float):
     return np.floor(np.asarray(length_m, dtype=float) / step + 1e-9).astype(np.int64)
 
 
-def _out_and_back(zone: SafeZone, takeoff: np.ndarray, view: np.ndarray, opts: FlightOptions, back: bool):
+def _plan_route(area: FlightArea | None, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Plan corners ``(k, 2)`` between ``a`` and ``b`` inside ``area`` (none without an area, or
+    when no route exists: the straight leg is then the best there is, and the caller's check of
+    the finished paths reports it)."""
+    if area is None:
+        return np.zeros((0, 2))
+    r = area.route(a, b)
+    return np.zeros((0, 2)) if r is None else r
+
+
+def _lift(zone: SafeZone, xy: np.ndarray, z: np.ndarray, clearance: float) -> np.ndarray:
+    """Route corners ``(k, 3)`` at heights ``z``, raised above the safe-flying zone where inside it."""
+    pts = np.column_stack([xy, z])
+    if not len(pts):
+        return pts
+    for k in np.flatnonzero(zone.contains(pts)):
+        pts[k, 2] = max(pts[k, 2], safe_height_over(zone, pts[k], pts[k]) + clearance)
+    return pts
+
+
+def _chain(zone: SafeZone, pts: np.ndarray, clearance: float) -> np.ndarray:
+    """Waypoints strictly between ``pts[0]`` and ``pts[-1]``: the corners ``pts[1:-1]`` with the
+    detours that make each straight piece clear."""
+    out = []
+    for k in range(len(pts) - 1):
+        if k:
+            out.append(pts[k][None])
+        out.append(connect(zone, pts[k], pts[k + 1], clearance)[0])
+    return np.vstack(out) if out else np.zeros((0, 3))
+
+
+def _leg(zone: SafeZone, a: np.ndarray, b: np.ndarray, clearance: float, area: FlightArea | None) -> np.ndarray:
+    """Waypoints strictly between two views: through the area's interior, then clear of the zone."""
+    corners = _plan_route(area, a, b)
+    if not len(corners):
+        return connect(zone, a, b, clearance)[0]
+    xy = np.vstack([a[None, :2], corners, b[None, :2]])
+    s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(xy, axis=0).T))])
+    z = a[2] + (b[2] - a[2]) * s[1:-1] / max(s[-1], 1e-12)  # as the straight leg would climb
+    return _chain(zone, np.vstack([a[None], _lift(zone, corners, z, clearance), b[None]]), clearance)
+
+
+def _out_and_back(zone: SafeZone, takeoff: np.ndarray, view: np.ndarray, opts: FlightOptions, back: bool,
+                  area: FlightArea | None = None):
     """Waypoints and kinds from the take-off point to a view (or back), ground to ground."""
     a, b = (view, takeoff) if back else (takeoff, view)
-    z = max(safe_height_over(zone, a, b) + opts.clearance, takeoff[2] + zone.min_agl)
+    corners = _plan_route(area, a, b)
+    xy = np.vstack([a[None, :2], corners, b[None, :2]])
+    over = max(safe_height_over(zone, xy[k], xy[k + 1]) for k in range(len(xy) - 1))
+    z = max(over + opts.clearance, takeoff[2] + zone.min_agl)
     above = np.array([takeoff[0], takeoff[1], z])
     ground_zone = _buildings_only(zone)
     # The vertical leg at the take-off point is checked against the buildings only (it starts
     # or ends below min AGL by nature); the rest against the whole zone.
     if not ground_zone.segments_clear(takeoff[None], above[None])[0]:
         raise RouteError("the take-off point is inside or under a building's safe-flying zone; move it to open ground")
+    # transit corners at the transit height, which clears everything along the route
+    lifted = np.column_stack([corners, np.full(len(corners), z)])
     if back:
-        mid, _ = connect(zone, view, above, opts.clearance)
+        mid = _chain(zone, np.vstack([view[None], lifted[::-1], above[None]]), opts.clearance)
         pts = np.vstack([mid, above[None], takeoff[None]])
         return pts, [RETURN] * len(mid) + [RETURN, LAND]
-    mid, _ = connect(zone, above, view, opts.clearance)
+    mid = _chain(zone, np.vstack([above[None], lifted, view[None]]), opts.clearance)
     pts = np.vstack([takeoff[None], above[None], mid])
     return pts, [TAKEOFF, CLIMB] + [TRANSIT] * len(mid)
 
@@ -186,6 +343,7 @@ def _out_and_back(zone: SafeZone, takeoff: np.ndarray, view: np.ndarray, opts: F
 def build_flights(
     view_pos: np.ndarray, order: np.ndarray, takeoff: np.ndarray, zone: SafeZone, drone: Drone,
     options: FlightOptions | None = None, zone_id: int = 1, subzone_id: int = 1, first_flight_id: int = 1,
+    area: FlightArea | None = None,
 ) -> list[Flight]:
     """Cut the tour ``order`` over ``view_pos (n, 3)`` into battery-sized, collision-free flights.
 
@@ -200,6 +358,9 @@ def build_flights(
         the tour: indices into ``view_pos``
     takeoff : (3,) float
         take-off point on the ground (local)
+    area : FlightArea, optional
+        plan polygon the flights stay in (the zone's flight area): legs leaving it are routed
+        through its interior.  The take-off point and the views should lie inside it.
     """
     opts = options or FlightOptions()
     speed = float(opts.speed if opts.speed is not None else drone.cruise_speed)
@@ -214,20 +375,22 @@ def build_flights(
     # Survey legs between consecutive tour views, with their detours, once.
     legs = []
     ok = zone.segments_clear(pts[:-1], pts[1:]) if len(pts) > 1 else np.zeros(0, bool)
+    if area is not None and len(pts) > 1:
+        ok &= area.segments_inside(pts[:-1], pts[1:])
     for k in range(len(pts) - 1):
-        extra = np.zeros((0, 3)) if ok[k] else connect(zone, pts[k], pts[k + 1], opts.clearance)[0]
+        extra = np.zeros((0, 3)) if ok[k] else _leg(zone, pts[k], pts[k + 1], opts.clearance, area)
         piece = np.vstack([pts[k][None], extra, pts[k + 1][None]])
         legs.append((extra, float(_leg_times(piece, speed, drone).sum())))
     flights: list[Flight] = []
     i = 0
     while i < len(order):
-        out_p, out_k = _out_and_back(zone, takeoff, pts[i], opts, back=False)
+        out_p, out_k = _out_and_back(zone, takeoff, pts[i], opts, back=False, area=area)
         t_out = float(_leg_times(np.vstack([out_p, pts[i][None]]), speed, drone).sum())
         survey = opts.shot_time_s
         best = None
         j = i
         while j < len(order) and (opts.max_views is None or j - i < opts.max_views):
-            back_p, back_k = _out_and_back(zone, takeoff, pts[j], opts, back=True)
+            back_p, back_k = _out_and_back(zone, takeoff, pts[j], opts, back=True, area=area)
             t_back = float(_leg_times(np.vstack([pts[j][None], back_p]), speed, drone).sum())
             t = t_out + survey + t_back
             if t > budget:

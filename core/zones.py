@@ -17,6 +17,19 @@ Zones (:func:`make_zones`)
     (the lower, west or south side when it lies exactly on a cut).  On a non-convex site a
     zone can be a MultiPolygon.
 
+    With ``ZoneOptions.border_margin`` > 0 (:func:`~ovp_planner.core.plan.plan_flights` sets it
+    to the safe zone's margin) the cut may move off the exact quantile by up to
+    ``balance_tolerance`` of the piece's work, to the position with the fewest views closer than
+    ``border_margin`` to the cut line: those are the views that must be moved away from the
+    border before flying.
+
+Flight areas (:func:`flight_areas`)
+    Where each zone's flights may go in plan so that paths of different zones are at least
+    ``2 x margin`` apart: the zone minus the parts closer than ``margin`` to its *cell*'s edge.
+    The cells partition the plane (a zone plus the open land farther than ``margin`` from every
+    other zone), so two points each at least ``margin`` inside their own cell are at least
+    ``2 x margin`` apart; the outer edge of the site, away from other zones, costs nothing.
+
 Sub-zones (both functions)
     A zone holding ``B`` m² of building footprint (buildings intersected with the zone) gets
     ``m = ceil(B / ZoneOptions.subzone_building_area)`` sub-zones (one when it has no
@@ -40,10 +53,12 @@ import shapely
 
 from .errors import InputError
 
-__all__ = ["ZoneOptions", "SubZone", "Zone", "ZonePlan", "make_zones", "user_zones"]
+__all__ = ["ZoneOptions", "SubZone", "Zone", "ZonePlan", "make_zones", "user_zones", "flight_areas"]
 
 #: views closer than this (m) to a zone count as inside it
 _ON_EDGE = 1e-6
+#: segments per quarter circle of the flight areas' buffers
+_QUAD_SEGS = 16
 
 
 @dataclass(frozen=True)
@@ -62,6 +77,12 @@ class ZoneOptions:
     grow_margin: float = 1.0
     #: user zones may overlap by slivers up to this area (m²); views there go to the lower id
     overlap_tolerance_m2: float = 1.0
+    #: plan distance (m) flights keep from a border shared with another zone; > 0 places each
+    #: cut where fewest views lie closer than this to it.  None or 0: cuts at the exact quantile
+    border_margin: float | None = None
+    #: share of a piece's work a cut may move off the balanced quantile to avoid views near it
+    #: (only with ``border_margin``)
+    balance_tolerance: float = 0.005
 
 
 @dataclass
@@ -221,11 +242,14 @@ def _halves(k: int) -> list[int]:
 # ---------------------------------------------------------------- zones
 
 
-def _work_cut(coord: np.ndarray, w: np.ndarray, first: np.ndarray, k1: int, k: int):
+def _work_cut(coord: np.ndarray, w: np.ndarray, first: np.ndarray, k1: int, k: int,
+              margin: float = 0.0, tolerance: float = 0.0):
     """Cut between two neighbouring views at the work quantile ``k1 / k``, or None.
 
     ``first`` flags one view per distinct plan position; the lower part needs ``k1`` positions
-    and the upper part ``k - k1``.
+    and the upper part ``k - k1``.  With ``margin > 0`` the cut is the position, among the gaps
+    whose work share is within ``tolerance`` of the total of the best one, with the fewest views
+    closer than ``margin`` to it (then the best balance): each of those views costs a move later.
     """
     order = np.argsort(coord, kind="stable")
     c = coord[order]
@@ -236,8 +260,19 @@ def _work_cut(coord: np.ndarray, w: np.ndarray, first: np.ndarray, k1: int, k: i
     j = j[(dist[j] >= k1) & (n_pos - dist[j] >= k - k1)]
     if len(j) == 0:
         return None
-    best = j[np.argmin(np.abs(cum[j] - total * k1 / k))]
-    return 0.5 * (c[best] + c[best + 1])
+    err = np.abs(cum[j] - total * k1 / k)
+    if not margin > 0:
+        best = j[np.argmin(err)]
+        return 0.5 * (c[best] + c[best + 1])
+    keep = err <= max(float(err.min()), tolerance * total)
+    j, err = j[keep], err[keep]
+    lo, hi = c[j], c[j + 1]
+    mid = 0.5 * (lo + hi)
+    # In a gap wider than the band, the band can end just at a view on either side.
+    cand = np.stack([mid, np.where(lo + margin < mid, lo + margin, mid), np.where(hi - margin > mid, hi - margin, mid)])
+    near = np.searchsorted(c, cand + margin, side="left") - np.searchsorted(c, cand - margin, side="right")
+    pick = np.lexsort((np.broadcast_to(err, near.shape).ravel(), near.ravel()))[0]
+    return float(cand.ravel()[pick])
 
 
 def _zone_pieces(region, xy, work, first, n_zones, opts) -> list[tuple[object, np.ndarray]]:
@@ -251,9 +286,10 @@ def _zone_pieces(region, xy, work, first, n_zones, opts) -> list[tuple[object, n
             continue
         w = work[idx] if work[idx].sum() > 0 else np.ones(len(idx))
         found = None
+        margin = float(opts.border_margin or 0.0)
         for k1 in _halves(k):
             for axis in _axes(poly, depth, opts):
-                cut = _work_cut(xy[idx, axis], w, first[idx], k1, k)
+                cut = _work_cut(xy[idx, axis], w, first[idx], k1, k, margin, opts.balance_tolerance)
                 if cut is not None:
                     found = (k1, axis, cut)
                     break
@@ -388,6 +424,10 @@ def _check_options(opts: ZoneOptions) -> None:
         raise InputError(f"sub-zone building area must be > 0 m², got {opts.subzone_building_area}")
     if opts.cut_axis not in ("longest", "alternate"):
         raise InputError(f"zone cut axis must be 'longest' or 'alternate', got {opts.cut_axis!r}")
+    if opts.border_margin is not None and not (math.isfinite(opts.border_margin) and opts.border_margin >= 0):
+        raise InputError(f"zone border margin must be >= 0 m, got {opts.border_margin}")
+    if not (math.isfinite(opts.balance_tolerance) and 0 <= opts.balance_tolerance < 0.5):
+        raise InputError(f"zone balance tolerance must be in [0, 0.5), got {opts.balance_tolerance}")
 
 
 def _view_xy(view_xy) -> np.ndarray:
@@ -567,3 +607,45 @@ def user_zones(
     parts = _building_parts(buildings, region)
     stats = {"views": n, "views_outside_extent": 0, "grown_m2": 0.0}
     return _assemble(pieces, xy, w, parts, region, opts, stats)
+
+
+def flight_areas(plan: ZonePlan, margin: float) -> list:
+    """Where each zone's flights may go (plan) so that different zones stay ``2 x margin`` apart.
+
+    Zone ``a``'s *cell* is its polygon plus the land farther than ``margin`` from every other
+    zone; the cells partition the plane.  The flight area is the zone minus what lies within
+    ``margin`` of the cell's edge.  Two points in the areas of zones ``a`` and ``b`` are at
+    least ``2 x margin`` apart: their midpoint would be within ``margin`` of both, so inside
+    both cells, so on open land within ``margin`` of ``b`` while in ``a``'s cell.  Slightly
+    enlarged round buffers keep the dilation and the erosion on the safe side of the exact ones.
+
+    Parameters
+    ----------
+    plan : ZonePlan
+    margin : float
+        half the separation (m), >= 0
+
+    Returns
+    -------
+    list of shapely Polygon or MultiPolygon
+        one per zone, in ``plan.zones`` order (possibly empty for a zone thinner than
+        ``2 x margin``); with one zone or ``margin == 0`` the zone polygons themselves
+    """
+    if not (math.isfinite(margin) and margin >= 0):
+        raise InputError(f"flight area margin must be >= 0 m, got {margin}")
+    polys = [z.polygon for z in plan.zones]
+    if len(polys) < 2 or margin == 0:
+        return list(polys)
+    minx, miny, maxx, maxy = shapely.total_bounds(np.array(polys, dtype=object))
+    pad = 4.0 * margin + 1.0  # the plane, as far as an erosion by margin can tell
+    plane = shapely.box(minx - pad, miny - pad, maxx + pad, maxy + pad)
+    # GEOS approximates a round buffer's arcs by chords inside the circle: a slightly larger
+    # distance makes both the dilation and the erosion cover the exact ones
+    r = margin / math.cos(math.pi / (4 * _QUAD_SEGS))
+    out = []
+    for i, p in enumerate(polys):
+        others = shapely.union_all(np.array(polys[:i] + polys[i + 1 :], dtype=object))
+        near = others.buffer(r, quad_segs=_QUAD_SEGS)
+        cell = _polygonal(plane.difference(near).union(p))
+        out.append(_polygonal(p.intersection(cell.buffer(-r, quad_segs=_QUAD_SEGS))))
+    return out

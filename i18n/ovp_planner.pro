@@ -7,6 +7,10 @@ SOURCES = ../ovp_plugin/plugin.py \
           ../processing/algorithms/base.py \
           ../processing/algorithms/roughmodel.py \
           ../processing/algorithms/planviews.py \
-          ../processing/algorithms/planflights.py
+          ../processing/algorithms/planflights.py \
+          ../processing/algorithms/zones.py \
+          ../processing/algorithms/trajectories.py \
+          ../processing/algorithms/exportmissions.py \
+          ../processing/algorithms/fullpipeline.py
 
 TRANSLATIONS = ovp_planner_zh_CN.ts

@@ -2,6 +2,249 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
 <context>
+    <name>ExportMissionsAlgorithm</name>
+    <message>
+        <location filename="../processing/algorithms/exportmissions.py" line="239"/>
+        <source>Export missions</source>
+        <translation>导出任务</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/exportmissions.py" line="242"/>
+        <source>Missions</source>
+        <translation>任务</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/exportmissions.py" line="252"/>
+        <source>Writes the mission files of planned flights: one folder per zone (one drone), one file per flight and format, for the drone&apos;s app or ground station.
+
+WAYPOINTS: the Waypoints layer of Plan trajectories for views or Plan flights per drone (PointZ with absolute heights, or a z_m field; zone, flight, sequence, action, heading_deg and pitch_deg), in any CRS. Each flight&apos;s first waypoint is its take-off point on the ground.
+
+FORMATS, any of: kml (Google Earth, zone_&lt;k&gt;/flight_&lt;j&gt;.kml, plus zone_&lt;k&gt;/zone_&lt;k&gt;.kml and site.kml), wpml (DJI WPML, flight_&lt;j&gt;.kmz for DJI Pilot 2; needs a DJI drone and a camera it carries), plan (QGroundControl .plan) and wpl (QGC WPL 110 .waypoints, for Mission Planner). Empty: every format the DRONE and CAMERA can fly. FIRMWARE, px4 or ardupilot, sets the commands of the .plan and .waypoints files. Every mission is checked before the first file is written; files of the same name in MISSIONS are replaced.
+
+DRONE (P4RTK, M300, M350, M3E, QUAD) and CAMERA (P1, FC6310R, PSDK102S, IXM-RS150F, M3E) name the DJI WPML drone and payload. SPEED is the cruise speed (m/s; empty: the drone preset&apos;s); each view hovers SHOT_TIME s for its photo.
+
+Heights: HEIGHT_REF relative writes heights above the take-off point; egm96 (orthometric) and wgs84 (ellipsoidal, for kml and wpml only: .plan and .waypoints take egm96 or relative) write absolute heights, which need the VERTICAL_DATUM of the site&apos;s heights (unknown: what the layer&apos;s CRS says, usually nothing) and an EGM96 geoid grid (GEOID, empty: the system&apos;s egm96_15.gtx of proj-data). Without them the export stops rather than write wrong heights.
+
+Outputs: MISSIONS, the folder, and FILE_COUNT, the number of files written.</source>
+        <translation>写出已规划航线的任务文件：每个分区（一架无人机）一个文件夹，每条航线每种格式一个文件，供无人机应用或地面站使用。
+
+WAYPOINTS：“规划视角航线”或“按无人机规划航线”的航点图层（带绝对高度的 PointZ，或带 z_m 字段；zone、flight、sequence、action、heading_deg 和 pitch_deg），可为任意坐标系。每条航线的第一个航点是其地面上的起飞点。
+
+FORMATS，可选：kml（Google Earth，zone_&lt;k&gt;/flight_&lt;j&gt;.kml，另有 zone_&lt;k&gt;/zone_&lt;k&gt;.kml 和 site.kml）、wpml（DJI WPML，用于 DJI Pilot 2 的 flight_&lt;j&gt;.kmz；需要 DJI 无人机及其可搭载的相机）、plan（QGroundControl .plan）和 wpl（QGC WPL 110 .waypoints，用于 Mission Planner）。留空：DRONE 与 CAMERA 可飞行的所有格式。FIRMWARE（px4 或 ardupilot）决定 .plan 与 .waypoints 文件的指令。写入第一个文件前会检查所有任务；MISSIONS 中同名文件会被替换。
+
+DRONE（P4RTK、M300、M350、M3E、QUAD）与 CAMERA（P1、FC6310R、PSDK102S、IXM-RS150F、M3E）指定 DJI WPML 的无人机与负载。SPEED 为巡航速度（米/秒；留空：按无人机预设）；每个视角拍照悬停 SHOT_TIME 秒。
+
+高度：HEIGHT_REF 为 relative 时写入相对起飞点的高度；egm96（正高）与 wgs84（椭球高，仅用于 kml 和 wpml：.plan 与 .waypoints 只接受 egm96 或 relative）写入绝对高度，需要场地高度的 VERTICAL_DATUM（unknown：按图层坐标系所示，通常无此信息）以及 EGM96 大地水准面格网（GEOID，留空：系统中 proj-data 的 egm96_15.gtx）。缺少它们时导出会停止，而不会写入错误的高度。
+
+输出：MISSIONS，即文件夹；FILE_COUNT，写入的文件数量。</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/exportmissions.py" line="280"/>
+        <source>Waypoints (from Plan trajectories or Plan flights)</source>
+        <translation>航点（来自“规划视角航线”或“按无人机规划航线”）</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/exportmissions.py" line="291"/>
+        <source>Cancelled: no files were written.</source>
+        <translation>已取消：未写入任何文件。</translation>
+    </message>
+</context>
+<context>
+    <name>FlightParameters</name>
+    <message>
+        <location filename="../processing/algorithms/planflights.py" line="148"/>
+        <source>Number of drones (zones)</source>
+        <translation>无人机数量（分区数）</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/planflights.py" line="151"/>
+        <source>Drone</source>
+        <translation>无人机</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/planflights.py" line="162"/>
+        <source>Your own zones (polygons; empty: automatic)</source>
+        <translation>自定义分区（多边形；留空：自动）</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/planflights.py" line="172"/>
+        <source>Take-off points (one for all zones or one per zone)</source>
+        <translation>起飞点（所有分区共用一个或每个分区一个）</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/planflights.py" line="184"/>
+        <source>Battery endurance (min; empty: the drone&apos;s)</source>
+        <translation>电池续航（分钟；留空：按无人机预设）</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/planflights.py" line="188"/>
+        <source>Battery reserve at landing (min; empty: the drone&apos;s)</source>
+        <translation>降落时保留电量（分钟；留空：按无人机预设）</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/planflights.py" line="192"/>
+        <source>Cruise speed (m/s; empty: the drone&apos;s)</source>
+        <translation>巡航速度（米/秒；留空：按无人机预设）</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/planflights.py" line="196"/>
+        <source>Seconds between photos on survey legs</source>
+        <translation>测量航段上的拍照间隔（秒）</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/planflights.py" line="199"/>
+        <source>Hover per view for the shot (s)</source>
+        <translation>每个视角拍照悬停时间（秒）</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/planflights.py" line="202"/>
+        <source>Building footprint per sub-zone (m2)</source>
+        <translation>每个子分区的建筑占地面积（平方米）</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/planflights.py" line="215"/>
+        <source>Zones</source>
+        <translation>分区</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/planflights.py" line="216"/>
+        <source>Sub-zones</source>
+        <translation>子分区</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/planflights.py" line="217"/>
+        <source>Flights</source>
+        <translation>航线</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/planflights.py" line="218"/>
+        <source>Waypoints</source>
+        <translation>航点</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/planflights.py" line="219"/>
+        <source>Optimised views</source>
+        <translation>优化视角</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/planflights.py" line="228"/>
+        <source>Report</source>
+        <translation>报告</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/planflights.py" line="228"/>
+        <source>JSON files (*.json)</source>
+        <translation>JSON 文件 (*.json)</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/planflights.py" line="237"/>
+        <source>Number of flights</source>
+        <translation>航线数量</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/planflights.py" line="366"/>
+        <source>{0} optimised views; {1} % of the evaluation points at level I.</source>
+        <translation>{0} 个优化视角；{1} % 的评估点达到 I 级。</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/planflights.py" line="422"/>
+        <source>Zone {0}: {1} m2, {2} flights, {3} km, {4} min, {5} view and {6} interpolated images.</source>
+        <translation>分区 {0}：{1} 平方米，{2} 条航线，{3} 公里，{4} 分钟，{5} 张视角影像和 {6} 张插值影像。</translation>
+    </message>
+</context>
+<context>
+    <name>FullPipelineAlgorithm</name>
+    <message>
+        <location filename="../processing/algorithms/fullpipeline.py" line="29"/>
+        <source>Plan flights and export missions</source>
+        <translation>规划航线并导出任务</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/fullpipeline.py" line="32"/>
+        <source>Flights</source>
+        <translation>航线</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/fullpipeline.py" line="42"/>
+        <source>Runs the whole OVP pipeline: plans the optimised views of a site, the zones, sub-zones and flights per drone and battery, as Plan flights per drone does, then writes the mission files of the flights, as Export missions does with its Waypoints.
+
+Site, camera, view, zone and flight parameters: the same as in Plan flights per drone (the site, MARGIN and MIN_AGL; CAMERA, GSD or DISTANCE, OVERLAP, TH and the advanced view parameters; DRONES or your ZONES, DRONE, TAKEOFF, ENDURANCE_MIN, RESERVE_MIN, SPEED, PHOTO_INTERVAL, SHOT_TIME, SUBZONE_AREA).
+
+Mission parameters: the same as in Export missions. FORMATS (kml, wpml, plan, wpl; empty: every one the DRONE and CAMERA can fly; the CAMERA of the views is the DJI WPML payload, so Custom gives no wpml), FIRMWARE (px4 or ardupilot), HEIGHT_REF (relative, egm96 or wgs84), VERTICAL_DATUM of the site&apos;s heights (unknown, egm96 or wgs84) and GEOID (an EGM96 grid; empty: the system&apos;s), which absolute heights need; they are checked before anything is planned.
+
+Outputs: the layers and report of Plan flights per drone (Zones, Sub-zones, Flights, Waypoints, Optimised views, REPORT, FLIGHT_COUNT) and MISSIONS, the folder with zone_&lt;k&gt;/flight_&lt;j&gt;.&lt;ext&gt; per flight and format (FILE_COUNT files). Every mission is checked before the first file or layer is written; a cancelled run writes nothing.
+
+Run time: the view planning takes most of it (about 30 s for the sample campus).</source>
+        <translation>运行完整的 OVP 流程：规划场地的优化视角，按无人机与电池规划分区、子分区和航线（与“按无人机规划航线”相同），然后写出航线的任务文件（与“导出任务”处理其航点相同）。
+
+场地、相机、视角、分区与航线参数：与“按无人机规划航线”相同（场地、MARGIN 和 MIN_AGL；CAMERA、GSD 或 DISTANCE、OVERLAP、TH 以及高级视角参数；DRONES 或自定义 ZONES、DRONE、TAKEOFF、ENDURANCE_MIN、RESERVE_MIN、SPEED、PHOTO_INTERVAL、SHOT_TIME、SUBZONE_AREA）。
+
+任务参数：与“导出任务”相同。FORMATS（kml、wpml、plan、wpl；留空：DRONE 与 CAMERA 可飞行的所有格式；视角的 CAMERA 即 DJI WPML 负载，因此 Custom 不生成 wpml）、FIRMWARE（px4 或 ardupilot）、HEIGHT_REF（relative、egm96 或 wgs84）、场地高度的 VERTICAL_DATUM（unknown、egm96 或 wgs84）以及 GEOID（EGM96 格网；留空：系统自带），绝对高度需要它们；它们在任何规划之前检查。
+
+输出：“按无人机规划航线”的图层与报告（分区、子分区、航线、航点、优化视角、REPORT、FLIGHT_COUNT），以及 MISSIONS，即每条航线每种格式一个 zone_&lt;k&gt;/flight_&lt;j&gt;.&lt;ext&gt; 的文件夹（FILE_COUNT 个文件）。写入第一个文件或图层前会检查所有任务；取消的运行不写入任何内容。
+
+运行时间：大部分用于视角规划（示例校园约 30 秒）。</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/fullpipeline.py" line="77"/>
+        <source>Cancelled: no outputs were written.</source>
+        <translation>已取消：未写入任何输出。</translation>
+    </message>
+</context>
+<context>
+    <name>MissionParameters</name>
+    <message>
+        <location filename="../processing/algorithms/exportmissions.py" line="99"/>
+        <source>Mission formats (empty: every one the drone can fly)</source>
+        <translation>任务格式（留空：无人机可飞行的所有格式）</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/exportmissions.py" line="110"/>
+        <source>Autopilot of the .plan and .waypoints files</source>
+        <translation>.plan 与 .waypoints 文件的飞控</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/exportmissions.py" line="120"/>
+        <source>Camera (the DJI WPML payload)</source>
+        <translation>相机（DJI WPML 负载）</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/exportmissions.py" line="129"/>
+        <source>Heights in the mission files</source>
+        <translation>任务文件中的高度</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/exportmissions.py" line="138"/>
+        <source>Vertical datum of the site&apos;s heights</source>
+        <translation>场地高度的垂直基准</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/exportmissions.py" line="147"/>
+        <source>EGM96 geoid grid (.gtx or GeoTIFF; empty: the system&apos;s)</source>
+        <translation>EGM96 大地水准面格网（.gtx 或 GeoTIFF；留空：系统自带）</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/exportmissions.py" line="147"/>
+        <source>Geoid grids (*.gtx *.tif *.tiff)</source>
+        <translation>大地水准面格网 (*.gtx *.tif *.tiff)</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/exportmissions.py" line="158"/>
+        <source>Mission folder</source>
+        <translation>任务文件夹</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/exportmissions.py" line="161"/>
+        <source>Number of mission files</source>
+        <translation>任务文件数量</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/exportmissions.py" line="221"/>
+        <source>{0} mission files ({1}) for {2} flights in {3}.</source>
+        <translation>已在 {3} 中为 {2} 条航线写入 {0} 个任务文件（{1}）。</translation>
+    </message>
+</context>
+<context>
     <name>OvpPlugin</name>
     <message>
         <location filename="../ovp_plugin/plugin.py" line="47"/>
@@ -37,7 +280,7 @@
         <translation>OVP Planner：优化视角摄影测量航线规划</translation>
     </message>
     <message>
-        <location filename="../processing/provider.py" line="88"/>
+        <location filename="../processing/provider.py" line="92"/>
         <source>OVP Planner algorithms are not available: missing or unusable Python package(s) in QGIS&apos;s Python: {0}. Install them (pip) and restart QGIS.</source>
         <translation>OVP Planner 算法不可用：QGIS 的 Python 中缺少或无法使用以下 Python 包：{0}。请用 pip 安装后重启 QGIS。</translation>
     </message>
@@ -45,17 +288,17 @@
 <context>
     <name>PlanFlightsAlgorithm</name>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="76"/>
+        <location filename="../processing/algorithms/planflights.py" line="446"/>
         <source>Plan flights per drone</source>
         <translation>按无人机规划航线</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="172"/>
+        <location filename="../processing/algorithms/planflights.py" line="449"/>
         <source>Flights</source>
         <translation>航线</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="89"/>
+        <location filename="../processing/algorithms/planflights.py" line="459"/>
         <source>Plans the flights that take the optimised views of a site (OVP), per drone and per battery.
 
 Site and view inputs: the same as in Plan optimised views (the site, the safety margin and minimum height above ground, the camera, GSD or DISTANCE, OVERLAP, TH and the advanced view parameters); the views are planned first, as there.
@@ -88,104 +331,9 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
 运行时间：大部分用于视角规划（示例校园约 30 秒）。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="126"/>
-        <source>Number of drones (zones)</source>
-        <translation>无人机数量（分区数）</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/planflights.py" line="127"/>
-        <source>Drone</source>
-        <translation>无人机</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/planflights.py" line="136"/>
-        <source>Your own zones (polygons; empty: automatic)</source>
-        <translation>自定义分区（多边形；留空：自动）</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/planflights.py" line="142"/>
-        <source>Take-off points (one for all zones or one per zone)</source>
-        <translation>起飞点（所有分区共用一个或每个分区一个）</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/planflights.py" line="149"/>
-        <source>Battery endurance (min; empty: the drone&apos;s)</source>
-        <translation>电池续航（分钟；留空：按无人机预设）</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/planflights.py" line="153"/>
-        <source>Battery reserve at landing (min; empty: the drone&apos;s)</source>
-        <translation>降落时保留电量（分钟；留空：按无人机预设）</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/planflights.py" line="157"/>
-        <source>Cruise speed (m/s; empty: the drone&apos;s)</source>
-        <translation>巡航速度（米/秒；留空：按无人机预设）</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/planflights.py" line="161"/>
-        <source>Seconds between photos on survey legs</source>
-        <translation>测量航段上的拍照间隔（秒）</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/planflights.py" line="164"/>
-        <source>Hover per view for the shot (s)</source>
-        <translation>每个视角拍照悬停时间（秒）</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/planflights.py" line="165"/>
-        <source>Building footprint per sub-zone (m2)</source>
-        <translation>每个子分区的建筑占地面积（平方米）</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/planflights.py" line="172"/>
-        <source>Zones</source>
-        <translation>分区</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/planflights.py" line="172"/>
-        <source>Sub-zones</source>
-        <translation>子分区</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/planflights.py" line="172"/>
-        <source>Waypoints</source>
-        <translation>航点</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/planflights.py" line="172"/>
-        <source>Optimised views</source>
-        <translation>优化视角</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/planflights.py" line="180"/>
-        <source>Report</source>
-        <translation>报告</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/planflights.py" line="180"/>
-        <source>JSON files (*.json)</source>
-        <translation>JSON 文件 (*.json)</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/planflights.py" line="189"/>
-        <source>Number of flights</source>
-        <translation>航线数量</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/planflights.py" line="193"/>
+        <location filename="../processing/algorithms/planflights.py" line="503"/>
         <source>Cancelled: no outputs were written.</source>
         <translation>已取消：未写入任何输出。</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/planflights.py" line="302"/>
-        <source>{0} optimised views; {1} % of the evaluation points at level I.</source>
-        <translation>{0} 个优化视角；{1} % 的评估点达到 I 级。</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/planflights.py" line="341"/>
-        <source>Zone {0}: {1} m2, {2} flights, {3} km, {4} min, {5} view and {6} interpolated images.</source>
-        <translation>分区 {0}：{1} 平方米，{2} 条航线，{3} 公里，{4} 分钟，{5} 张视角影像和 {6} 张插值影像。</translation>
     </message>
 </context>
 <context>
@@ -462,6 +610,72 @@ Outputs: Buildings (footprints with feature_id, the input feature id or an objec
     </message>
 </context>
 <context>
+    <name>TrajectoriesAlgorithm</name>
+    <message>
+        <location filename="../processing/algorithms/trajectories.py" line="34"/>
+        <source>Plan trajectories for views</source>
+        <translation>规划视角航线</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/trajectories.py" line="37"/>
+        <source>Flights</source>
+        <translation>航线</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/trajectories.py" line="47"/>
+        <source>Plans the flights that take given views (OVP), per zone and per battery, without planning views: the views are flown as they are.
+
+Site inputs: the same as in Rough model and safe-flying zone; the flights avoid its safe-flying zone (the safety margin and minimum height above ground).
+
+VIEWS: the Optimised views layer of Plan optimised views or Plan flights per drone (points with Z, the absolute height, or a z_m field; heading_deg clockwise from north; pitch_deg, negative down; view_id, kept in the waypoints), in any CRS.
+
+Zones: ZONES, polygons that must not overlap and must cover every view, such as the Zones of Zones and sub-zones for drones or your own (DRONES is then not used); empty: DRONES zones balanced by flight time, as in Plan flights per drone. Each zone is split into sub-zones of at most SUBZONE_AREA m2 of building footprint.
+
+Flights: in each sub-zone the views are grouped into consistent sweeps and ordered in tours from the take-off point; the tour is cut into flights that fit one battery (ENDURANCE_MIN less RESERVE_MIN, empty: the drone preset&apos;s), at SPEED (empty: the preset&apos;s cruise speed), with SHOT_TIME s of hover per view. Every flight takes off vertically, climbs, transits to its first view, returns above the take-off point and lands; a leg that would enter the safe-flying zone becomes an up-and-over detour. Photos are also taken every PHOTO_INTERVAL s on survey legs.
+
+Take-off: TAKEOFF is a point layer with one point for all zones or one per zone (in zone order); a point must lie on the site, on open ground outside the safe-flying zone. Empty: one is chosen per zone.
+
+Drones: P4RTK (Phantom 4 RTK), M300 (Matrice 300 RTK), M350 (Matrice 350 RTK), M3E (Mavic 3 Enterprise), QUAD (a PX4/ArduPilot quadcopter).
+
+Outputs, in the site&apos;s projected metre CRS: Flights, LineStringZ with absolute heights (zone, subzone, flight, drone, length_m, time_min, views); Waypoints, PointZ (zone, flight, sequence, action: takeoff, climb, transit, detour, photo, return or land, heading_deg, pitch_deg, view_id: the view&apos;s view_id or -1, z_m), the input of Export missions; an optional JSON report (zones[] with take-off point, length, time, images and flights per zone, the separation between drones, timings). FLIGHT_COUNT is the number of flights.</source>
+        <translation>按分区、按电池规划拍摄给定视角（OVP）的航线，不规划视角：视角按原样飞行。
+
+场地输入：与“粗略模型与安全飞行区”相同；航线避开其安全飞行区（安全距离与最低离地高度）。
+
+VIEWS：“规划优化视角”或“按无人机规划航线”的优化视角图层（带 Z 的点，Z 为绝对高度，或带 z_m 字段；heading_deg 自正北顺时针；pitch_deg，向下为负；view_id，保留在航点中），可为任意坐标系。
+
+分区：ZONES，不得重叠且必须覆盖所有视角的多边形，例如“无人机分区与子分区”的分区或自定义分区（此时不使用 DRONES）；留空：按飞行时间均衡划分 DRONES 个分区，与“按无人机规划航线”相同。每个分区再划分为建筑占地面积不超过 SUBZONE_AREA 平方米的子分区。
+
+航线：在每个子分区中，视角被分组为一致的扫掠，并从起飞点出发排成巡回路线；巡回路线按单块电池可飞时间（ENDURANCE_MIN 减去 RESERVE_MIN，留空：按无人机预设）切分为多条航线，飞行速度为 SPEED（留空：预设巡航速度），每个视角悬停 SHOT_TIME 秒。每条航线垂直起飞、爬升、转场到第一个视角，返回起飞点上方并降落；会进入安全飞行区的航段改为上升越过的绕行。测量航段上还每隔 PHOTO_INTERVAL 秒拍照。
+
+起飞：TAKEOFF 为点图层，所有分区共用一个点或每个分区一个点（按分区顺序）；点必须位于场地内、安全飞行区之外的空地上。留空：为每个分区自动选择。
+
+无人机：P4RTK（Phantom 4 RTK）、M300（Matrice 300 RTK）、M350（Matrice 350 RTK）、M3E（Mavic 3 Enterprise）、QUAD（PX4/ArduPilot 四旋翼）。
+
+输出，位于场地的投影米制坐标系：航线，带绝对高度的 LineStringZ（zone、subzone、flight、drone、length_m、time_min、views）；航点，PointZ（zone、flight、sequence、action：takeoff、climb、transit、detour、photo、return 或 land，heading_deg、pitch_deg、view_id：视角的 view_id 或 -1，z_m），即“导出任务”的输入；可选的 JSON 报告（zones[]，含每个分区的起飞点、长度、时间、影像与航线，无人机之间的间距，耗时）。FLIGHT_COUNT 为航线数量。</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/trajectories.py" line="83"/>
+        <source>Views (points with heading_deg and pitch_deg)</source>
+        <translation>视角（带 heading_deg 和 pitch_deg 的点）</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/trajectories.py" line="90"/>
+        <source>Zones (polygons, e.g. from Zones and sub-zones; empty: automatic)</source>
+        <translation>分区（多边形，例如来自“无人机分区与子分区”；留空：自动）</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/trajectories.py" line="98"/>
+        <source>Cancelled: no outputs were written.</source>
+        <translation>已取消：未写入任何输出。</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/trajectories.py" line="118"/>
+        <source>{0} views to fly.</source>
+        <translation>需飞行 {0} 个视角。</translation>
+    </message>
+</context>
+<context>
     <name>ViewParameters</name>
     <message>
         <location filename="../processing/view_params.py" line="120"/>
@@ -557,6 +771,69 @@ Outputs: Buildings (footprints with feature_id, the input feature id or an objec
         <location filename="../processing/view_params.py" line="174"/>
         <source>Custom camera: image height (pixels)</source>
         <translation>自定义相机：图像高度（像素）</translation>
+    </message>
+</context>
+<context>
+    <name>ZonesAlgorithm</name>
+    <message>
+        <location filename="../processing/algorithms/zones.py" line="126"/>
+        <source>Zones and sub-zones for drones</source>
+        <translation>无人机分区与子分区</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/zones.py" line="129"/>
+        <source>Flights</source>
+        <translation>航线</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/zones.py" line="139"/>
+        <source>Splits a site into one zone per drone and each zone into sub-zones, for the optimised views of Plan optimised views (OVP). The zones are the ones Plan flights per drone would make; give them to Plan trajectories as its zones.
+
+Site inputs: the same as in Rough model and safe-flying zone. The site gives the extent that the zones partition and the building footprints that size the sub-zones.
+
+VIEWS: the Optimised views layer of Plan optimised views or Plan flights per drone (points with Z, the absolute height, or a z_m field; heading_deg clockwise from north; pitch_deg, negative down), in any CRS.
+
+Zones: DRONES zones balanced by flight time, one per drone (each view costs its shot, SHOT_TIME s, plus the leg to its nearest neighbour at SPEED, empty: the DRONE preset&apos;s cruise speed); where the views are dense the zones are small. As the drones fly at the same time, a cut between zones goes, within a small loss of balance, where fewest views lie within the safety margin of it. A view outside the site grows the site by the views&apos; hull. Or ZONES, your own polygons, which must not overlap and must cover every view (DRONES is then not used). Each zone is split into sub-zones of at most SUBZONE_AREA m2 of building footprint.
+
+Drones: P4RTK (Phantom 4 RTK), M300 (Matrice 300 RTK), M350 (Matrice 350 RTK), M3E (Mavic 3 Enterprise), QUAD (a PX4/ArduPilot quadcopter).
+
+Outputs, in the site&apos;s projected metre CRS: Zones (zone, area_m2, drone, subzones, flights: 0 as no flights are planned here, views, work_min, building_area_m2) and Sub-zones (zone, subzone, label, area_m2, building_area_m2, views, work_min), polygons that do not overlap; Views with zones, PointZ: the views with view_id, heading_deg, pitch_deg, z_m and target as read, plus zone and subzone. ZONE_COUNT is the number of zones.</source>
+        <translation>为“规划优化视角”（OVP）得到的优化视角，将场地划分为每架无人机一个分区，并把每个分区划分为子分区。这些分区与“按无人机规划航线”所生成的相同；可将其作为分区交给“规划视角航线”。
+
+场地输入：与“粗略模型与安全飞行区”相同。场地给出分区所划分的范围，以及决定子分区大小的建筑占地。
+
+VIEWS：“规划优化视角”或“按无人机规划航线”的优化视角图层（带 Z 的点，Z 为绝对高度，或带 z_m 字段；heading_deg 自正北顺时针；pitch_deg，向下为负），可为任意坐标系。
+
+分区：按飞行时间均衡划分 DRONES 个分区，每架无人机一个（每个视角的耗时为拍照时间 SHOT_TIME 秒，加上以 SPEED 飞到最近邻视角的航段，SPEED 留空：按 DRONE 预设的巡航速度）；视角密集处分区较小。由于各无人机同时飞行，分区之间的切线在略微牺牲均衡的前提下，放在安全距离内视角最少的位置。场地外的视角会以视角的凸包扩大场地。或使用 ZONES，即自定义多边形，它们不得重叠且必须覆盖所有视角（此时不使用 DRONES）。每个分区再划分为建筑占地面积不超过 SUBZONE_AREA 平方米的子分区。
+
+无人机：P4RTK（Phantom 4 RTK）、M300（Matrice 300 RTK）、M350（Matrice 350 RTK）、M3E（Mavic 3 Enterprise）、QUAD（PX4/ArduPilot 四旋翼）。
+
+输出，位于场地的投影米制坐标系：分区（zone、area_m2、drone、subzones、flights：0，此处未规划航线、views、work_min、building_area_m2）与子分区（zone、subzone、label、area_m2、building_area_m2、views、work_min），互不重叠的多边形；带分区的视角，PointZ：读入的视角及其 view_id、heading_deg、pitch_deg、z_m 和 target，另加 zone 与 subzone。ZONE_COUNT 为分区数量。</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/zones.py" line="170"/>
+        <source>Views (points with heading_deg and pitch_deg)</source>
+        <translation>视角（带 heading_deg 和 pitch_deg 的点）</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/zones.py" line="179"/>
+        <source>Views with zones</source>
+        <translation>带分区的视角</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/zones.py" line="184"/>
+        <source>Number of zones</source>
+        <translation>分区数量</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/zones.py" line="188"/>
+        <source>Cancelled: no outputs were written.</source>
+        <translation>已取消：未写入任何输出。</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/zones.py" line="209"/>
+        <source>Zone {0}: {1} m2, {2} views, {3} min of flight for the views, {4} sub-zones.</source>
+        <translation>分区 {0}：{1} 平方米，{2} 个视角，视角飞行 {3} 分钟，{4} 个子分区。</translation>
     </message>
 </context>
 </TS>

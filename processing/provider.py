@@ -22,6 +22,7 @@ REQUIRED_PACKAGES: list[tuple[str, int]] = [
     ("pyproj", 3),
     ("scipy", 1),
     ("trimesh", 4),
+    ("pymavlink", 2),
 ]
 
 LOG_TAG = "OVP Planner"
@@ -79,9 +80,13 @@ class OvpProvider(QgsProcessingProvider):
         missing = missing_packages()
         if not missing:
             try:
+                from .algorithms.exportmissions import ExportMissionsAlgorithm
+                from .algorithms.fullpipeline import FullPipelineAlgorithm
                 from .algorithms.planflights import PlanFlightsAlgorithm
                 from .algorithms.planviews import PlanViewsAlgorithm
                 from .algorithms.roughmodel import RoughModelAlgorithm
+                from .algorithms.trajectories import TrajectoriesAlgorithm
+                from .algorithms.zones import ZonesAlgorithm
             except ImportError as exc:
                 missing = [getattr(exc, "name", None) or str(exc)]
         if missing:
@@ -97,3 +102,7 @@ class OvpProvider(QgsProcessingProvider):
         self.addAlgorithm(RoughModelAlgorithm())
         self.addAlgorithm(PlanViewsAlgorithm())
         self.addAlgorithm(PlanFlightsAlgorithm())
+        self.addAlgorithm(ZonesAlgorithm())
+        self.addAlgorithm(TrajectoriesAlgorithm())
+        self.addAlgorithm(ExportMissionsAlgorithm())
+        self.addAlgorithm(FullPipelineAlgorithm())

@@ -12,7 +12,8 @@ import json
 import math
 import os
 import re
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING
 
 from qgis.core import (
     QgsCoordinateReferenceSystem,
@@ -44,11 +45,17 @@ from .compat import (
     WKT_PREFERRED,
 )
 
+if TYPE_CHECKING:  # numpy is imported where it is used, after the provider checked it
+    import numpy as np
+
 __all__ = [
     "crs_wkt",
     "qgs_crs",
     "footprints_from_source",
     "geometries_from_source",
+    "point_columns",
+    "views_from_source",
+    "waypoints_from_source",
     "raster_from_layer",
     "parse_xyz",
     "qgs_fields",
@@ -161,6 +168,191 @@ def geometries_from_source(
         if g is not None:
             geoms.append(g)
     return geoms, crs_wkt(source.sourceCrs())
+
+
+def point_columns(
+    source: QgsFeatureSource,
+    fields: Sequence[str],
+    name: str,
+    hint: str,
+    is_canceled: Callable[[], bool] | None = None,
+) -> tuple[np.ndarray, dict[str, list], str]:
+    """Coordinates and attributes of a point layer.
+
+    Parameters
+    ----------
+    source : QgsFeatureSource
+        single points (a multipoint of one part counts as one)
+    fields : sequence of str
+        fields that must exist; their values are returned
+    name : str
+        the parameter, for the messages
+    hint : str
+        what to give instead, ending the "no field" message (e.g. "give the Waypoints layer of
+        ovp:trajectories")
+
+    Returns
+    -------
+    xyz : (n, 3) float
+        in the source's CRS; z is NaN where a geometry has none
+    columns : dict of str -> list
+        ``fields``' values per feature (``None`` for NULL)
+    crs_wkt : str
+        the source's CRS (``""`` without a valid one)
+    """
+    import numpy as np
+
+    names = [f.name() for f in source.fields()]
+    missing = [f for f in fields if f not in names]
+    if missing:
+        raise InputError(f"{name}: the layer has no field {missing[0]!r}; {hint}")
+    index = [names.index(f) for f in fields]
+    rows: list[tuple[float, float, float]] = []
+    columns: dict[str, list] = {f: [] for f in fields}
+    for k, feat in enumerate(source.getFeatures()):
+        if is_canceled is not None and k % 1000 == 0 and is_canceled():
+            raise Cancelled()
+        geom = _shapely(feat.geometry())
+        parts = [] if geom is None else [p for p in getattr(geom, "geoms", [geom]) if not p.is_empty]
+        if len(parts) != 1 or parts[0].geom_type != "Point":
+            raise InputError(
+                f"{name}: feature {feat.id()} is not a single point; give one point per feature"
+            )
+        c = parts[0].coords[0]
+        rows.append((c[0], c[1], c[2] if len(c) > 2 else math.nan))
+        values = feat.attributes()
+        for f, i in zip(fields, index):
+            columns[f].append(_plain(values[i]))
+    xyz = np.array(rows, dtype=float).reshape(-1, 3)
+    return xyz, columns, crs_wkt(source.sourceCrs())
+
+
+def _numbers(values: list, name: str, field: str, integer: bool = False) -> np.ndarray:
+    """Field values as floats (or ints); a NULL or non-number is a one-line error."""
+    import numpy as np
+
+    out = np.empty(len(values), dtype=np.int64 if integer else float)
+    for k, v in enumerate(values):
+        try:
+            x = float(v)
+        except (TypeError, ValueError):
+            x = math.nan
+        if not math.isfinite(x) or (integer and x != round(x)):
+            what = "an integer" if integer else "a number"
+            raise InputError(f"{name}: feature {k + 1} has {field} = {v!r}, not {what}")
+        out[k] = round(x) if integer else x
+    return out
+
+
+def views_from_source(
+    source: QgsFeatureSource,
+    frame,
+    name: str = "VIEWS",
+    is_canceled: Callable[[], bool] | None = None,
+):
+    """Camera stations of a views layer (``ovp:planviews``/``ovp:planflights``) in a site frame.
+
+    The layer's points (any CRS; their Z, else the ``z_m`` field, the absolute height in the
+    site's vertical datum) move into ``frame`` (a core ``LocalFrame``); ``heading_deg``
+    (clockwise from north) and ``pitch_deg`` (negative down) give the unit viewing
+    direction (``core.viewpoints.camera_axes``).  ``target`` is kept when the layer has it.
+
+    Returns
+    -------
+    views : core Views
+        ``n`` views in feature order, local coordinates
+    view_ids : (n,) int
+        the layer's ``view_id`` per view (0..n-1 without the field), unique
+    """
+    import numpy as np
+
+    from ..core.geo import parse_crs
+    from ..core.viewpoints import Views, camera_axes
+
+    hint = "give the Optimised views layer of ovp:planviews or ovp:planflights"
+    names = {f.name() for f in source.fields()}
+    extra = [f for f in ("z_m", "view_id", "target") if f in names]
+    xyz, cols, wkt = point_columns(source, ["heading_deg", "pitch_deg", *extra], name, hint, is_canceled)
+    n = len(xyz)
+    if n == 0:
+        raise InputError(f"{name}: the layer has no views; {hint}")
+    crs = parse_crs(wkt, name)
+    z = xyz[:, 2]
+    if np.isnan(z).any():
+        if "z_m" not in cols:
+            raise InputError(f"{name}: the points have no Z and the layer has no z_m field; {hint}")
+        z = _numbers(cols["z_m"], name, "z_m")
+    heading = _numbers(cols["heading_deg"], name, "heading_deg") % 360.0
+    pitch = _numbers(cols["pitch_deg"], name, "pitch_deg")
+    if (np.abs(pitch) > 90.0).any():
+        k = int(np.flatnonzero(np.abs(pitch) > 90.0)[0])
+        raise InputError(f"{name}: feature {k + 1} has pitch_deg = {pitch[k]:g}, outside -90..90")
+    if "view_id" in cols:
+        ids = _numbers(cols["view_id"], name, "view_id", integer=True)
+        uniq, first, counts = np.unique(ids, return_index=True, return_counts=True)
+        if (counts > 1).any():
+            raise InputError(
+                f"{name}: view_id {int(uniq[counts > 1][0])} is used by several views; give each "
+                f"view its own view_id or delete the field"
+            )
+    else:
+        ids = np.arange(n, dtype=np.int64)
+    target = (
+        np.array([-1 if v is None else int(v) for v in cols["target"]], dtype=np.int64)
+        if "target" in cols
+        else np.full(n, -1, dtype=np.int64)
+    )
+    position = frame.from_crs(crs, xyz[:, 0], xyz[:, 1], z)
+    direction, _, _ = camera_axes(heading, pitch)
+    return Views(position, direction, heading, pitch, target), ids
+
+
+#: the fields of a Waypoints layer (``ovp:planflights``/``ovp:trajectories``) a mission needs
+WAYPOINT_FIELDS = ("zone", "flight", "sequence", "action", "heading_deg", "pitch_deg")
+
+
+def waypoints_from_source(
+    source: QgsFeatureSource,
+    name: str = "WAYPOINTS",
+    is_canceled: Callable[[], bool] | None = None,
+) -> dict:
+    """The columns of a Waypoints layer for ``core.missions.export.missions_from_waypoints``.
+
+    Returns ``lon``, ``lat`` (WGS84 degrees), ``z`` (the points' Z, else the ``z_m`` field:
+    absolute heights in the site's vertical datum) and the :data:`WAYPOINT_FIELDS` as
+    ``(n,)`` arrays, plus ``crs`` (the layer's pyproj CRS, whose vertical part may tell the
+    datum of the heights).
+    """
+    import numpy as np
+
+    from ..core.geo import WGS84, parse_crs, transform_xy
+
+    hint = "give the Waypoints layer of ovp:trajectories or ovp:planflights"
+    names = {f.name() for f in source.fields()}
+    extra = ["z_m"] if "z_m" in names else []
+    xyz, cols, wkt = point_columns(source, [*WAYPOINT_FIELDS, *extra], name, hint, is_canceled)
+    if len(xyz) == 0:
+        raise InputError(f"{name}: the layer has no waypoints; {hint}")
+    crs = parse_crs(wkt, name)
+    z = xyz[:, 2]
+    if np.isnan(z).any():
+        if not extra:
+            raise InputError(f"{name}: the points have no Z and the layer has no z_m field; {hint}")
+        z = _numbers(cols["z_m"], name, "z_m")
+    lon, lat = transform_xy(crs, WGS84, xyz[:, 0], xyz[:, 1])
+    out = {"lon": np.asarray(lon, dtype=float), "lat": np.asarray(lat, dtype=float), "z": z, "crs": crs}
+    for f in ("zone", "flight", "sequence"):
+        out[f] = _numbers(cols[f], name, f, integer=True)
+    out["action"] = np.array(["" if v is None else str(v) for v in cols["action"]], dtype=object)
+    # Heading and pitch matter only at photo waypoints; NULL elsewhere is fine.
+    for f in ("heading_deg", "pitch_deg"):
+        out[f] = np.array([math.nan if v is None else float(v) for v in cols[f]], dtype=float)
+    photo = np.isin(out["action"], ("photo", "view"))
+    for f in ("heading_deg", "pitch_deg"):
+        bad = np.flatnonzero(photo & ~np.isfinite(out[f]))
+        if len(bad):
+            raise InputError(f"{name}: photo waypoint {int(bad[0]) + 1} has no {f}; {hint}")
+    return out
 
 
 # ---------------------------------------------------------------------------------------------
@@ -458,12 +650,18 @@ CLI_FLAG_PARAMETERS: dict[str, str] = {
     "--photo-interval": "PHOTO_INTERVAL",
     "--shot-time": "SHOT_TIME",
     "--subzone-area": "SUBZONE_AREA",
+    # missions
+    "--formats": "FORMATS",
+    "--firmware": "FIRMWARE",
+    "--height-ref": "HEIGHT_REF",
+    "--vertical-datum": "VERTICAL_DATUM",
+    "--geoid": "GEOID",
 }
 
 #: value placeholders the CLI's messages put after a flag ("--dsm PATH", "--mesh-origin X,Y,Z")
 _METAVARS = (
     "NAME", "PATH", "CRS", "XML", "X,Y,Z", "M", "GB", "F", "N", "T", "W,H", "MIN,MAX", "PATH|LON,LAT",
-    "M/S", "M2", "S", "MIN",
+    "M/S", "M2", "S", "MIN", "LIST",
 )
 _FLAG = re.compile(
     r"(?<![\w-])(--[a-z][a-z0-9-]*)"

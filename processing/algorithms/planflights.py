@@ -1,11 +1,18 @@
 """``ovp:planflights``: views, zones per drone, sub-zones, tours and flights per battery
-(OVP paper sections 2-3.4)."""
+(OVP paper sections 2-3.4).
+
+The zone and flight parameters (``DRONES`` ... ``SUBZONE_AREA``), their outputs and the run
+shared with ``ovp:zones``, ``ovp:trajectories`` and ``ovp:fullpipeline`` are declared and read
+once, by :class:`FlightParameters`, so the algorithms cannot drift.
+"""
 
 from __future__ import annotations
 
 import time
+from dataclasses import dataclass
 
 from qgis.core import (
+    QgsProcessingAlgorithm,
     QgsProcessingException,
     QgsProcessingOutputNumber,
     QgsProcessingParameterEnum,
@@ -13,6 +20,7 @@ from qgis.core import (
     QgsProcessingParameterFeatureSource,
     QgsProcessingParameterFileDestination,
 )
+from qgis.PyQt.QtCore import QCoreApplication
 
 from ...core.drones import DRONES
 from ...core.errors import Cancelled, InputError
@@ -36,20 +44,21 @@ from ..view_params import (
 )
 from .base import OvpAlgorithm
 
-__all__ = ["PlanFlightsAlgorithm", "DRONE_CHOICES"]
+__all__ = [
+    "PlanFlightsAlgorithm",
+    "DRONE_CHOICES",
+    "FlightParameterNames",
+    "FlightParameters",
+    "PlannedSite",
+]
 
 #: DRONE values: the core's presets (static strings: ``DRONE=M300`` in qgis_process)
 DRONE_CHOICES = list(DRONES)
 _DEFAULT_DRONE = "M300"
 
 
-
-class PlanFlightsAlgorithm(SiteParameterNames, ViewParameterNames, OvpAlgorithm):
-    """Site -> optimised views -> zones, sub-zones, flights and waypoints per drone, report.
-
-    The site parameters are those of ``ovp:roughmodel`` (:mod:`..site_params`), the camera and
-    view parameters those of ``ovp:planviews`` (:mod:`..view_params`).
-    """
+class FlightParameterNames:
+    """The zone and flight parameter and output names as class constants (a mixin)."""
 
     DRONES = "DRONES"
     DRONE = "DRONE"
@@ -68,6 +77,372 @@ class PlanFlightsAlgorithm(SiteParameterNames, ViewParameterNames, OvpAlgorithm)
     VIEWS = "VIEWS"
     REPORT = "REPORT"
     FLIGHT_COUNT = "FLIGHT_COUNT"
+
+    #: every zone and flight input, in dialog order
+    FLIGHT_INPUTS = (
+        DRONES, DRONE, ZONES, TAKEOFF, ENDURANCE_MIN, RESERVE_MIN, SPEED, PHOTO_INTERVAL,
+        SHOT_TIME, SUBZONE_AREA,
+    )
+    #: those collapsed under "Advanced parameters"
+    FLIGHT_ADVANCED = (ENDURANCE_MIN, RESERVE_MIN, SPEED, PHOTO_INTERVAL, SHOT_TIME, SUBZONE_AREA)
+    #: the layers of ``ovp:planflights``, in dialog order
+    FLIGHT_SINKS = (ZONES_OUT, SUBZONES, FLIGHTS, WAYPOINTS, VIEWS)
+
+
+@dataclass
+class PlannedSite:
+    """What ``ovp:planflights`` computes before it writes anything.
+
+    ``view_plan`` is the core ``ViewPlan``; ``options`` the ``FlightPlanOptions``; ``fplan``
+    the ``FlightPlan``; ``timings`` seconds per step.
+    """
+
+    site: object
+    view_plan: object
+    options: object
+    fplan: object
+    timings: dict
+
+    def report(self) -> dict:
+        """The JSON report: the view report plus ``zones[]``, timings of both."""
+        report = dict(self.view_plan.report)
+        report.update(self.fplan.report)
+        report["timings_s"] = {**self.view_plan.report["timings_s"], **self.timings}
+        return report
+
+
+class FlightParameters(FlightParameterNames):
+    """Declares the zone and flight parameters and outputs on an algorithm and reads them back.
+
+    ``FlightParameters(alg).declare()`` in ``initAlgorithm`` (optionally only some of
+    :attr:`FLIGHT_INPUTS`), ``declare_sinks(...)`` and ``declare_report()`` for the outputs;
+    in ``processAlgorithm`` ``settings(...)``, ``zones_and_takeoffs(...)``, ``layers(...)``
+    and ``write(...)``.  Parameters that were not declared read as the core's defaults.  Its
+    strings are translated in the context ``FlightParameters``, shared by every algorithm.
+    """
+
+    def __init__(self, alg: QgsProcessingAlgorithm) -> None:
+        self.alg = alg
+
+    # The context is the class name, which is where pylupdate5 files ``self.tr()`` strings.
+    def tr(self, string: str) -> str:
+        return QCoreApplication.translate("FlightParameters", string)
+
+    def _declared(self, name: str) -> bool:
+        return self.alg.parameterDefinition(name) is not None
+
+    # -----------------------------------------------------------------------------------------
+    def declare(self, names=None, zones_description: str | None = None) -> None:
+        """Add the flight parameters ``names`` (default: all of :attr:`FLIGHT_INPUTS`).
+
+        ``zones_description`` replaces the label of ``ZONES`` (an algorithm that reads the
+        zones of ``ovp:zones`` says so).
+        """
+        alg = self.alg
+        wanted = set(self.FLIGHT_INPUTS if names is None else names)
+        unknown = wanted - set(self.FLIGHT_INPUTS)
+        if unknown:
+            raise ValueError(f"not flight parameters: {sorted(unknown)}")
+
+        def drones():
+            add_number(alg, self.DRONES, self.tr("Number of drones (zones)"), 1, 0, integer=True)
+
+        def drone():
+            alg.addParameter(
+                QgsProcessingParameterEnum(
+                    self.DRONE,
+                    self.tr("Drone"),
+                    options=DRONE_CHOICES,
+                    defaultValue=_DEFAULT_DRONE,
+                    usesStaticStrings=True,
+                )
+            )
+
+        def zones():
+            alg.addParameter(
+                QgsProcessingParameterFeatureSource(
+                    self.ZONES,
+                    zones_description or self.tr("Your own zones (polygons; empty: automatic)"),
+                    [SOURCE_VECTOR_POLYGON],
+                    optional=True,
+                )
+            )
+
+        def takeoff():
+            alg.addParameter(
+                QgsProcessingParameterFeatureSource(
+                    self.TAKEOFF, self.tr("Take-off points (one for all zones or one per zone)"),
+                    [SOURCE_VECTOR_POINT], optional=True,
+                )
+            )
+
+        declarations = {
+            self.DRONES: drones,
+            self.DRONE: drone,
+            self.ZONES: zones,
+            self.TAKEOFF: takeoff,
+            self.ENDURANCE_MIN: lambda: add_number(
+                alg, self.ENDURANCE_MIN, self.tr("Battery endurance (min; empty: the drone's)"),
+                None, 0.0, optional=True,
+            ),
+            self.RESERVE_MIN: lambda: add_number(
+                alg, self.RESERVE_MIN, self.tr("Battery reserve at landing (min; empty: the drone's)"),
+                None, 0.0, optional=True,
+            ),
+            self.SPEED: lambda: add_number(
+                alg, self.SPEED, self.tr("Cruise speed (m/s; empty: the drone's)"), None, 0.0,
+                optional=True,
+            ),
+            self.PHOTO_INTERVAL: lambda: add_number(
+                alg, self.PHOTO_INTERVAL, self.tr("Seconds between photos on survey legs"), 3.0, 0.0
+            ),
+            self.SHOT_TIME: lambda: add_number(
+                alg, self.SHOT_TIME, self.tr("Hover per view for the shot (s)"), 2.0, 0.0
+            ),
+            self.SUBZONE_AREA: lambda: add_number(
+                alg, self.SUBZONE_AREA, self.tr("Building footprint per sub-zone (m2)"), 20000.0, 0.0
+            ),
+        }
+        for name in self.FLIGHT_INPUTS:
+            if name in wanted:
+                declarations[name]()
+                if name in self.FLIGHT_ADVANCED:
+                    set_advanced(alg.parameterDefinition(name))
+
+    def declare_sinks(self, names) -> None:
+        """Add the output layers ``names`` (of :attr:`FLIGHT_SINKS`), in dialog order."""
+        labels = {
+            self.ZONES_OUT: (self.tr("Zones"), SOURCE_VECTOR_POLYGON),
+            self.SUBZONES: (self.tr("Sub-zones"), SOURCE_VECTOR_POLYGON),
+            self.FLIGHTS: (self.tr("Flights"), SOURCE_VECTOR_LINE),
+            self.WAYPOINTS: (self.tr("Waypoints"), SOURCE_VECTOR_POINT),
+            self.VIEWS: (self.tr("Optimised views"), SOURCE_VECTOR_POINT),
+        }
+        for name in self.FLIGHT_SINKS:
+            if name in names:
+                label, kind = labels[name]
+                self.alg.addParameter(QgsProcessingParameterFeatureSink(name, label, kind))
+
+    def declare_report(self) -> None:
+        """Add the optional JSON ``REPORT`` and the ``FLIGHT_COUNT`` output."""
+        self.alg.addParameter(
+            QgsProcessingParameterFileDestination(
+                self.REPORT,
+                self.tr("Report"),
+                fileFilter=self.tr("JSON files (*.json)"),
+                optional=True,
+                createByDefault=False,
+            )
+        )
+        self.alg.addOutput(QgsProcessingOutputNumber(self.FLIGHT_COUNT, self.tr("Number of flights")))
+
+    # -----------------------------------------------------------------------------------------
+    def positive(self, parameters, name, context, optional=False) -> float | None:
+        """A number parameter that must be > 0 (``None`` when optional and empty)."""
+        alg = self.alg
+        value = (
+            optional_double(alg, parameters, name, context)
+            if optional
+            else alg.parameterAsDouble(parameters, name, context)
+        )
+        if value is not None and not value > 0:
+            raise InputError(f"{name} must be > 0, got {value:g}")
+        return value
+
+    def drone(self, parameters, context):
+        """The core ``Drone``: the DRONE preset with ENDURANCE_MIN/RESERVE_MIN when given."""
+        from ...core.drones import drone_preset
+
+        alg = self.alg
+        drone = drone_preset(alg.parameterAsEnumString(parameters, self.DRONE, context) or _DEFAULT_DRONE)
+        changes = {}
+        for name, attr in ((self.ENDURANCE_MIN, "endurance_min"), (self.RESERVE_MIN, "reserve_min")):
+            value = optional_double(alg, parameters, name, context) if self._declared(name) else None
+            if value is not None:
+                changes[attr] = value
+        if changes:
+            try:
+                drone = drone.with_(**changes)
+            except InputError as exc:
+                raise InputError(f"{self.ENDURANCE_MIN}/{self.RESERVE_MIN}: {exc}") from None
+        return drone
+
+    def settings(self, parameters, context) -> dict:
+        """Everything of the flight options that needs no site, checked before it is built:
+        ``drone``, ``n_drones``, ``flight`` (FlightOptions) and ``zones`` (ZoneOptions), the
+        keywords of ``FlightPlanOptions``."""
+        from ...core.trajectory import FlightOptions
+        from ...core.zones import ZoneOptions
+
+        alg = self.alg
+        n_drones = alg.parameterAsInt(parameters, self.DRONES, context) if self._declared(self.DRONES) else 1
+        if n_drones < 1:
+            raise InputError(f"{self.DRONES} must be >= 1, got {n_drones}")
+        flight = {}
+        if self._declared(self.SHOT_TIME):
+            shot = alg.parameterAsDouble(parameters, self.SHOT_TIME, context)
+            if shot < 0:
+                raise InputError(f"{self.SHOT_TIME} must be >= 0, got {shot:g}")
+            flight["shot_time_s"] = shot
+        if self._declared(self.SPEED):
+            flight["speed"] = self.positive(parameters, self.SPEED, context, optional=True)
+        if self._declared(self.PHOTO_INTERVAL):
+            flight["photo_interval_s"] = self.positive(parameters, self.PHOTO_INTERVAL, context)
+        zones = {}
+        if self._declared(self.SUBZONE_AREA):
+            zones["subzone_building_area"] = self.positive(parameters, self.SUBZONE_AREA, context)
+        return {
+            "drone": self.drone(parameters, context),
+            "n_drones": n_drones,
+            "flight": FlightOptions(**flight),
+            "zones": ZoneOptions(**zones),
+        }
+
+    def source(self, parameters, name, context, feedback):
+        """(shapely geometries, pyproj CRS) of an optional vector parameter; ``None`` if empty."""
+        from ...core.geo import parse_crs
+
+        alg = self.alg
+        source = alg.parameterAsSource(parameters, name, context)
+        if source is None:
+            if parameters.get(name) not in (None, ""):
+                raise QgsProcessingException(alg.invalidSourceError(parameters, name))
+            return None
+        geoms, wkt = qgis_io.geometries_from_source(source, feedback.isCanceled)
+        return geoms, parse_crs(wkt, name)
+
+    def zones_and_takeoffs(self, parameters, context, feedback, site, n_drones):
+        """User zones and take-off points in the model's local frame (``None`` when not given)."""
+        import shapely
+
+        frame = site.model.frame
+        zones = takeoffs = None
+        read = self.source(parameters, self.ZONES, context, feedback) if self._declared(self.ZONES) else None
+        if read is not None:
+            geoms, crs = read
+            zones = [frame.geometry_from_crs(crs, g) for g in geoms]
+            if not zones:
+                raise InputError(f"{self.ZONES}: the layer has no zone polygons")
+        read = self.source(parameters, self.TAKEOFF, context, feedback) if self._declared(self.TAKEOFF) else None
+        if read is not None:
+            geoms, crs = read
+            points = [p for g in geoms for p in shapely.get_parts(g) if not p.is_empty]
+            takeoffs = [frame.from_crs(crs, [p.x], [p.y])[0, :2] for p in points]
+            n_zones = len(zones) if zones is not None else n_drones
+            if len(takeoffs) not in (1, n_zones):
+                raise InputError(
+                    f"{self.TAKEOFF}: {len(takeoffs)} points for {n_zones} zones; give one point "
+                    f"for all zones or one per zone"
+                )
+        return zones, takeoffs
+
+    # -----------------------------------------------------------------------------------------
+    def plan_site(self, parameters, context, feedback, end: float = 1.0) -> PlannedSite:
+        """Site -> optimised views -> flights (``ovp:planflights``), progress 0..``end``.
+
+        Reads the site, view and flight parameters (all checked before the site is built) and
+        writes nothing.  Raises ``Cancelled`` when the feedback is cancelled.
+        """
+        from ...core.plan import FlightPlanOptions, plan_flights
+        from ...core.planviews import plan_views
+        from ...core.site import build_site
+
+        alg = self.alg
+        view_options = ViewParameters(alg).read(parameters, context)
+        settings = self.settings(parameters, context)
+        site_params = SiteParameters(alg)
+        inputs, site_options = site_params.read(parameters, context, feedback)
+        prog = qgis_io.progress_for(feedback).sub(0.0, end)
+        timings = {}
+        t = time.perf_counter()
+        site = build_site(inputs, site_options, progress=prog.sub(0.0, 0.05))
+        timings["rough_model"] = round(time.perf_counter() - t, 3)
+        site_params.report_model(site.model, feedback)
+        zones, takeoffs = self.zones_and_takeoffs(parameters, context, feedback, site, settings["n_drones"])
+        options = FlightPlanOptions(
+            **settings, user_zones=zones, takeoffs=takeoffs, seed=view_options.seed
+        )
+        plan = plan_views(site, view_options, progress=prog.sub(0.05, 0.95))
+        feedback.pushInfo(
+            self.tr("{0} optimised views; {1} % of the evaluation points at level I.").format(
+                len(plan.views), f"{float(plan.report['levels']['I']['percent']):g}"
+            )
+        )
+        t = time.perf_counter()
+        fplan = plan_flights(site, plan.views, options, progress=prog.sub(0.95, 1.0))
+        timings["flights"] = round(time.perf_counter() - t, 3)
+        if fplan.views is not None:
+            # views moved to keep the drones apart: the layers and levels are of the flown views
+            from ...core.planviews import reevaluate
+
+            plan = reevaluate(site, plan, fplan.views, view_options.camera)
+        self.report_zones(fplan, feedback)
+        if feedback.isCanceled():
+            raise Cancelled()
+        return PlannedSite(site, plan, options, fplan, timings)
+
+    def layers(self, site, views, fplan, drone_name: str, names, view_ids=None) -> dict:
+        """The core layers of ``names`` (of :attr:`FLIGHT_SINKS`): ``{name: (Layer, wkb type)}``.
+
+        ``view_ids`` (one per view) replaces the view indices of the waypoints' ``view_id``,
+        so that they name the features of a views layer that was read in.
+        """
+        from ...core.plan import flights_layers, zones_layers
+
+        out = {}
+        if self.ZONES_OUT in names or self.SUBZONES in names:
+            zl, sl = zones_layers(site, fplan)
+            out[self.ZONES_OUT] = (zl, WKB_MULTIPOLYGON)
+            out[self.SUBZONES] = (sl, WKB_MULTIPOLYGON)
+        if self.FLIGHTS in names or self.WAYPOINTS in names:
+            fl, wl = flights_layers(site, views, fplan, drone_name)
+            if view_ids is not None:
+                wl.columns["view_id"] = [
+                    int(view_ids[v]) if v >= 0 else -1 for v in wl.columns["view_id"]
+                ]
+            out[self.FLIGHTS] = (fl, WKB_LINESTRINGZ)
+            out[self.WAYPOINTS] = (wl, WKB_POINTZ)
+        if self.VIEWS in names:
+            out[self.VIEWS] = (views_layer(site.model, views), WKB_POINTZ)
+        return {name: out[name] for name in self.FLIGHT_SINKS if name in names}
+
+    def write(self, parameters, context, layers: dict, report: dict | None, fplan) -> dict:
+        """Write ``layers`` (of :meth:`layers`) to their sinks and ``report`` to REPORT when
+        asked for; the results with FLIGHT_COUNT."""
+        alg = self.alg
+        results = {}
+        for param, (layer, geometry_type) in layers.items():
+            results[param] = qgis_io.write_layer(
+                alg, parameters, param, context, layer, geometry_type=geometry_type
+            )
+        report_path = alg.parameterAsFileOutput(parameters, self.REPORT, context)
+        if report_path and report is not None:
+            results[self.REPORT] = qgis_io.write_json(report_path, report, self.REPORT)
+        results[self.FLIGHT_COUNT] = len(fplan.flights)
+        return results
+
+    def report_zones(self, fplan, feedback) -> None:
+        """One line per zone, to the log."""
+        for z in fplan.report["zones"]:
+            feedback.pushInfo(
+                self.tr(
+                    "Zone {0}: {1} m2, {2} flights, {3} km, {4} min, {5} view and {6} interpolated "
+                    "images."
+                ).format(
+                    z["id"], f"{z['area_m2']:.0f}", z["flights_count"],
+                    f"{z['trajectory_length_m'] / 1000:.2f}", f"{z['planned_time_min']:.1f}",
+                    z["view_images"], z["interpolated_images"],
+                )
+            )
+
+
+class PlanFlightsAlgorithm(SiteParameterNames, ViewParameterNames, FlightParameterNames, OvpAlgorithm):
+    """Site -> optimised views -> zones, sub-zones, flights and waypoints per drone, report.
+
+    The site parameters are those of ``ovp:roughmodel`` (:mod:`..site_params`), the camera and
+    view parameters those of ``ovp:planviews`` (:mod:`..view_params`), the zone and flight
+    parameters those of :class:`FlightParameters`.
+    """
 
     def name(self) -> str:
         return "planflights"
@@ -123,228 +498,22 @@ class PlanFlightsAlgorithm(SiteParameterNames, ViewParameterNames, OvpAlgorithm)
     def initAlgorithm(self, config=None):
         SiteParameters(self).declare()
         ViewParameters(self).declare()
-        add_number(self, self.DRONES, self.tr("Number of drones (zones)"), 1, 0, integer=True)
-        self.addParameter(
-            QgsProcessingParameterEnum(
-                self.DRONE,
-                self.tr("Drone"),
-                options=DRONE_CHOICES,
-                defaultValue=_DEFAULT_DRONE,
-                usesStaticStrings=True,
-            )
-        )
-        self.addParameter(
-            QgsProcessingParameterFeatureSource(
-                self.ZONES, self.tr("Your own zones (polygons; empty: automatic)"),
-                [SOURCE_VECTOR_POLYGON], optional=True,
-            )
-        )
-        self.addParameter(
-            QgsProcessingParameterFeatureSource(
-                self.TAKEOFF, self.tr("Take-off points (one for all zones or one per zone)"),
-                [SOURCE_VECTOR_POINT], optional=True,
-            )
-        )
-        advanced = [
-            add_number(
-                self, self.ENDURANCE_MIN, self.tr("Battery endurance (min; empty: the drone's)"),
-                None, 0.0, optional=True,
-            ),
-            add_number(
-                self, self.RESERVE_MIN, self.tr("Battery reserve at landing (min; empty: the drone's)"),
-                None, 0.0, optional=True,
-            ),
-            add_number(
-                self, self.SPEED, self.tr("Cruise speed (m/s; empty: the drone's)"), None, 0.0,
-                optional=True,
-            ),
-            add_number(
-                self, self.PHOTO_INTERVAL, self.tr("Seconds between photos on survey legs"), 3.0, 0.0
-            ),
-            add_number(self, self.SHOT_TIME, self.tr("Hover per view for the shot (s)"), 2.0, 0.0),
-            add_number(
-                self, self.SUBZONE_AREA, self.tr("Building footprint per sub-zone (m2)"), 20000.0, 0.0
-            ),
-        ]
-        for param in advanced:
-            set_advanced(param)
-
-        for name, label, kind in (
-            (self.ZONES_OUT, self.tr("Zones"), SOURCE_VECTOR_POLYGON),
-            (self.SUBZONES, self.tr("Sub-zones"), SOURCE_VECTOR_POLYGON),
-            (self.FLIGHTS, self.tr("Flights"), SOURCE_VECTOR_LINE),
-            (self.WAYPOINTS, self.tr("Waypoints"), SOURCE_VECTOR_POINT),
-            (self.VIEWS, self.tr("Optimised views"), SOURCE_VECTOR_POINT),
-        ):
-            self.addParameter(QgsProcessingParameterFeatureSink(name, label, kind))
-        self.addParameter(
-            QgsProcessingParameterFileDestination(
-                self.REPORT,
-                self.tr("Report"),
-                fileFilter=self.tr("JSON files (*.json)"),
-                optional=True,
-                createByDefault=False,
-            )
-        )
-        self.addOutput(QgsProcessingOutputNumber(self.FLIGHT_COUNT, self.tr("Number of flights")))
+        flight = FlightParameters(self)
+        flight.declare()
+        flight.declare_sinks(self.FLIGHT_SINKS)
+        flight.declare_report()
 
     # -----------------------------------------------------------------------------------------
     def processAlgorithm(self, parameters, context, feedback):
         return self.guarded(parameters, context, feedback, self.tr("Cancelled: no outputs were written."))
 
-    def _positive(self, parameters, name, context, optional=False) -> float | None:
-        value = (
-            optional_double(self, parameters, name, context)
-            if optional
-            else self.parameterAsDouble(parameters, name, context)
-        )
-        if value is not None and not value > 0:
-            raise InputError(f"{name} must be > 0, got {value:g}")
-        return value
-
-    def _drone(self, parameters, context):
-        from ...core.drones import drone_preset
-
-        drone = drone_preset(self.parameterAsEnumString(parameters, self.DRONE, context) or _DEFAULT_DRONE)
-        changes = {}
-        for name, attr in ((self.ENDURANCE_MIN, "endurance_min"), (self.RESERVE_MIN, "reserve_min")):
-            value = optional_double(self, parameters, name, context)
-            if value is not None:
-                changes[attr] = value
-        if changes:
-            try:
-                drone = drone.with_(**changes)
-            except InputError as exc:
-                raise InputError(f"{self.ENDURANCE_MIN}/{self.RESERVE_MIN}: {exc}") from None
-        return drone
-
-    def _flight_settings(self, parameters, context) -> dict:
-        """Everything of the flight options that needs no site, checked before it is built."""
-        from ...core.trajectory import FlightOptions
-        from ...core.zones import ZoneOptions
-
-        n_drones = self.parameterAsInt(parameters, self.DRONES, context)
-        if n_drones < 1:
-            raise InputError(f"{self.DRONES} must be >= 1, got {n_drones}")
-        shot = self.parameterAsDouble(parameters, self.SHOT_TIME, context)
-        if shot < 0:
-            raise InputError(f"{self.SHOT_TIME} must be >= 0, got {shot:g}")
-        return {
-            "drone": self._drone(parameters, context),
-            "n_drones": n_drones,
-            "flight": FlightOptions(
-                speed=self._positive(parameters, self.SPEED, context, optional=True),
-                photo_interval_s=self._positive(parameters, self.PHOTO_INTERVAL, context),
-                shot_time_s=shot,
-            ),
-            "zones": ZoneOptions(
-                subzone_building_area=self._positive(parameters, self.SUBZONE_AREA, context)
-            ),
-        }
-
-    def _source(self, parameters, name, context, feedback):
-        """(shapely geometries, pyproj CRS) of an optional vector parameter; ``None`` if empty."""
-        from ...core.geo import parse_crs
-
-        source = self.parameterAsSource(parameters, name, context)
-        if source is None:
-            if parameters.get(name) not in (None, ""):
-                raise QgsProcessingException(self.invalidSourceError(parameters, name))
-            return None
-        geoms, wkt = qgis_io.geometries_from_source(source, feedback.isCanceled)
-        return geoms, parse_crs(wkt, name)
-
-    def _zones_and_takeoffs(self, parameters, context, feedback, site, n_drones):
-        """User zones and take-off points in the model's local frame (``None`` when not given)."""
-        import shapely
-
-        frame = site.model.frame
-        zones = takeoffs = None
-        read = self._source(parameters, self.ZONES, context, feedback)
-        if read is not None:
-            geoms, crs = read
-            zones = [frame.geometry_from_crs(crs, g) for g in geoms]
-            if not zones:
-                raise InputError(f"{self.ZONES}: the layer has no zone polygons")
-        read = self._source(parameters, self.TAKEOFF, context, feedback)
-        if read is not None:
-            geoms, crs = read
-            points = [p for g in geoms for p in shapely.get_parts(g) if not p.is_empty]
-            takeoffs = [frame.from_crs(crs, [p.x], [p.y])[0, :2] for p in points]
-            n_zones = len(zones) if zones is not None else n_drones
-            if len(takeoffs) not in (1, n_zones):
-                raise InputError(
-                    f"{self.TAKEOFF}: {len(takeoffs)} points for {n_zones} zones; give one point "
-                    f"for all zones or one per zone"
-                )
-        return zones, takeoffs
-
     def _run(self, parameters, context, feedback):
-        from ...core.plan import FlightPlanOptions, flights_layers, plan_flights, zones_layers
-        from ...core.planviews import plan_views
-        from ...core.site import build_site
-
-        view_options = ViewParameters(self).read(parameters, context)
-        settings = self._flight_settings(parameters, context)
-        site_params = SiteParameters(self)
-        inputs, site_options = site_params.read(parameters, context, feedback)
-        prog = qgis_io.progress_for(feedback)
-        timings = {}
-        t = time.perf_counter()
-        site = build_site(inputs, site_options, progress=prog.sub(0.0, 0.05))
-        timings["rough_model"] = round(time.perf_counter() - t, 3)
-        site_params.report_model(site.model, feedback)
-        zones, takeoffs = self._zones_and_takeoffs(parameters, context, feedback, site, settings["n_drones"])
-        options = FlightPlanOptions(
-            **settings, user_zones=zones, takeoffs=takeoffs, seed=view_options.seed
-        )
-        plan = plan_views(site, view_options, progress=prog.sub(0.05, 0.95))
-        feedback.pushInfo(
-            self.tr("{0} optimised views; {1} % of the evaluation points at level I.").format(
-                len(plan.views), f"{float(plan.report['levels']['I']['percent']):g}"
-            )
-        )
-        t = time.perf_counter()
-        fplan = plan_flights(site, plan.views, options, progress=prog.sub(0.95, 1.0))
-        timings["flights"] = round(time.perf_counter() - t, 3)
-        self._report(fplan, feedback)
-        if feedback.isCanceled():
-            raise Cancelled()
-
+        flight = FlightParameters(self)
+        planned = flight.plan_site(parameters, context, feedback)
         feedback.setProgress(100)
         # Nothing is written before this point, so a cancelled run leaves no outputs.
-        zl, sl = zones_layers(site, fplan)
-        fl, wl = flights_layers(site, plan.views, fplan, options.drone.name)
-        results = {}
-        for param, layer, geometry_type in (
-            (self.ZONES_OUT, zl, WKB_MULTIPOLYGON),
-            (self.SUBZONES, sl, WKB_MULTIPOLYGON),
-            (self.FLIGHTS, fl, WKB_LINESTRINGZ),
-            (self.WAYPOINTS, wl, WKB_POINTZ),
-            (self.VIEWS, views_layer(site.model, plan.views), WKB_POINTZ),
-        ):
-            results[param] = qgis_io.write_layer(
-                self, parameters, param, context, layer, geometry_type=geometry_type
-            )
-        report_path = self.parameterAsFileOutput(parameters, self.REPORT, context)
-        if report_path:
-            report = dict(plan.report)
-            report.update(fplan.report)
-            report["timings_s"] = {**plan.report["timings_s"], **timings}
-            results[self.REPORT] = qgis_io.write_json(report_path, report, self.REPORT)
-        results[self.FLIGHT_COUNT] = len(fplan.flights)
-        return results
-
-    def _report(self, fplan, feedback) -> None:
-        """One line per zone, to the log."""
-        for z in fplan.report["zones"]:
-            feedback.pushInfo(
-                self.tr(
-                    "Zone {0}: {1} m2, {2} flights, {3} km, {4} min, {5} view and {6} interpolated "
-                    "images."
-                ).format(
-                    z["id"], f"{z['area_m2']:.0f}", z["flights_count"],
-                    f"{z['trajectory_length_m'] / 1000:.2f}", f"{z['planned_time_min']:.1f}",
-                    z["view_images"], z["interpolated_images"],
-                )
-            )
+        layers = flight.layers(
+            planned.site, planned.view_plan.views, planned.fplan, planned.options.drone.name,
+            self.FLIGHT_SINKS,
+        )
+        return flight.write(parameters, context, layers, planned.report(), planned.fplan)

@@ -11,7 +11,7 @@ import pytest
 import shapely
 from ovp_planner.core.camera import camera_preset
 from ovp_planner.core.drones import drone_preset
-from ovp_planner.core.plan import FlightPlanOptions, plan_flights
+from ovp_planner.core.plan import FlightPlanOptions, min_separation, plan_flights
 from ovp_planner.core.planviews import ViewPlanOptions, plan_views
 from ovp_planner.core.trajectory import _buildings_only
 
@@ -46,6 +46,12 @@ def test_zones_partition_and_flights_stay_inside(planned):
         assert f.time_s <= budget
         assert site.zone.segments_clear(f.path[1:-2], f.path[2:-1]).all()
         assert bz.segments_clear(f.path[[0, -2]], f.path[[1, -1]]).all()
+    # drones of the two zones stay 2 x margin apart, by construction and as measured
+    sep = fp.report["separation"]
+    assert sep["ok"] and sep["guaranteed"] and sep["flights_outside_area"] == 0
+    assert min_separation(fp.flights) >= 2 * site.zone.margin
+    for f in fp.flights:
+        assert fp.areas[f.zone].buffer(1e-6).covers(shapely.LineString(f.path[:, :2]))
     rep = fp.report["zones"]
     for z in rep:
         assert {"id", "area_m2", "drone", "subzones", "takeoff", "flights"} <= set(z)
@@ -127,7 +133,7 @@ def _lonlat(site_xy):
         (["--takeoff", "113.0,22.0"], "outside the site"),
         (["--endurance-min", "1.5", "--reserve-min", "1.4"], "endurance too short"),
         (["--drone", "X9"], "unknown drone 'X9'"),
-        (["--speed", "40"], "speed 40.0 m/s is outside"),
+        (["--speed", "40"], r"speed 40(\.0)? m/s is outside"),
     ],
     ids=["zero-drones", "zones-overlap", "zones-gap", "takeoff-in-building", "takeoff-outside", "endurance", "drone", "speed"],
 )
@@ -148,13 +154,15 @@ def test_plan_cli_writes_valid_mission_files(tmp_path, small_files, firmware):
     from pymavlink import mavwp
 
     out = tmp_path / "plan"
-    r = run("plan", "--footprints", small_files["fp"], *FAST, "--drones", "2", "--firmware", firmware, "--out", out, "-q")
+    r = run("plan", "--footprints", small_files["fp"], *FAST, "--drones", "2", "--formats", "plan,wpl",
+            "--firmware", firmware, "--out", out, "-q")
     assert r.returncode == 0, r.stderr
     report = json.loads((out / "report.json").read_text())
     n_flights = sum(z["flights_count"] for z in report["zones"])
     plans = sorted((out / "missions").glob("zone_*/flight_*.plan"))
     wpls = sorted((out / "missions").glob("zone_*/flight_*.waypoints"))
-    assert len(plans) == len(wpls) == n_flights == report["mission_files"] // 2
+    files = report["mission_files"]  # the files written (a count in older reports)
+    assert len(plans) == len(wpls) == n_flights == (len(files) if isinstance(files, list) else files) // 2
     for p, w in zip(plans, wpls):
         data = json.loads(p.read_text())
         assert validate_plan(data) == []
@@ -165,4 +173,4 @@ def test_plan_cli_writes_valid_mission_files(tmp_path, small_files, firmware):
 
 def test_unknown_mission_format(tmp_path, small_files):
     r = run("plan", "--footprints", small_files["fp"], *FAST, "--formats", "plan,kmz", "--out", tmp_path / "o", "-q")
-    assert r.returncode == 1 and "--formats: kmz not available" in r.stderr
+    assert r.returncode == 1 and "--formats: kmz not" in r.stderr

@@ -142,6 +142,29 @@ def test_partition_random_sites(seed):
     assert all(z.n_views >= 1 for z in plan.zones)
 
 
+@pytest.mark.parametrize("seed", range(20))
+def test_border_margin_keeps_the_partition_and_the_balance(seed):
+    """Cuts placed away from views: still a partition, work within the tolerance, fewer views
+    near the border of two zones."""
+    extent, xy, work, buildings, n_zones, opts = _random_site(2000 + seed)
+    margin, tol = 5.0, 0.02
+    bopts = ZoneOptions(subzone_building_area=opts.subzone_building_area, cut_axis=opts.cut_axis,
+                        border_margin=margin, balance_tolerance=tol)
+    plan = make_zones(extent, xy, work, n_zones, buildings, bopts)
+    _check_plan(plan, extent, xy, work, buildings, bopts)
+    assert all(z.n_views >= 1 for z in plan.zones)
+    exact = make_zones(extent, xy, work, 2, buildings, opts)
+    moved = make_zones(extent, xy, work, 2, buildings, bopts)
+
+    def near(p):
+        border = p.zones[0].polygon.intersection(p.zones[1].polygon)
+        return int((shapely.distance(border, shapely.points(xy)) < margin).sum())
+
+    assert near(moved) <= near(exact)
+    err_exact = abs(exact.zones[0].work_s - work.sum() / 2)
+    assert abs(moved.zones[0].work_s - work.sum() / 2) <= max(err_exact, tol * work.sum()) + 1e-9
+
+
 @pytest.mark.parametrize("seed", range(10))
 def test_user_zones_partition(seed):
     """make_zones' own polygons fed back as user zones give the same assignment."""

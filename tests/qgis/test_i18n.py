@@ -67,7 +67,8 @@ def test_ts_is_complete():
     # the algorithms (processing/site_params.py, processing/view_params.py)
     assert contexts == {
         "OvpPlugin", "OvpProvider", "SiteParameters", "ViewParameters", "RoughModelAlgorithm",
-        "PlanViewsAlgorithm", "PlanFlightsAlgorithm",
+        "PlanViewsAlgorithm", "PlanFlightsAlgorithm", "FlightParameters", "MissionParameters",
+        "ZonesAlgorithm", "TrajectoriesAlgorithm", "ExportMissionsAlgorithm", "FullPipelineAlgorithm",
     }
     for (ctx, src), tr in msgs.items():
         assert tr is not None and (tr.text or "").strip(), f"{ctx}: {src!r} has no translation"

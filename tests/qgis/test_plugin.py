@@ -15,6 +15,8 @@ except ImportError:
 
 pytestmark = pytest.mark.qgis
 
+ALGORITHMS = ["ovp:exportmissions", "ovp:fullpipeline", "ovp:planflights", "ovp:planviews", "ovp:roughmodel", "ovp:trajectories", "ovp:zones"]
+
 
 def _registry():
     return QgsApplication.processingRegistry()
@@ -31,7 +33,7 @@ def test_class_factory_registers_provider_and_unload_removes_it(qgis_processing)
         provider = _registry().providerById("ovp")
         assert provider is not None
         assert provider.name() == "OVP Planner"
-        assert sorted(a.id() for a in provider.algorithms()) == ["ovp:planflights", "ovp:planviews", "ovp:roughmodel"]
+        assert sorted(a.id() for a in provider.algorithms()) == ALGORITHMS
         alg = _registry().algorithmById("ovp:roughmodel")
         assert alg is not None
         assert alg.name() == "roughmodel"
@@ -136,7 +138,7 @@ def test_action_opens_processing_toolbox_filtered_to_provider(qgis_processing, q
         plugin.actions[0].trigger()
         assert toolbox.searchBox.text() == TOOLBOX_FILTER == "ovp:"
         assert toolbox.isVisible() or not toolbox.isHidden()
-        assert sorted(_visible_algorithms(toolbox)) == ["ovp:planflights", "ovp:planviews", "ovp:roughmodel"]
+        assert sorted(_visible_algorithms(toolbox)) == ALGORITHMS
     finally:
         plugin.unload()
         toolbox.setParent(None)

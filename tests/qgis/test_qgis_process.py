@@ -289,3 +289,102 @@ def test_run_planviews_error_names_the_parameter(qp, tmp_path):
     assert errors == ["ERROR:\tOVERLAP: overlap must be in (0, 1), got 1.5"], res.stderr
     assert "Traceback" not in res.stderr
     assert not views.exists()
+
+
+# ---------------------------------------------------------------------------------------------
+# ovp:zones, ovp:trajectories, ovp:exportmissions: chained through files, as a planner would
+
+
+@pytest.fixture(scope="module")
+def tiny_views(qp, tmp_path_factory) -> dict[str, str]:
+    """The tiny site and its optimised views, written by ``ovp:planviews`` through qgis_process."""
+    root = tmp_path_factory.mktemp("tiny_views")
+    src = _tiny_site_gpkg(root / "tiny_site.gpkg")
+    views = root / "views.gpkg"
+    res = qp("run", "ovp:planviews", "--", f"INPUT={src}", "HEIGHT_FIELD=height", *FAST_VIEWS,
+             f"VIEWS={views}", f"INITIAL_VIEWS={root / 'i.gpkg'}", f"MODEL_POINTS={root / 'm.gpkg'}")
+    assert res.returncode == 0, res.stderr
+    return {"site": src, "views": str(views)}
+
+
+def test_help_lists_zones_and_export_parameters(qp):
+    res = qp("help", "ovp:zones")
+    assert res.returncode == 0, res.stderr
+    for name in ("INPUT", "VIEWS", "DRONES", "DRONE", "ZONES", "SPEED", "SHOT_TIME", "SUBZONE_AREA",
+                 "ZONES_OUT", "SUBZONES", "VIEWS_OUT", "ZONE_COUNT"):
+        assert name in res.stdout, name
+    res = qp("help", "ovp:exportmissions")
+    assert res.returncode == 0, res.stderr
+    for name in ("WAYPOINTS", "FORMATS", "FIRMWARE", "DRONE", "CAMERA", "SPEED", "SHOT_TIME", "HEIGHT_REF",
+                 "VERTICAL_DATUM", "GEOID", "MISSIONS", "FILE_COUNT"):
+        assert name in res.stdout, name
+    listed = qp("list")
+    for alg in ("ovp:zones", "ovp:trajectories", "ovp:exportmissions", "ovp:fullpipeline"):
+        assert alg in listed.stdout, alg
+
+
+def test_run_zones_tiny_site(qp, tiny_views, tmp_path):
+    out = {k: tmp_path / f"{k.lower()}.gpkg" for k in ("ZONES_OUT", "SUBZONES", "VIEWS_OUT")}
+    res = qp("--json", "run", "ovp:zones", "--", f"INPUT={tiny_views['site']}", "HEIGHT_FIELD=height",
+             f"VIEWS={tiny_views['views']}", "DRONES=2", "DRONE=P4RTK", "SUBZONE_AREA=500",
+             *(f"{k}={v}" for k, v in out.items()))
+    assert res.returncode == 0, res.stderr
+    results = json.loads(res.stdout)["results"]
+    assert results["ZONE_COUNT"] == 2
+    assert _count(str(out["ZONES_OUT"])) == 2
+    assert _count(str(out["SUBZONES"])) >= 2  # 1200 m2 of roofs, at most 500 per sub-zone
+    assert _count(str(out["VIEWS_OUT"])) == _count(tiny_views["views"])
+    from osgeo import ogr
+
+    ds = ogr.Open(str(out["VIEWS_OUT"]))
+    try:
+        layer = ds.GetLayer(0)
+        assert {f.GetField("zone") for f in layer} == {1, 2}
+    finally:
+        ds = None  # noqa: F841
+    assert "Traceback" not in res.stderr
+
+
+def test_run_zones_error_is_one_line(qp, tiny_views, tmp_path):
+    res = qp("run", "ovp:zones", "--", f"INPUT={tiny_views['site']}", "HEIGHT_FIELD=height",
+             f"VIEWS={tiny_views['views']}", "DRONES=0", f"ZONES_OUT={tmp_path / 'z.gpkg'}",
+             f"SUBZONES={tmp_path / 's.gpkg'}", f"VIEWS_OUT={tmp_path / 'v.gpkg'}")
+    assert res.returncode == 1
+    errors = [ln for ln in res.stderr.splitlines() if ln.startswith("ERROR:")]
+    assert errors == ["ERROR:\tDRONES must be >= 1, got 0"], res.stderr
+    assert not (tmp_path / "z.gpkg").exists()
+
+
+def test_run_trajectories_then_exportmissions(qp, tiny_views, tmp_path):
+    wps = tmp_path / "waypoints.gpkg"
+    res = qp("--json", "run", "ovp:trajectories", "--", f"INPUT={tiny_views['site']}", "HEIGHT_FIELD=height",
+             f"VIEWS={tiny_views['views']}", "DRONES=2", "DRONE=QUAD", f"FLIGHTS={tmp_path / 'f.gpkg'}",
+             f"WAYPOINTS={wps}")
+    assert res.returncode == 0, res.stderr
+    n_flights = json.loads(res.stdout)["results"]["FLIGHT_COUNT"]
+    assert n_flights >= 2 and _count(str(tmp_path / "f.gpkg")) == n_flights
+    missions = tmp_path / "missions"
+    # several formats: the parameter repeated (qgis_process makes a list of it)
+    res = qp("--json", "run", "ovp:exportmissions", "--", f"WAYPOINTS={wps}", "FORMATS=plan", "FORMATS=wpl",
+             "FIRMWARE=ardupilot", "DRONE=QUAD", f"MISSIONS={missions}")
+    assert res.returncode == 0, res.stderr
+    results = json.loads(res.stdout)["results"]
+    files = sorted(p.relative_to(missions).as_posix() for p in missions.rglob("*") if p.is_file())
+    assert results["FILE_COUNT"] == len(files) == 2 * n_flights
+    assert Path(results["MISSIONS"]).resolve() == missions.resolve()
+    assert {Path(f).suffix for f in files} == {".plan", ".waypoints"}
+    assert all(f.startswith("zone_") and "/flight_" in f for f in files)
+    from ovp_planner.core.missions.qgc import read_plan, validate_plan
+
+    plan = next(missions.rglob("*.plan"))
+    assert read_plan(plan)
+    assert validate_plan(json.loads(plan.read_text(encoding="utf-8"))) == []
+    # a format the drone cannot fly: one line, nothing written
+    bad = tmp_path / "bad"
+    res = qp("run", "ovp:exportmissions", "--", f"WAYPOINTS={wps}", "FORMATS=wpml", "DRONE=QUAD",
+             f"MISSIONS={bad}")
+    assert res.returncode == 1
+    errors = [ln for ln in res.stderr.splitlines() if ln.startswith("ERROR:")]
+    assert len(errors) == 1 and "QUAD" in errors[0], res.stderr
+    assert not bad.exists() or not any(bad.rglob("*.kmz"))
+    assert "Traceback" not in res.stderr

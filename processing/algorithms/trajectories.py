@@ -1,0 +1,132 @@
+"""``ovp:trajectories``: flights and waypoints per battery for given views (OVP paper section
+3.4), in given zones or automatic ones; no view planning."""
+
+from __future__ import annotations
+
+import time
+
+from qgis.core import QgsProcessingException, QgsProcessingParameterFeatureSource
+
+from ...core.errors import Cancelled
+from .. import qgis_io
+from ..compat import SOURCE_VECTOR_POINT
+from ..site_params import SiteParameterNames, SiteParameters
+from .base import OvpAlgorithm
+from .planflights import FlightParameterNames, FlightParameters
+
+__all__ = ["TrajectoriesAlgorithm"]
+
+
+class TrajectoriesAlgorithm(SiteParameterNames, FlightParameterNames, OvpAlgorithm):
+    """Site + views layer (+ zones, take-off points) -> Flights, Waypoints, report.
+
+    The flight parameters are those of ``ovp:planflights`` (:class:`FlightParameters`); the
+    views are read with :func:`..qgis_io.views_from_source` and flown by
+    ``core.plan.plan_flights`` as they are.
+    """
+
+    SINKS = (FlightParameterNames.FLIGHTS, FlightParameterNames.WAYPOINTS)
+
+    def name(self) -> str:
+        return "trajectories"
+
+    def displayName(self) -> str:
+        return self.tr("Plan trajectories for views")
+
+    def group(self) -> str:
+        return self.tr("Flights")
+
+    def groupId(self) -> str:
+        return "flights"
+
+    def tags(self):
+        return ["ovp", "uav", "drone", "photogrammetry", "flight planning", "flights",
+                "trajectories", "waypoints", "battery", "take-off", "zones", "views"]
+
+    def shortHelpString(self) -> str:
+        return self.tr(
+            "Plans the flights that take given views (OVP), per zone and per battery, without "
+            "planning views: the views are flown as they are.\n\n"
+            "Site inputs: the same as in Rough model and safe-flying zone; the flights avoid its "
+            "safe-flying zone (the safety margin and minimum height above ground).\n\n"
+            "VIEWS: the Optimised views layer of Plan optimised views or Plan flights per drone "
+            "(points with Z, the absolute height, or a z_m field; heading_deg clockwise from "
+            "north; pitch_deg, negative down; view_id, kept in the waypoints), in any CRS.\n\n"
+            "Zones: ZONES, polygons that must not overlap and must cover every view, such as the "
+            "Zones of Zones and sub-zones for drones or your own (DRONES is then not used); "
+            "empty: DRONES zones balanced by flight time, as in Plan flights per drone. Each "
+            "zone is split into sub-zones of at most SUBZONE_AREA m2 of building footprint.\n\n"
+            "Flights: in each sub-zone the views are grouped into consistent sweeps and ordered "
+            "in tours from the take-off point; the tour is cut into flights that fit one "
+            "battery (ENDURANCE_MIN less RESERVE_MIN, empty: the drone preset's), at SPEED "
+            "(empty: the preset's cruise speed), with SHOT_TIME s of hover per view. Every "
+            "flight takes off vertically, climbs, transits to its first view, returns above the "
+            "take-off point and lands; a leg that would enter the safe-flying zone becomes an "
+            "up-and-over detour. Photos are also taken every PHOTO_INTERVAL s on survey legs.\n\n"
+            "Take-off: TAKEOFF is a point layer with one point for all zones or one per zone (in "
+            "zone order); a point must lie on the site, on open ground outside the safe-flying "
+            "zone. Empty: one is chosen per zone.\n\n"
+            "Drones: P4RTK (Phantom 4 RTK), M300 (Matrice 300 RTK), M350 (Matrice 350 RTK), M3E "
+            "(Mavic 3 Enterprise), QUAD (a PX4/ArduPilot quadcopter).\n\n"
+            "Outputs, in the site's projected metre CRS: Flights, LineStringZ with absolute "
+            "heights (zone, subzone, flight, drone, length_m, time_min, views); Waypoints, "
+            "PointZ (zone, flight, sequence, action: takeoff, climb, transit, detour, photo, "
+            "return or land, heading_deg, pitch_deg, view_id: the view's view_id or -1, z_m), "
+            "the input of Export missions; an optional JSON report (zones[] with take-off "
+            "point, length, time, images and flights per zone, the separation between drones, "
+            "timings). FLIGHT_COUNT is the number of flights."
+        )
+
+    # -----------------------------------------------------------------------------------------
+    def initAlgorithm(self, config=None):
+        SiteParameters(self).declare()
+        self.addParameter(
+            QgsProcessingParameterFeatureSource(
+                self.VIEWS, self.tr("Views (points with heading_deg and pitch_deg)"),
+                [SOURCE_VECTOR_POINT],
+            )
+        )
+        flight = FlightParameters(self)
+        flight.declare(
+            zones_description=self.tr("Zones (polygons, e.g. from Zones and sub-zones; empty: automatic)")
+        )
+        flight.declare_sinks(self.SINKS)
+        flight.declare_report()
+
+    # -----------------------------------------------------------------------------------------
+    def processAlgorithm(self, parameters, context, feedback):
+        return self.guarded(parameters, context, feedback, self.tr("Cancelled: no outputs were written."))
+
+    def _run(self, parameters, context, feedback):
+        from ...core.plan import FlightPlanOptions, plan_flights
+        from ...core.site import build_site
+
+        flight = FlightParameters(self)
+        settings = flight.settings(parameters, context)
+        source = self.parameterAsSource(parameters, self.VIEWS, context)
+        if source is None:
+            raise QgsProcessingException(self.invalidSourceError(parameters, self.VIEWS))
+        site_params = SiteParameters(self)
+        inputs, site_options = site_params.read(parameters, context, feedback)
+        prog = qgis_io.progress_for(feedback)
+        timings = {}
+        t = time.perf_counter()
+        site = build_site(inputs, site_options, progress=prog.sub(0.0, 0.3))
+        timings["rough_model"] = round(time.perf_counter() - t, 3)
+        site_params.report_model(site.model, feedback)
+        views, view_ids = qgis_io.views_from_source(source, site.model.frame, self.VIEWS, feedback.isCanceled)
+        feedback.pushInfo(self.tr("{0} views to fly.").format(len(views)))
+        zones, takeoffs = flight.zones_and_takeoffs(parameters, context, feedback, site, settings["n_drones"])
+        options = FlightPlanOptions(**settings, user_zones=zones, takeoffs=takeoffs)
+        t = time.perf_counter()
+        fplan = plan_flights(site, views, options, progress=prog.sub(0.3, 1.0))
+        timings["flights"] = round(time.perf_counter() - t, 3)
+        flight.report_zones(fplan, feedback)
+        if feedback.isCanceled():
+            raise Cancelled()
+
+        feedback.setProgress(100)
+        # Nothing is written before this point, so a cancelled run leaves no outputs.
+        layers = flight.layers(site, views, fplan, options.drone.name, self.SINKS, view_ids=view_ids)
+        report = {"views": len(views), **fplan.report, "timings_s": timings}
+        return flight.write(parameters, context, layers, report, fplan)

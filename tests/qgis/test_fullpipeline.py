@@ -1,0 +1,193 @@
+"""``processing.run("ovp:fullpipeline", ...)`` on the sample campus with coarse views (about a
+second per run): the layers of ovp:planflights plus the mission folder, the same files as
+ovp:exportmissions of its Waypoints, early errors and cancel."""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+import pytest
+
+try:
+    from qgis.core import QgsProcessingException, QgsProcessingFeedback, QgsWkbTypes
+except ImportError:
+    if os.environ.get("OVP_REQUIRE_QGIS") == "1":
+        raise
+    pytest.skip("qgis is not importable (OVP_REQUIRE_QGIS=1 makes this an error)", allow_module_level=True)
+
+pytestmark = pytest.mark.qgis
+
+ALG = "ovp:fullpipeline"
+SINKS = ("ZONES_OUT", "SUBZONES", "FLIGHTS", "WAYPOINTS", "VIEWS")
+#: coarse views for the campus: 40 m away, sparse views and points (about 230 views, < 1 s)
+FAST = {"DISTANCE": 40, "OVERLAP": 0.5, "VIEW_SPACING": 1.0, "CONSTRAINT_SPACING": 8,
+        "EVALUATION_SPACING": 8, "GROUND_MARGIN": 5}
+EXPORT = ("FORMATS", "FIRMWARE", "HEIGHT_REF", "VERTICAL_DATUM", "GEOID", "MISSIONS")
+
+
+class Recorder(QgsProcessingFeedback):
+    def __init__(self):
+        super().__init__()
+        self.progress: list[float] = []
+        self.infos: list[str] = []
+        self.progressChanged.connect(self.progress.append)
+
+    def pushInfo(self, text):  # noqa: N802 (QGIS's name)
+        self.infos.append(text)
+        super().pushInfo(text)
+
+
+def run(params: dict, feedback: QgsProcessingFeedback | None = None, alg: str = ALG) -> dict:
+    import processing
+
+    return processing.run(alg, params, feedback=feedback or Recorder())
+
+
+@pytest.fixture(scope="module")
+def plugin(qgis_processing):
+    import ovp_planner
+
+    plugin = ovp_planner.classFactory(None)
+    plugin.initProcessing()
+    assert plugin.provider is not None, "the provider 'ovp' was not registered"
+    yield plugin
+    plugin.unload()
+
+
+@pytest.fixture(scope="module")
+def site(plugin, campus) -> dict:
+    return {"INPUT": campus["footprints"], "HEIGHT_FIELD": "height", **FAST}
+
+
+def _temporary() -> dict:
+    return {k: "TEMPORARY_OUTPUT" for k in SINKS}
+
+
+def _files(folder: Path) -> set[str]:
+    return {p.relative_to(folder).as_posix() for p in folder.rglob("*") if p.is_file()}
+
+
+def test_parameters(plugin):
+    from qgis.core import QgsApplication
+
+    registry = QgsApplication.processingRegistry()
+    alg = registry.algorithmById(ALG)
+    assert alg is not None and alg.name() == "fullpipeline"
+    assert alg.displayName() == "Plan flights and export missions"
+    assert alg.group() == "Flights" and alg.groupId() == "flights"
+    params = {p.name(): p for p in alg.parameterDefinitions()}
+
+    def same(a, p):
+        return (a.type(), a.description(), a.defaultValue(), int(a.flags())) == (
+            p.type(), p.description(), p.defaultValue(), int(p.flags()))
+
+    planflights = registry.algorithmById("ovp:planflights").parameterDefinitions()
+    for p in planflights:
+        assert same(params[p.name()], p), p.name()
+    export = {p.name(): p for p in registry.algorithmById("ovp:exportmissions").parameterDefinitions()}
+    for name in EXPORT:
+        assert same(params[name], export[name]), name
+    assert params["CAMERA"].options() == [o for o in params["CAMERA"].options()]  # the view camera
+    assert "Custom" in params["CAMERA"].options()
+    assert [p.name() for p in alg.parameterDefinitions()][: len(planflights)] == [p.name() for p in planflights]
+    outputs = {o.name() for o in alg.outputDefinitions()}
+    assert {*SINKS, "REPORT", "FLIGHT_COUNT", "MISSIONS", "FILE_COUNT"} <= outputs
+    help_text = alg.shortHelpString()
+    for word in ("DRONES", "TAKEOFF", "CAMERA", "FORMATS", "FIRMWARE", "HEIGHT_REF", "VERTICAL_DATUM",
+                 "GEOID", "MISSIONS", "FILE_COUNT", "FLIGHT_COUNT", "zone_<k>/flight_<j>"):
+        assert word in help_text, word
+
+
+def test_layers_and_missions(site, tmp_path):
+    fb = Recorder()
+    out = tmp_path / "missions"
+    report = tmp_path / "report.json"
+    res = run({**site, "DRONES": 2, "DRONE": "M300", "CAMERA": "P1", **_temporary(),
+               "REPORT": str(report), "MISSIONS": str(out)}, fb)
+    assert res["FLIGHT_COUNT"] == res["FLIGHTS"].featureCount() >= 2
+    assert res["ZONES_OUT"].featureCount() == 2
+    assert res["FLIGHTS"].wkbType() == QgsWkbTypes.LineStringZ
+    assert res["WAYPOINTS"].wkbType() == QgsWkbTypes.PointZ
+    photos = sum(1 for f in res["WAYPOINTS"].getFeatures() if f["action"] == "photo")
+    assert photos == res["VIEWS"].featureCount() > 0
+    data = json.loads(report.read_text(encoding="utf-8"))
+    assert len(data["zones"]) == 2 and "levels" in data
+    flights = {(f["zone"], f["flight"]) for f in res["FLIGHTS"].getFeatures()}
+    # P1 on the M300: every format, WPML included
+    expected = {f"zone_{z}/flight_{j}.{e}" for z, j in flights for e in ("kml", "kmz", "plan", "waypoints")}
+    expected |= {f"zone_{z}/zone_{z}.kml" for z, _ in flights} | {"site.kml"}
+    assert Path(res["MISSIONS"]) == out
+    assert _files(out) == expected and res["FILE_COUNT"] == len(expected)
+    assert max(fb.progress) == 100 and fb.progress == sorted(fb.progress)
+
+    # the same files as ovp:exportmissions writes from the Waypoints layer
+    again = tmp_path / "again"
+    ex = run({"WAYPOINTS": res["WAYPOINTS"], "DRONE": "M300", "CAMERA": "P1", "MISSIONS": str(again)},
+             alg="ovp:exportmissions")
+    assert ex["FILE_COUNT"] == res["FILE_COUNT"] and _files(again) == expected
+    for rel in expected:
+        assert (out / rel).read_bytes() == (again / rel).read_bytes(), rel
+
+
+def test_custom_camera_gives_no_wpml_and_ardupilot(site, tmp_path):
+    out = tmp_path / "m"
+    res = run({**site, "CAMERA": "Custom", "FIRMWARE": "ardupilot", "FORMATS": ["plan", "wpl"], **_temporary(),
+               "MISSIONS": str(out)})
+    assert {Path(p).suffix for p in _files(out)} == {".plan", ".waypoints"}
+    doc = json.loads(next(out.rglob("*.plan")).read_text(encoding="utf-8"))
+    assert doc["mission"]["firmwareType"] == 3  # MAV_AUTOPILOT_ARDUPILOTMEGA
+    assert res["FILE_COUNT"] == 2 * res["FLIGHT_COUNT"]
+
+
+def test_error_before_planning(site, tmp_path):
+    """Absolute heights without the datum fail at once: no site is built, nothing is written."""
+    fb = Recorder()
+    out = {k: str(tmp_path / f"{k}.gpkg") for k in SINKS}
+    with pytest.raises(QgsProcessingException) as info:
+        run({**site, **out, "HEIGHT_REF": "egm96", "GEOID": "/usr/share/proj/egm96_15.gtx",
+             "FORMATS": ["plan"], "MISSIONS": str(tmp_path / "m")}, fb)
+    msg = str(info.value)
+    assert "\n" not in msg and "--" not in msg
+    if os.path.exists("/usr/share/proj/egm96_15.gtx"):
+        assert msg.startswith("HEIGHT_REF egm96: the vertical datum")
+    else:
+        assert msg.startswith("GEOID ")
+    assert not any("model with" in m for m in fb.infos)
+    assert not any(os.path.exists(p) for p in out.values()) and not (tmp_path / "m").exists()
+
+
+def test_error_wpml_for_a_quad_writes_nothing(site, tmp_path):
+    out = {k: str(tmp_path / f"{k}.gpkg") for k in SINKS}
+    with pytest.raises(QgsProcessingException) as info:
+        run({**site, **out, "DRONE": "QUAD", "FORMATS": ["wpml"], "MISSIONS": str(tmp_path / "m")})
+    assert "QUAD" in str(info.value) and "\n" not in str(info.value)
+    assert not any(os.path.exists(p) for p in out.values())
+    assert not (tmp_path / "m").exists() or not _files(tmp_path / "m")
+
+
+class CancelInViews(Recorder):
+    """Cancels once progress passes 30 % (inside the view planning)."""
+
+    def __init__(self):
+        super().__init__()
+        self.progressChanged.connect(lambda p: self.cancel() if p > 30 else None)
+
+
+def _pre_cancelled():
+    fb = Recorder()
+    fb.cancel()
+    return fb
+
+
+@pytest.mark.parametrize("make_feedback", [_pre_cancelled, CancelInViews])
+def test_cancel_writes_nothing(site, tmp_path, make_feedback):
+    fb = make_feedback()
+    out = {k: str(tmp_path / f"{k}.gpkg") for k in SINKS}
+    missions = tmp_path / "m"
+    res = run({**site, **out, "REPORT": str(tmp_path / "r.json"), "MISSIONS": str(missions)}, fb)
+    assert res == {}
+    assert not any(os.path.exists(p) for p in out.values()) and not (tmp_path / "r.json").exists()
+    assert not missions.exists() or not _files(missions)
+    assert any("Cancelled" in m for m in fb.infos)

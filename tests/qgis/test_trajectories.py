@@ -1,0 +1,299 @@
+"""``processing.run("ovp:trajectories", ...)`` on the sample campus with coarse views (about a
+second per run): flights that take exactly the given views, chained after ovp:zones, the same
+flights as ovp:planflights, take-off points, errors and cancel."""
+
+from __future__ import annotations
+
+import json
+import os
+
+import pytest
+
+try:
+    from qgis.core import (
+        QgsFeature,
+        QgsGeometry,
+        QgsProcessingException,
+        QgsProcessingFeedback,
+        QgsVectorLayer,
+        QgsWkbTypes,
+    )
+except ImportError:
+    if os.environ.get("OVP_REQUIRE_QGIS") == "1":
+        raise
+    pytest.skip("qgis is not importable (OVP_REQUIRE_QGIS=1 makes this an error)", allow_module_level=True)
+
+pytestmark = pytest.mark.qgis
+
+ALG = "ovp:trajectories"
+SINKS = ("FLIGHTS", "WAYPOINTS")
+PLANFLIGHTS_SINKS = ("ZONES_OUT", "SUBZONES", "FLIGHTS", "WAYPOINTS", "VIEWS")
+#: coarse views for the campus: 40 m away, sparse views and points (about 230 views, < 1 s)
+FAST = {"DISTANCE": 40, "OVERLAP": 0.5, "VIEW_SPACING": 1.0, "CONSTRAINT_SPACING": 8,
+        "EVALUATION_SPACING": 8, "GROUND_MARGIN": 5}
+
+
+class Recorder(QgsProcessingFeedback):
+    def __init__(self):
+        super().__init__()
+        self.progress: list[float] = []
+        self.infos: list[str] = []
+        self.progressChanged.connect(self.progress.append)
+
+    def pushInfo(self, text):  # noqa: N802 (QGIS's name)
+        self.infos.append(text)
+        super().pushInfo(text)
+
+
+def run(params: dict, feedback: QgsProcessingFeedback | None = None, alg: str = ALG) -> dict:
+    import processing
+
+    return processing.run(alg, params, feedback=feedback or Recorder())
+
+
+@pytest.fixture(scope="module")
+def plugin(qgis_processing):
+    import ovp_planner
+
+    plugin = ovp_planner.classFactory(None)
+    plugin.initProcessing()
+    assert plugin.provider is not None, "the provider 'ovp' was not registered"
+    yield plugin
+    plugin.unload()
+
+
+@pytest.fixture(scope="module")
+def site(plugin, campus) -> dict:
+    return {"INPUT": campus["footprints"], "HEIGHT_FIELD": "height"}
+
+
+@pytest.fixture(scope="module")
+def views(site):
+    res = run({**site, **FAST, "VIEWS": "TEMPORARY_OUTPUT", "INITIAL_VIEWS": "TEMPORARY_OUTPUT",
+               "MODEL_POINTS": "TEMPORARY_OUTPUT"}, alg="ovp:planviews")
+    return res["VIEWS"]
+
+
+def _temporary() -> dict:
+    return {k: "TEMPORARY_OUTPUT" for k in SINKS}
+
+
+def _points(*xy, crs="EPSG:32649") -> QgsVectorLayer:
+    layer = QgsVectorLayer(f"Point?crs={crs}", "takeoff", "memory")
+    feats = []
+    for x, y in xy:
+        f = QgsFeature(layer.fields())
+        f.setGeometry(QgsGeometry.fromWkt(f"POINT({x} {y})"))
+        feats.append(f)
+    assert layer.dataProvider().addFeatures(feats)[0]
+    return layer
+
+
+def _xyz(f) -> tuple[float, float, float]:
+    p = f.geometry().constGet()
+    return p.x(), p.y(), p.z()
+
+
+def check_flies_the_views(waypoints, views, report: dict) -> dict:
+    """Every view is photographed exactly once, with its heading and pitch, at its position
+    (or, for the views the plan moved off a zone border, within the reported move)."""
+    src = {f["view_id"]: f for f in views.getFeatures()}
+    photos = [f for f in waypoints.getFeatures() if f["action"] == "photo"]
+    ids = [f["view_id"] for f in photos]
+    assert sorted(ids) == sorted(src), "the photo waypoints are not the views, once each"
+    sep = report.get("separation", {})
+    moved = 0
+    for f in photos:
+        s = src[f["view_id"]]
+        assert f["heading_deg"] == pytest.approx(s["heading_deg"] % 360.0, abs=1e-3)
+        assert f["pitch_deg"] == pytest.approx(s["pitch_deg"], abs=1e-3)
+        d = max(abs(a - b) for a, b in zip(_xyz(f), _xyz(s)))
+        if d > 1e-3:
+            moved += 1
+            assert d <= sep.get("max_move_m", 0.0) + 1e-3
+        assert f.geometry().constGet().z() == pytest.approx(f["z_m"], abs=1e-3)
+    assert moved <= sep.get("moved_views", 0)
+    return {f["view_id"]: f for f in photos}
+
+
+def test_parameters(plugin):
+    from ovp_planner.processing.compat import FLAG_OPTIONAL
+    from qgis.core import QgsApplication
+
+    registry = QgsApplication.processingRegistry()
+    alg = registry.algorithmById(ALG)
+    assert alg is not None and alg.name() == "trajectories"
+    assert alg.displayName() == "Plan trajectories for views"
+    assert alg.group() == "Flights" and alg.groupId() == "flights"
+    params = {p.name(): p for p in alg.parameterDefinitions()}
+    flights = {p.name(): p for p in registry.algorithmById("ovp:planflights").parameterDefinitions()}
+    same = ("INPUT", "HEIGHT_FIELD", "DSM", "DTM", "MESH", "MARGIN", "MIN_AGL", "DRONES", "DRONE",
+            "TAKEOFF", "ENDURANCE_MIN", "RESERVE_MIN", "SPEED", "PHOTO_INTERVAL", "SHOT_TIME",
+            "SUBZONE_AREA", "FLIGHTS", "WAYPOINTS", "REPORT")
+    for name in same:
+        a, p = params[name], flights[name]
+        assert (a.type(), a.description(), a.defaultValue(), int(a.flags())) == (
+            p.type(), p.description(), p.defaultValue(), int(p.flags())
+        ), name
+    assert params["ZONES"].flags() & FLAG_OPTIONAL and "Zones" in params["ZONES"].description()
+    assert not params["VIEWS"].flags() & FLAG_OPTIONAL
+    assert params["VIEWS"].type() == "source"
+    assert not {"CAMERA", "GSD", "OVERLAP", "ZONES_OUT", "SUBZONES"} & set(params)
+    outputs = {o.name() for o in alg.outputDefinitions()}
+    assert {*SINKS, "REPORT", "FLIGHT_COUNT"} <= outputs
+    help_text = alg.shortHelpString()
+    for word in ("VIEWS", "ZONES", "DRONES", "TAKEOFF", "ENDURANCE_MIN", "RESERVE_MIN", "SPEED",
+                 "PHOTO_INTERVAL", "SHOT_TIME", "SUBZONE_AREA", "FLIGHT_COUNT", "LineStringZ", "view_id"):
+        assert word in help_text, word
+
+
+def test_flies_the_views_with_two_drones(site, views, tmp_path):
+    fb = Recorder()
+    report = tmp_path / "report.json"
+    res = run({**site, "VIEWS": views, "DRONES": 2, **_temporary(), "REPORT": str(report)}, fb)
+    flights, wps = res["FLIGHTS"], res["WAYPOINTS"]
+    assert flights.wkbType() == QgsWkbTypes.LineStringZ and wps.wkbType() == QgsWkbTypes.PointZ
+    assert flights.crs().authid() == "EPSG:32649"
+    assert res["FLIGHT_COUNT"] == flights.featureCount() >= 2 and type(res["FLIGHT_COUNT"]) is int
+    data = json.loads(report.read_text(encoding="utf-8"))
+    assert data["views"] == views.featureCount() and len(data["zones"]) == 2
+    assert {"rough_model", "flights"} <= set(data["timings_s"])
+    assert sum(z["flights_count"] for z in data["zones"]) == res["FLIGHT_COUNT"]
+    assert sum(z["view_images"] for z in data["zones"]) == views.featureCount()
+    check_flies_the_views(wps, views, data)
+    # every flight: take-off and landing on the ground at one point, its line = its waypoints
+    by_flight: dict[tuple, list] = {}
+    for f in wps.getFeatures():
+        by_flight.setdefault((f["zone"], f["flight"]), []).append(f)
+    assert len(by_flight) == res["FLIGHT_COUNT"]
+    for f in flights.getFeatures():
+        pts = sorted(by_flight[(f["zone"], f["flight"])], key=lambda w: w["sequence"])
+        assert (pts[0]["action"], pts[-1]["action"]) == ("takeoff", "land")
+        line = f.geometry().constGet()
+        assert line.numPoints() == len(pts)
+        assert (line.xAt(0), line.yAt(0)) == pytest.approx((line.xAt(line.numPoints() - 1), line.yAt(line.numPoints() - 1)))
+        assert f["views"] == sum(1 for w in pts if w["action"] == "photo")
+    assert max(fb.progress) == 100 and fb.progress == sorted(fb.progress)
+    assert any(m.startswith("Zone 2:") for m in fb.infos)
+
+
+def test_same_flights_as_planflights(site, views):
+    """ovp:planviews -> ovp:trajectories flies what ovp:planflights plans with the same settings:
+    the same views per zone and sub-zone, about the same length.  (Not waypoint for waypoint:
+    the views layer keeps headings to 0.001 degree, which can swap near-tied tour steps.)"""
+    ours = run({**site, "VIEWS": views, "DRONES": 2, "DRONE": "M3E", **_temporary()})
+    theirs = run({**site, **FAST, "DRONES": 2, "DRONE": "M3E", **{k: "TEMPORARY_OUTPUT" for k in PLANFLIGHTS_SINKS}},
+                 alg="ovp:planflights")
+
+    def per_subzone(res):
+        sub = {(f["zone"], f["flight"]): f["subzone"] for f in res["FLIGHTS"].getFeatures()}
+        out: dict[tuple, set] = {}
+        for f in res["WAYPOINTS"].getFeatures():
+            if f["action"] == "photo":
+                out.setdefault((f["zone"], sub[(f["zone"], f["flight"])]), set()).add(f["view_id"])
+        return out
+
+    assert per_subzone(ours) == per_subzone(theirs)
+    length = [sum(f["length_m"] for f in r["FLIGHTS"].getFeatures()) for r in (ours, theirs)]
+    assert length[0] == pytest.approx(length[1], rel=0.1)
+    assert abs(ours["FLIGHT_COUNT"] - theirs["FLIGHT_COUNT"]) <= 1
+
+
+def test_chained_after_zones(site, views):
+    """ovp:zones -> ovp:trajectories: the flights keep to the given zones and sub-zones."""
+    zones = run({**site, "VIEWS": views, "DRONES": 3, "SUBZONE_AREA": 4000,
+                 **{k: "TEMPORARY_OUTPUT" for k in ("ZONES_OUT", "SUBZONES", "VIEWS_OUT")}}, alg="ovp:zones")
+    res = run({**site, "VIEWS": zones["VIEWS_OUT"], "ZONES": zones["ZONES_OUT"], "DRONES": 1,
+               "SUBZONE_AREA": 4000, **_temporary()})
+    zone_of = {f["view_id"]: (f["zone"], f["subzone"]) for f in zones["VIEWS_OUT"].getFeatures()}
+    photos = [f for f in res["WAYPOINTS"].getFeatures() if f["action"] == "photo"]
+    assert {f["zone"] for f in res["FLIGHTS"].getFeatures()} == {1, 2, 3}  # DRONES=1 is not used
+    subzone_of_flight = {(f["zone"], f["flight"]): f["subzone"] for f in res["FLIGHTS"].getFeatures()}
+    same = sum(zone_of[f["view_id"]] == (f["zone"], subzone_of_flight[(f["zone"], f["flight"])]) for f in photos)
+    # only views the plan could not move off a border may change zone
+    assert same >= len(photos) - 2
+    assert len(photos) == views.featureCount()
+
+
+def test_one_takeoff_point_in_wgs84(site, views):
+    """A take-off point given in WGS84: every flight starts and ends there."""
+    from qgis.core import (
+        QgsCoordinateReferenceSystem,
+        QgsCoordinateTransform,
+        QgsPointXY,
+        QgsProject,
+    )
+
+    res0 = run({**site, "VIEWS": views, "DRONES": 1, **_temporary()})
+    first = next(f for f in res0["WAYPOINTS"].getFeatures() if f["action"] == "takeoff")
+    x, y, _ = _xyz(first)  # open ground chosen by the core
+    tr = QgsCoordinateTransform(QgsCoordinateReferenceSystem("EPSG:32649"),
+                                QgsCoordinateReferenceSystem("EPSG:4326"), QgsProject.instance())
+    p = tr.transform(QgsPointXY(x, y))
+    res = run({**site, "VIEWS": views, "DRONES": 1, "TAKEOFF": _points((p.x(), p.y()), crs="EPSG:4326"),
+               **_temporary()})
+    for f in res["FLIGHTS"].getFeatures():
+        line = f.geometry().constGet()
+        for i in (0, line.numPoints() - 1):
+            assert (line.xAt(i), line.yAt(i)) == (pytest.approx(x, abs=0.01), pytest.approx(y, abs=0.01))
+
+
+def _error(params: dict) -> str:
+    with pytest.raises(QgsProcessingException) as info:
+        run({**_temporary(), **params})
+    msg = str(info.value)
+    assert msg and "\n" not in msg, f"not one line: {msg!r}"
+    assert "Traceback" not in msg and "--" not in msg, msg
+    return msg
+
+
+def test_error_takeoff_count(site, views):
+    e = views.extent()
+    msg = _error({**site, "VIEWS": views, "DRONES": 3,
+                  "TAKEOFF": _points((e.xMinimum(), e.yMinimum()), (e.xMaximum(), e.yMaximum()))})
+    assert msg.startswith("TAKEOFF: 2 points for 3 zones")
+
+
+def test_error_views_outside_the_zones(site, views):
+    e = views.extent()
+    c = e.center()
+    small = f"POLYGON(({c.x() - 20} {c.y() - 20},{c.x() + 20} {c.y() - 20},{c.x() + 20} {c.y() + 20},{c.x() - 20} {c.y() + 20},{c.x() - 20} {c.y() - 20}))"
+    layer = QgsVectorLayer("Polygon?crs=EPSG:32649", "z", "memory")
+    f = QgsFeature(layer.fields())
+    f.setGeometry(QgsGeometry.fromWkt(small))
+    assert layer.dataProvider().addFeatures([f])[0]
+    msg = _error({**site, "VIEWS": views, "ZONES": layer})
+    assert "views lie in no zone" in msg and "draw the zones over every view" in msg
+
+
+def test_error_empty_views_and_bad_numbers(site):
+    empty = QgsVectorLayer("PointZ?crs=EPSG:32649&field=heading_deg:double&field=pitch_deg:double", "v", "memory")
+    assert _error({**site, "VIEWS": empty}).startswith("VIEWS: the layer has no views")
+    assert _error({**site, "VIEWS": empty, "PHOTO_INTERVAL": 0}) == "PHOTO_INTERVAL must be > 0, got 0"
+    assert _error({**site, "VIEWS": empty, "ENDURANCE_MIN": 5, "RESERVE_MIN": 6}).startswith("ENDURANCE_MIN/RESERVE_MIN: ")
+
+
+class CancelInFlights(Recorder):
+    """Cancels once progress passes 40 % (inside the flight planning)."""
+
+    def __init__(self):
+        super().__init__()
+        self.progressChanged.connect(lambda p: self.cancel() if p > 40 else None)
+
+
+def _pre_cancelled():
+    fb = Recorder()
+    fb.cancel()
+    return fb
+
+
+@pytest.mark.parametrize("make_feedback", [_pre_cancelled, CancelInFlights])
+def test_cancel_stops_without_outputs(site, views, tmp_path, make_feedback):
+    fb = make_feedback()
+    out = {k: str(tmp_path / f"{k}.gpkg") for k in SINKS}
+    report = tmp_path / "report.json"
+    res = run({**site, "VIEWS": views, "DRONES": 2, **out, "REPORT": str(report)}, fb)
+    assert res == {}
+    assert not any(os.path.exists(p) for p in out.values()) and not report.exists()
+    assert fb.progress == [] or max(fb.progress) < 100
+    assert any("Cancelled" in m for m in fb.infos)
