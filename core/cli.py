@@ -221,13 +221,13 @@ def flight_options_from_args(a: argparse.Namespace, site):
     takeoffs = None
     if a.takeoff:
         takeoffs = _read_takeoffs(a.takeoff, frame)
-    from .missions.qgc import max_views
+    from .missions.export import flight_limits
 
     # A flight must fit one mission: the drone's waypoint limit and the autopilot's item limit.
-    limit = min(drone.max_waypoints - 10, max_views(getattr(a, "firmware", "px4")))
+    limits = flight_limits(drone, getattr(a, "firmware", "px4"))
     return FlightPlanOptions(
         drone=drone, n_drones=a.drones,
-        flight=FlightOptions(speed=a.speed, photo_interval_s=a.photo_interval, shot_time_s=a.shot_time, max_views=limit),
+        flight=FlightOptions(speed=a.speed, photo_interval_s=a.photo_interval, shot_time_s=a.shot_time, **limits),
         zones=ZoneOptions(subzone_building_area=a.subzone_area), user_zones=zones, takeoffs=takeoffs, seed=a.seed,
     )
 
@@ -537,6 +537,15 @@ def cmd_plan(a: argparse.Namespace) -> int:
 
 
 def _zone_lines(fplan) -> None:
+    sep = fplan.report.get("separation", {})
+    if sep.get("min_between_drones_m") is not None:
+        line = f"drones at least {sep['min_between_drones_m']:.1f} m apart (2 x margin = {sep['required_m']:.1f} m)"
+        if sep.get("moved_views"):
+            line += f"; {sep['moved_views']} views moved inward by at most {sep['max_move_m']:.1f} m"
+        sys.stderr.write(line + "\n")
+        if not sep.get("guaranteed", True):
+            sys.stderr.write("ovp: warning: the drones' paths are not kept 2 x margin apart (shared or border take-off "
+                             "points); fly those zones one after the other\n")
     for z in fplan.report["zones"]:
         sys.stderr.write(
             f"zone {z['id']}: {z['area_m2'] / 1e6:.3f} km², {z['flights_count']} flights, "
@@ -633,12 +642,11 @@ def cmd_demo(a: argparse.Namespace) -> int:
             timings["rough_model"] = round(time.perf_counter() - t, 3)
             final = os.path.abspath(a.out)
             site.model.sources = {k: v.replace(tmp, final) if isinstance(v, str) else v for k, v in site.model.sources.items()}
-            from .missions.qgc import max_views
+            from .missions.export import flight_limits
             from .trajectory import FlightOptions
 
             drone = drone_preset("M300")
-            fopts = FlightPlanOptions(drone=drone, n_drones=2,
-                                      flight=FlightOptions(max_views=min(drone.max_waypoints - 10, max_views("px4"))))
+            fopts = FlightPlanOptions(drone=drone, n_drones=2, flight=FlightOptions(**flight_limits(drone, "px4")))
             report, plan, fplan = _run_views(a, site, ViewPlanOptions(camera=camera_preset("P1")), bar, tmp, timings, fopts)
             write_flights(site, plan, fplan, drone.name, tmp)
             from .missions.export import default_formats

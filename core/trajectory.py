@@ -64,6 +64,9 @@ class FlightOptions:
     clearance: float = 2.0
     #: most views in one flight (mission waypoint or item limits); None = the battery decides
     max_views: int | None = None
+    #: most waypoints in one flight, take-off to landing, detours included (e.g. a DJI app's
+    #: limit); None = no limit
+    max_waypoints: int | None = None
 
 
 @dataclass
@@ -387,7 +390,9 @@ def build_flights(
         out_p, out_k = _out_and_back(zone, takeoff, pts[i], opts, back=False, area=area)
         t_out = float(_leg_times(np.vstack([out_p, pts[i][None]]), speed, drone).sum())
         survey = opts.shot_time_s
+        n_wp = len(out_p) + 1
         best = None
+        over_wp = False
         j = i
         while j < len(order) and (opts.max_views is None or j - i < opts.max_views):
             back_p, back_k = _out_and_back(zone, takeoff, pts[j], opts, back=True, area=area)
@@ -395,10 +400,19 @@ def build_flights(
             t = t_out + survey + t_back
             if t > budget:
                 break
+            if opts.max_waypoints is not None and n_wp + len(back_p) > opts.max_waypoints:
+                over_wp = True
+                break
             best = (j, back_p, back_k, t)
             if j + 1 < len(order):
                 survey += legs[j][1] + opts.shot_time_s
+                n_wp += len(legs[j][0]) + 1
             j += 1
+        if best is None and over_wp:
+            raise InputError(
+                f"a flight to view {int(order[i])} and back needs more than the {opts.max_waypoints} waypoints one "
+                "mission may hold; choose a drone/format with a larger limit or a take-off point closer to the views"
+            )
         if best is None:
             raise InputError(
                 f"endurance too short: {drone.name} has {budget / 60:.1f} min after the reserve, but the flight "

@@ -28,6 +28,7 @@ __all__ = [
     "EXTENSIONS",
     "VERTICAL_DATUMS",
     "parse_formats",
+    "flight_limits",
     "default_formats",
     "vertical_datum_of",
     "missions_from_plan",
@@ -38,6 +39,15 @@ __all__ = [
 MISSION_FORMATS = ("kml", "wpml", "plan", "wpl")
 EXTENSIONS = {"kml": "kml", "wpml": "kmz", "plan": "plan", "wpl": "waypoints"}
 VERTICAL_DATUMS = ("egm96", "wgs84")
+
+
+def flight_limits(drone, firmware: str = "px4") -> dict:
+    """``FlightOptions`` limits that make every flight fit one mission of ``drone`` in every
+    format: views per flight (the autopilot's item limit, the DJI app's waypoint limit) and
+    waypoints per flight (detours included)."""
+    from .qgc import max_views
+
+    return {"max_views": min(drone.max_waypoints - 10, max_views(firmware)), "max_waypoints": int(drone.max_waypoints)}
 
 
 def parse_formats(text: str | Sequence[str], what: str = "--formats") -> list[str]:

@@ -59,6 +59,7 @@ def max_views(firmware: str = "px4", reserve: int = 20) -> int:
     return (MAX_ITEMS[fw] - reserve) // ITEMS_PER_VIEW[fw]
 FIRST_WP_MAX_M = 900.0  # PX4 MIS_DIST_1WP default
 DIST_WPS_M = 900.0  # PX4 MIS_DIST_WPS default: longest leg between consecutive waypoints
+TAKEOFF_ALT_MIN_M = 2.5  # PX4 MIS_TAKEOFF_ALT default: lowest take-off altitude above home
 ALT_MODE_RELATIVE = 1  # QGC QGroundControlQmlGlobal::AltitudeModeRelative
 ALT_MODE_ABSOLUTE = 2
 _ALT_KEYS = ("Altitude", "AltitudeMode", "AMSLAltAboveTerrain")
@@ -511,6 +512,10 @@ def validate_plan(data: dict) -> list[str]:
                 problems.append(f"{where}: RTL in frame {frame} is unsupported by PX4; use frame {MISSION}")
             elif frame not in ok:
                 problems.append(f"{where}: frame {frame} not allowed for command {cmd} (use {MISSION})")
+        if cmd == mavlink.MAV_CMD_NAV_TAKEOFF and params is not None and params[6] is not None:
+            above = params[6] - (home[2] if frame == GLOBAL and home is not None else 0.0)
+            if above < TAKEOFF_ALT_MIN_M:
+                problems.append(f"{where}: take-off to {above:.1f} m above home is below PX4 MIS_TAKEOFF_ALT {TAKEOFF_ALT_MIN_M} m")
         if px4 and cmd == mavlink.MAV_CMD_CONDITION_YAW:
             problems.append(f"{where}: PX4 rejects CONDITION_YAW; put the heading in the waypoint's p4")
         if cmd == mavlink.MAV_CMD_IMAGE_START_CAPTURE and params is not None:

@@ -291,8 +291,13 @@ class FlightParameters(FlightParameterNames):
         zones = {}
         if self._declared(self.SUBZONE_AREA):
             zones["subzone_building_area"] = self.positive(parameters, self.SUBZONE_AREA, context)
+        from ...core.missions.export import flight_limits
+
+        drone = self.drone(parameters, context)
+        # every flight fits one mission in every format (PX4's item limit is the strictest)
+        flight.update(flight_limits(drone, "px4"))
         return {
-            "drone": self.drone(parameters, context),
+            "drone": drone,
             "n_drones": n_drones,
             "flight": FlightOptions(**flight),
             "zones": ZoneOptions(**zones),
@@ -477,7 +482,13 @@ class PlanFlightsAlgorithm(SiteParameterNames, ViewParameterNames, FlightParamet
             "(empty: the preset's cruise speed), with SHOT_TIME s of hover per view. Every "
             "flight takes off vertically, climbs, transits to its first view, returns above the "
             "take-off point and lands; a leg that would enter the safe-flying zone becomes an "
-            "up-and-over detour. Photos are also taken every PHOTO_INTERVAL s on survey legs.\n\n"
+            "up-and-over detour. Photos are also taken every PHOTO_INTERVAL s on survey legs."
+            " Each flight also fits one mission: at most 160 views (PX4's 500 mission items) and "
+            "the drone's waypoint limit. Drones are kept apart: each zone's flights stay the "
+            "safety margin inside its borders with other zones (views near a border move inward "
+            "by up to 1.5 x the margin), so the paths of two drones are at least 2 x the margin "
+            "apart."
+            "\n\n"
             "Take-off: TAKEOFF is a point layer with one point for all zones or one per zone (in "
             "zone order); a point must lie on the site, on open ground outside the safe-flying "
             "zone. Empty: one is chosen per zone.\n\n"

@@ -15,6 +15,7 @@ from ovp_planner.core.missions.qgc import (
 )
 from ovp_planner.core.missions.wpml import read_kmz
 
+from .test_missions_kml import schema  # noqa: F401  (a fixture)
 from .test_plan import FAST, run, small_files  # noqa: F401  (small_files is a fixture)
 
 M300 = [*FAST, "--drone", "M300", "--drones", "2"]
@@ -125,3 +126,33 @@ def test_absolute_heights_egm96(tmp_path, small_files):  # noqa: F811
             assert b.height == pytest.approx(a.height, abs=0.05)
         # ground 5 m (--ground-elevation) in EGM96 is the home altitude
         assert home == pytest.approx(5.0, abs=0.01)
+
+
+def test_demo_missions_pass_the_upload_checks(demo_out):
+    """The campus demo (two M300 + P1): every mission passes what PX4 and DJI check on upload,
+    and every KML is schema-valid."""
+    from ovp_planner.core.drones import drone_preset
+    from ovp_planner.core.missions.qgc import MAX_ITEMS
+    from ovp_planner.core.missions.wpml import check_wpml
+
+    out = demo_out / "missions"
+    plans = sorted(out.glob("zone_*/flight_*.plan"))
+    assert len(plans) >= 4
+    limit = drone_preset("M300").max_waypoints
+    for plan in plans:
+        data = json.loads(plan.read_text())
+        assert validate_plan(data) == [], plan
+        assert len(data["mission"]["items"]) <= MAX_ITEMS[12]
+        kmz = read_kmz(plan.with_suffix(".kmz"))
+        check_wpml(kmz, "M300")  # speed range, waypoint count, >= 0.5 m between waypoints
+        assert sum(1 for it in kmz.items if it.photo) == sum(1 for it in read_plan_mission(plan).items if it.photo)
+        assert len(kmz.items) <= limit + 2  # + the take-off and landing DJI flies by itself
+
+
+def test_demo_kml_is_schema_valid(demo_out, schema):  # noqa: F811
+    from .test_missions_kml import _check
+
+    files = sorted((demo_out / "missions").rglob("*.kml"))
+    assert any(f.name == "site.kml" for f in files)
+    for f in files:
+        assert _check(schema, f.read_bytes()) == [], f

@@ -370,3 +370,32 @@ def test_built_flight_on_small_site(tmp_path, fw):
     assert np.abs(got - want[:, :2]).max() < 0.01
     assert np.abs(np.array([n["alt"] for n in nav]) - want[:, 2]).max() < 0.01
     assert len(read_wpl(wpl)) == len(data["mission"]["items"])
+
+
+@pytest.mark.parametrize("fw", FIRMWARES)
+def test_plan_items_survive_pymavlink_wire_encoding(mission, tmp_path, fw):
+    """Each .plan item as the MISSION_ITEM_INT a ground station uploads: encoded, parsed back
+    and checked against pymavlink's command and frame enums (an independent MAVLink stack)."""
+    path = tmp_path / "wire.plan"
+    write_plan(mission, path, fw)
+    items = json.loads(path.read_text())["mission"]["items"]
+    sender = mavlink.MAVLink(None, srcSystem=255, srcComponent=190)
+    receiver = mavlink.MAVLink(None)
+    for seq, it in enumerate(items):
+        assert it["command"] in mavlink.enums["MAV_CMD"], it["command"]
+        assert it["frame"] in mavlink.enums["MAV_FRAME"], it["frame"]
+        p = [float("nan") if v is None else float(v) for v in it["params"]]
+        positional = "Altitude" in it
+        x = int(round(p[4] * 1e7)) if positional else 0
+        y = int(round(p[5] * 1e7)) if positional else 0
+        frame = {mavlink.MAV_FRAME_GLOBAL_RELATIVE_ALT: mavlink.MAV_FRAME_GLOBAL_RELATIVE_ALT_INT,
+                 mavlink.MAV_FRAME_GLOBAL: mavlink.MAV_FRAME_GLOBAL_INT}.get(it["frame"], it["frame"])
+        msg = mavlink.MAVLink_mission_item_int_message(1, 1, seq, frame, it["command"], 0, 1, p[0], p[1], p[2], p[3],
+                                                       x, y, p[6], mavlink.MAV_MISSION_TYPE_MISSION)
+        back = receiver.parse_buffer(msg.pack(sender))
+        assert back and back[0].get_type() == "MISSION_ITEM_INT"
+        got = back[0]
+        assert (got.seq, got.command, got.frame) == (seq, it["command"], frame)
+        if positional:
+            assert abs(got.x / 1e7 - p[4]) < 1e-7 and abs(got.y / 1e7 - p[5]) < 1e-7
+            assert got.z == pytest.approx(p[6], abs=1e-3)

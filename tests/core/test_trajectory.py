@@ -85,6 +85,26 @@ def test_blocked_leg_gets_an_up_and_over_detour(site_views):
     assert f.path[:, 2].max() > b.top + site.zone.margin_v
 
 
+def test_waypoint_limit_counts_detours(site_views):
+    site, pos = site_views
+    b = site.model.buildings[0]
+    x0, y0 = b.footprint.bounds[:2]
+    takeoff = np.array([x0 - 20, y0 - 20, site.model.ground.z[0, 0]])
+    drone = drone_preset("M300")
+    rng = np.random.default_rng(5)
+    order = rng.permutation(len(pos))  # a random order: many legs cross the buildings
+    free = build_flights(pos, order, takeoff, site.zone, drone)
+    assert sum(int(np.sum(f.kind == "detour")) for f in free) > 0
+    limit = 25
+    flights = build_flights(pos, order, takeoff, site.zone, drone, FlightOptions(max_waypoints=limit))
+    assert len(flights) > len(free)
+    assert max(len(f.path) for f in flights) <= limit
+    assert max(len(f.path) for f in flights) >= limit - 6  # filled, not cut at random
+    np.testing.assert_array_equal(np.concatenate([f.view_ids for f in flights]), order)
+    with pytest.raises(InputError, match="more than the 4 waypoints"):
+        build_flights(pos, order, takeoff, site.zone, drone, FlightOptions(max_waypoints=4))
+
+
 def test_bad_inputs(site_views):
     site, pos = site_views
     b = site.model.buildings[0]
