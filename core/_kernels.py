@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numba
 import numpy as np
 
@@ -111,3 +113,133 @@ def frustum_pairs(P, N, pos, fwd, right, up, tx, ty, d_max, cos_max, cell_start,
         for e in range(offs[v], offs[v + 1]):
             out_v[e] = v
     return out_p, out_v, out_d, out_r, out_c
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def _before(hk, hv, i, j):
+    """Heap order of entries i, j: by key, ties by view id (as Python's heapq on tuples)."""
+    return hk[i] < hk[j] or (hk[i] == hk[j] and hv[i] < hv[j])
+
+
+@numba.njit(cache=True, nogil=True)
+def heap_push(hk, hv, size, key, v):
+    i = size
+    hk[i] = key
+    hv[i] = v
+    while i > 0:
+        parent = (i - 1) // 2
+        if _before(hk, hv, i, parent):
+            hk[i], hk[parent] = hk[parent], hk[i]
+            hv[i], hv[parent] = hv[parent], hv[i]
+            i = parent
+        else:
+            break
+    return size + 1
+
+
+@numba.njit(cache=True, nogil=True)
+def heap_pop(hk, hv, size):
+    """Remove the first entry; returns (key, view, new size)."""
+    key, v = hk[0], hv[0]
+    size -= 1
+    hk[0], hv[0] = hk[size], hv[size]
+    i = 0
+    while True:
+        a, b, m = 2 * i + 1, 2 * i + 2, i
+        if a < size and _before(hk, hv, a, m):
+            m = a
+        if b < size and _before(hk, hv, b, m):
+            m = b
+        if m == i:
+            break
+        hk[i], hk[m] = hk[m], hk[i]
+        hv[i], hv[m] = hv[m], hv[i]
+        i = m
+    return key, v, size
+
+
+@numba.njit(cache=True, nogil=True, fastmath=True)
+def _w13(dot, table):
+    n = table.shape[0] - 1
+    x = 0.5 - 0.5 * dot
+    x = min(max(x, 0.0), 1.0)
+    f = math.sqrt(x) * n  # the table is uniform in sin(alpha / 2)
+    i = min(int(f), n - 1)
+    return table[i] + (f - i) * (table[i + 1] - table[i])
+
+
+@numba.njit(cache=True, nogil=True, fastmath=True)
+def _loss(indptr, view, ray, dist, cos_normal, active, table, d_max, p, e):
+    """Sum of q(p, v, u) over the active u != v for the pair ``e`` = (p, v): p's loss without v."""
+    if dist[e] >= d_max or cos_normal[e] <= 0:
+        return 0.0
+    x = np.float64(ray[e, 0])
+    y = np.float64(ray[e, 1])
+    z = np.float64(ray[e, 2])
+    inv = 1.0 / d_max
+    w2e = 1.0 - dist[e] * inv
+    ce = np.float64(cos_normal[e])
+    s = 0.0
+    for f in range(indptr[p], indptr[p + 1]):
+        if f == e or not active[view[f]] or dist[f] >= d_max or cos_normal[f] <= 0:
+            continue
+        dot = x * ray[f, 0] + y * ray[f, 1] + z * ray[f, 2]
+        s += _w13(dot, table) * min(w2e, 1.0 - dist[f] * inv) * min(ce, cos_normal[f])
+    return s
+
+
+@numba.njit(cache=True, nogil=True)
+def remove_chunk(hk, hv, size, indptr, view, ray, dist, cos_normal, indptr_v, pair_ids, pair_point,
+                 h, guard, active, table, d_max, t_h, stop_active, n_active, max_tries, counts, buf):
+    """Step 1 of the optimiser (see ``optimize.remove_redundant``) until the heap is empty,
+    ``n_active < stop_active`` (time to compact the visibility) or ``max_tries`` removals were
+    tried (time to report progress).  The heap ``hk, hv`` (keys -r(v), view ids) of ``size``
+    entries, ``h``, ``active`` and ``counts`` (tried, removed, requeued) are updated in place;
+    returns ``(size, n_active)``.  A removal stops at the first point that would fall to
+    ``h <= t_h`` (rolled back)."""
+    tries = 0
+    while size > 0 and n_active >= stop_active and tries < max_tries:
+        key, v, size = heap_pop(hk, hv, size)
+        r = view_min_h(indptr_v, pair_ids, pair_point, h, guard, v)
+        # h only falls, so a key can only be too high: re-queue with the current value.
+        if r < -key - 1e-9:
+            size = heap_push(hk, hv, size, -r, v)
+            counts[2] += 1
+            continue
+        counts[0] += 1
+        tries += 1
+        a = indptr_v[v]
+        m = indptr_v[v + 1] - a
+        ok = True
+        for t in range(m):
+            e = pair_ids[a + t]
+            p = pair_point[e]
+            s = _loss(indptr, view, ray, dist, cos_normal, active, table, d_max, p, e)
+            buf[t] = s
+            if guard[p] and h[p] - s <= t_h:
+                ok = False
+                break
+        if not ok:
+            continue  # rollback: keep v for good
+        for t in range(m):
+            h[pair_point[pair_ids[a + t]]] -= buf[t]
+        active[v] = False
+        n_active -= 1
+        counts[1] += 1
+    return size, n_active
+
+
+@numba.njit(cache=True, nogil=True)
+def counting_order(keys, n):
+    """The stable ``argsort`` of ``keys`` (ints in ``[0, n)``) in O(len + n): a counting sort."""
+    start = np.zeros(n + 1, dtype=np.int64)
+    for k in keys:
+        start[k + 1] += 1
+    for i in range(n):
+        start[i + 1] += start[i]
+    order = np.empty(len(keys), dtype=np.int64)
+    for e in range(len(keys)):
+        k = keys[e]
+        order[start[k]] = e
+        start[k] += 1
+    return order

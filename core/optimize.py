@@ -78,9 +78,11 @@ def _redundancy(vis: Visibility, v: int, h: np.ndarray, guard: np.ndarray) -> fl
 
 
 try:
+    from ._kernels import heap_push as _heap_push
+    from ._kernels import remove_chunk as _remove_chunk
     from ._kernels import view_min_h as _view_min_h
 except ImportError:  # numba missing
-    _view_min_h = None
+    _view_min_h = _remove_chunk = _heap_push = None
 
 
 class _Compacting:
@@ -119,6 +121,8 @@ def remove_redundant(
     t_h = params.t_h
     table, d_max = params.kernel_args()
     cv = _Compacting(vis, active)
+    if _remove_chunk is not None:
+        return _remove_jitted(cv, params, h, guard, active, progress)
     heap = [(-cv.redundancy(int(v), h, guard), int(v)) for v in np.nonzero(active)[0]]
     heapq.heapify(heap)
     tried = removed = stale = 0
@@ -146,6 +150,34 @@ def remove_redundant(
         n_active -= 1
         cv.update(active, n_active)
     return active, h, {"tried": tried, "removed": removed, "requeued": stale}
+
+
+def _remove_jitted(cv: _Compacting, params: ReconParams, h: np.ndarray, guard: np.ndarray, active: np.ndarray,
+                   progress=None) -> tuple[np.ndarray, np.ndarray, dict]:
+    """:func:`remove_redundant`'s loop in numba, in chunks: between chunks the visibility is
+    compacted and progress reported.  The same removals, in the same order, as the Python loop."""
+    table, d_max = params.kernel_args()
+    ids = np.nonzero(active)[0]
+    n = len(ids)
+    hk = np.empty(n + 1)
+    hv = np.empty(n + 1, dtype=np.int64)
+    size = 0
+    for v in ids:
+        size = _heap_push(hk, hv, size, -cv.redundancy(int(v), h, guard), int(v))
+    counts = np.zeros(3, dtype=np.int64)
+    n_active = int(active.sum())
+    guard = np.ascontiguousarray(guard, dtype=np.bool_)
+    while size > 0:
+        vis = cv.vis
+        indptr_v, pair_ids = vis.by_view()
+        buf = np.empty(int(np.diff(indptr_v).max()) if vis.n_views else 0)
+        stop = int(math.ceil(cv.shrink * cv.at)) if cv.at > 1 else 0
+        size, n_active = _remove_chunk(hk, hv, size, *vis.arrays(), indptr_v, pair_ids, vis.pair_point(), h, guard,
+                                       active, table, float(d_max), float(params.t_h), stop, n_active, 64, counts, buf)
+        cv.update(active, n_active)
+        if progress is not None:
+            progress(int(counts[0]) / max(n, 1))
+    return active, h, {"tried": int(counts[0]), "removed": int(counts[1]), "requeued": int(counts[2])}
 
 
 def substitute_views(

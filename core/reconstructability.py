@@ -17,9 +17,12 @@ kernels, with numpy fallbacks when numba is missing.  For the greedy optimiser t
 when one view leaves or joins costs only sum_{p in P(v)} k_p (:func:`removal_loss`,
 :func:`addition_gain`, and the raw :data:`pair_sum_kernel` for tight loops).
 
-The kernels read w1 * w3 from a table over sin(alpha / 2) with linear interpolation instead of
-evaluating arccos and two exponentials per couple: 7x faster, and within 1e-6 of the formula
-(3.5e-8 relative on h, measured).  :func:`pair_q` and ``w1``/``w2``/``w3`` are the exact
+The kernels read w1 * w3 from a table uniform in sin(alpha / 2) with linear interpolation
+instead of evaluating arccos and two exponentials per couple: one square root of the dot
+product instead, and within 2e-7 of the formula with 16,385 entries (128 kB).
+Uniform in sin(alpha / 2) rather than in sin^2(alpha / 2) = (1 - cos alpha) / 2, which would
+spare the root, because alpha has an infinite slope in the latter at 0: a 65,536-entry table
+over it was still off by 1e-4 near alpha = 0.2 deg.  :func:`pair_q` and ``w1``/``w2``/``w3`` are the exact
 formulas.
 """
 
@@ -75,9 +78,8 @@ class ReconParams:
         largest angle (rad) between a point's normal and a ray for the view to count as seeing
         the point; applied by the visibility stage (``cos_normal >= min_cos_normal``)
     table_size : int
-        intervals of the w1 * w3 table of the kernels, uniform in sin^2(alpha / 2) = (1 - cos
-        alpha) / 2 so that a lookup needs no square root; 65536 keeps it within 1e-6 of the
-        formula in 512 kB
+        intervals of the w1 * w3 table of the kernels, uniform in sin(alpha / 2) = sqrt((1 -
+        cos alpha) / 2); 16384 keeps it within 2e-7 of the formula in 128 kB
     """
 
     k1: float = 32.0
@@ -87,7 +89,7 @@ class ReconParams:
     d_max: float
     t_h: float = 3.0
     max_normal_angle: float = math.radians(85.0)
-    table_size: int = 65536
+    table_size: int = 16384
 
     def __post_init__(self) -> None:
         for name in ("k1", "alpha1", "k3", "alpha3", "d_max", "t_h", "max_normal_angle"):
@@ -110,12 +112,11 @@ class ReconParams:
 
     @cached_property
     def w13_table(self) -> np.ndarray:
-        """``(table_size + 1,) float``: w1 * w3 at sin^2(alpha / 2) = i / table_size.
+        """``(table_size + 1,) float``: w1 * w3 at sin(alpha / 2) = i / table_size.
 
-        The kernels look it up at x = (1 - cos alpha) / 2, which they get from a dot product
-        without arccos or sqrt.
+        The kernels look it up at sqrt((1 - cos alpha) / 2), from a dot product without arccos.
         """
-        alpha = 2.0 * np.arcsin(np.sqrt(np.linspace(0.0, 1.0, self.table_size + 1)))
+        alpha = 2.0 * np.arcsin(np.linspace(0.0, 1.0, self.table_size + 1))
         return w1(alpha, self.k1, self.alpha1) * w3(alpha, self.k3, self.alpha3)
 
     def kernel_args(self) -> tuple[np.ndarray, float]:
@@ -321,11 +322,22 @@ class Visibility:
         keep = _view_mask(self, keep, "keep")
         mask = keep[self.view]
         indptr = np.zeros(self.n_points + 1, dtype=np.int64)
-        np.cumsum(np.bincount(self.pair_point()[mask], minlength=self.n_points), out=indptr[1:])
-        return Visibility(
+        pair_point = self.pair_point()[mask]
+        np.cumsum(np.bincount(pair_point, minlength=self.n_points), out=indptr[1:])
+        sub = Visibility(
             self.n_views, self.n_points, indptr,
             self.view[mask], self.ray[mask], self.dist[mask], self.cos_normal[mask],
         )
+        sub._pair_point = pair_point
+        if self._by_view is not None:
+            # The kept pairs keep their order, so the grouping by view carries over without a sort.
+            indptr_v, pair_ids = self._by_view
+            new_id = np.cumsum(mask) - 1
+            kept = pair_ids[mask[pair_ids]]
+            sub_indptr_v = np.zeros(self.n_views + 1, dtype=np.int64)
+            np.cumsum(np.bincount(sub.view, minlength=self.n_views), out=sub_indptr_v[1:])
+            sub._by_view = (sub_indptr_v, new_id[kept].astype(np.int64))
+        return sub
 
 
 def _view_mask(vis: Visibility, active, name: str = "active") -> np.ndarray:
@@ -355,7 +367,7 @@ def _useful(dist, cos_normal, active_of_pair, d_max) -> np.ndarray:
 def _w13_numpy(dot, table) -> np.ndarray:
     """w1 * w3 interpolated in ``table`` at the cosines ``dot``; the numba kernels do the same."""
     n = len(table) - 1
-    f = np.clip(0.5 - 0.5 * dot, 0.0, 1.0) * n  # sin^2(alpha / 2), in table steps
+    f = np.sqrt(np.clip(0.5 - 0.5 * dot, 0.0, 1.0)) * n  # sin(alpha / 2), in table steps
     i = np.minimum(f.astype(np.int64), n - 1)
     r = f - i
     return table[i] + r * (table[i + 1] - table[i])
@@ -429,7 +441,7 @@ if HAVE_NUMBA:
         n = table.shape[0] - 1
         x = 0.5 - 0.5 * dot
         x = min(max(x, 0.0), 1.0)
-        f = x * n
+        f = math.sqrt(x) * n
         i = min(int(f), n - 1)
         return table[i] + (f - i) * (table[i + 1] - table[i])
 

@@ -163,7 +163,7 @@ def compute_visibility(
         pi, vi, dist, ray, cosn = pi[keep], vi[keep], dist[keep], ray[keep], cosn[keep]
     # Pairs come grouped by view with ascending points; a stable sort by point keeps the views
     # ascending within each point, which is the CSR order Visibility wants.
-    order = np.argsort(pi, kind="stable")
+    order = _counting_order(pi, n_p) if _counting_order is not None else np.argsort(pi, kind="stable")
     indptr = np.zeros(n_p + 1, dtype=np.int64)
     np.cumsum(np.bincount(pi, minlength=n_p), out=indptr[1:])
     if progress is not None:
@@ -175,9 +175,10 @@ def compute_visibility(
 
 
 try:
+    from ._kernels import counting_order as _counting_order
     from ._kernels import frustum_pairs as _frustum_pairs
 except ImportError:  # numba missing
-    _frustum_pairs = None
+    _frustum_pairs = _counting_order = None
 
 
 def _grid_frustum(P, N, pos, fwd, right, up, tx, ty, d_max, cos_max):

@@ -4,17 +4,17 @@
 <context>
     <name>ExportMissionsAlgorithm</name>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="239"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="219"/>
         <source>Export missions</source>
         <translation>导出任务</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="242"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="222"/>
         <source>Missions</source>
         <translation>任务</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="252"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="232"/>
         <source>Writes the mission files of planned flights: one folder per zone (one drone), one file per flight and format, for the drone&apos;s app or ground station.
 
 WAYPOINTS: the Waypoints layer of Plan trajectories for views or Plan flights per drone (PointZ with absolute heights, or a z_m field; zone, flight, sequence, action, heading_deg and pitch_deg), in any CRS. Each flight&apos;s first waypoint is its take-off point on the ground.
@@ -39,12 +39,12 @@ DRONE（P4RTK、M300、M350、M3E、QUAD）与 CAMERA（P1、FC6310R、PSDK102S�
 输出：MISSIONS，即文件夹；FILE_COUNT，写入的文件数量。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="280"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="260"/>
         <source>Waypoints (from Plan trajectories or Plan flights)</source>
         <translation>航点（来自“规划视角航线”或“按无人机规划航线”）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="291"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="271"/>
         <source>Cancelled: no files were written.</source>
         <translation>已取消：未写入任何文件。</translation>
     </message>
@@ -142,12 +142,12 @@ DRONE（P4RTK、M300、M350、M3E、QUAD）与 CAMERA（P1、FC6310R、PSDK102S�
         <translation>航线数量</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="366"/>
+        <location filename="../processing/algorithms/planflights.py" line="371"/>
         <source>{0} optimised views; {1} % of the evaluation points at level I.</source>
         <translation>{0} 个优化视角；{1} % 的评估点达到 I 级。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="422"/>
+        <location filename="../processing/algorithms/planflights.py" line="432"/>
         <source>Zone {0}: {1} m2, {2} flights, {3} km, {4} min, {5} view and {6} interpolated images.</source>
         <translation>分区 {0}：{1} 平方米，{2} 条航线，{3} 公里，{4} 分钟，{5} 张视角影像和 {6} 张插值影像。</translation>
     </message>
@@ -204,42 +204,42 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
         <translation>.plan 与 .waypoints 文件的飞控</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="120"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="113"/>
         <source>Camera (the DJI WPML payload)</source>
         <translation>相机（DJI WPML 负载）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="129"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="115"/>
         <source>Heights in the mission files</source>
         <translation>任务文件中的高度</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="138"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="117"/>
         <source>Vertical datum of the site&apos;s heights</source>
         <translation>场地高度的垂直基准</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="147"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="119"/>
         <source>EGM96 geoid grid (.gtx or GeoTIFF; empty: the system&apos;s)</source>
         <translation>EGM96 大地水准面格网（.gtx 或 GeoTIFF；留空：系统自带）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="147"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="119"/>
         <source>Geoid grids (*.gtx *.tif *.tiff)</source>
         <translation>大地水准面格网 (*.gtx *.tif *.tiff)</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="158"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="130"/>
         <source>Mission folder</source>
         <translation>任务文件夹</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="161"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="133"/>
         <source>Number of mission files</source>
         <translation>任务文件数量</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="221"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="201"/>
         <source>{0} mission files ({1}) for {2} flights in {3}.</source>
         <translation>已在 {3} 中为 {2} 条航线写入 {0} 个任务文件（{1}）。</translation>
     </message>
@@ -275,12 +275,12 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
 <context>
     <name>OvpProvider</name>
     <message>
-        <location filename="../processing/provider.py" line="73"/>
+        <location filename="../processing/provider.py" line="74"/>
         <source>OVP Planner: optimized views photogrammetry flight planning</source>
         <translation>OVP Planner：优化视角摄影测量航线规划</translation>
     </message>
     <message>
-        <location filename="../processing/provider.py" line="92"/>
+        <location filename="../processing/provider.py" line="93"/>
         <source>OVP Planner algorithms are not available: missing or unusable Python package(s) in QGIS&apos;s Python: {0}. Install them (pip) and restart QGIS.</source>
         <translation>OVP Planner 算法不可用：QGIS 的 Python 中缺少或无法使用以下 Python 包：{0}。请用 pip 安装后重启 QGIS。</translation>
     </message>
@@ -288,17 +288,17 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
 <context>
     <name>PlanFlightsAlgorithm</name>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="446"/>
+        <location filename="../processing/algorithms/planflights.py" line="456"/>
         <source>Plan flights per drone</source>
         <translation>按无人机规划航线</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="449"/>
+        <location filename="../processing/algorithms/planflights.py" line="459"/>
         <source>Flights</source>
         <translation>航线</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="459"/>
+        <location filename="../processing/algorithms/planflights.py" line="469"/>
         <source>Plans the flights that take the optimised views of a site (OVP), per drone and per battery.
 
 Site and view inputs: the same as in Plan optimised views (the site, the safety margin and minimum height above ground, the camera, GSD or DISTANCE, OVERLAP, TH and the advanced view parameters); the views are planned first, as there.
@@ -331,7 +331,7 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
 运行时间：大部分用于视角规划（示例校园约 30 秒）。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="503"/>
+        <location filename="../processing/algorithms/planflights.py" line="519"/>
         <source>Cancelled: no outputs were written.</source>
         <translation>已取消：未写入任何输出。</translation>
     </message>
@@ -655,22 +655,22 @@ VIEWS：“规划优化视角”或“按无人机规划航线”的优化视角
 输出，位于场地的投影米制坐标系：航线，带绝对高度的 LineStringZ（zone、subzone、flight、drone、length_m、time_min、views）；航点，PointZ（zone、flight、sequence、action：takeoff、climb、transit、detour、photo、return 或 land，heading_deg、pitch_deg、view_id：视角的 view_id 或 -1，z_m），即“导出任务”的输入；可选的 JSON 报告（zones[]，含每个分区的起飞点、长度、时间、影像与航线，无人机之间的间距，耗时）。FLIGHT_COUNT 为航线数量。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/trajectories.py" line="83"/>
+        <location filename="../processing/algorithms/trajectories.py" line="89"/>
         <source>Views (points with heading_deg and pitch_deg)</source>
         <translation>视角（带 heading_deg 和 pitch_deg 的点）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/trajectories.py" line="90"/>
+        <location filename="../processing/algorithms/trajectories.py" line="96"/>
         <source>Zones (polygons, e.g. from Zones and sub-zones; empty: automatic)</source>
         <translation>分区（多边形，例如来自“无人机分区与子分区”；留空：自动）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/trajectories.py" line="98"/>
+        <location filename="../processing/algorithms/trajectories.py" line="104"/>
         <source>Cancelled: no outputs were written.</source>
         <translation>已取消：未写入任何输出。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/trajectories.py" line="118"/>
+        <location filename="../processing/algorithms/trajectories.py" line="124"/>
         <source>{0} views to fly.</source>
         <translation>需飞行 {0} 个视角。</translation>
     </message>
@@ -776,17 +776,17 @@ VIEWS：“规划优化视角”或“按无人机规划航线”的优化视角
 <context>
     <name>ZonesAlgorithm</name>
     <message>
-        <location filename="../processing/algorithms/zones.py" line="126"/>
+        <location filename="../processing/algorithms/zones.py" line="109"/>
         <source>Zones and sub-zones for drones</source>
         <translation>无人机分区与子分区</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/zones.py" line="129"/>
+        <location filename="../processing/algorithms/zones.py" line="112"/>
         <source>Flights</source>
         <translation>航线</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/zones.py" line="139"/>
+        <location filename="../processing/algorithms/zones.py" line="122"/>
         <source>Splits a site into one zone per drone and each zone into sub-zones, for the optimised views of Plan optimised views (OVP). The zones are the ones Plan flights per drone would make; give them to Plan trajectories as its zones.
 
 Site inputs: the same as in Rough model and safe-flying zone. The site gives the extent that the zones partition and the building footprints that size the sub-zones.
@@ -811,27 +811,27 @@ VIEWS：“规划优化视角”或“按无人机规划航线”的优化视角
 输出，位于场地的投影米制坐标系：分区（zone、area_m2、drone、subzones、flights：0，此处未规划航线、views、work_min、building_area_m2）与子分区（zone、subzone、label、area_m2、building_area_m2、views、work_min），互不重叠的多边形；带分区的视角，PointZ：读入的视角及其 view_id、heading_deg、pitch_deg、z_m 和 target，另加 zone 与 subzone。ZONE_COUNT 为分区数量。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/zones.py" line="170"/>
+        <location filename="../processing/algorithms/zones.py" line="153"/>
         <source>Views (points with heading_deg and pitch_deg)</source>
         <translation>视角（带 heading_deg 和 pitch_deg 的点）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/zones.py" line="179"/>
+        <location filename="../processing/algorithms/zones.py" line="162"/>
         <source>Views with zones</source>
         <translation>带分区的视角</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/zones.py" line="184"/>
+        <location filename="../processing/algorithms/zones.py" line="167"/>
         <source>Number of zones</source>
         <translation>分区数量</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/zones.py" line="188"/>
+        <location filename="../processing/algorithms/zones.py" line="171"/>
         <source>Cancelled: no outputs were written.</source>
         <translation>已取消：未写入任何输出。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/zones.py" line="209"/>
+        <location filename="../processing/algorithms/zones.py" line="192"/>
         <source>Zone {0}: {1} m2, {2} views, {3} min of flight for the views, {4} sub-zones.</source>
         <translation>分区 {0}：{1} 平方米，{2} 个视角，视角飞行 {3} 分钟，{4} 个子分区。</translation>
     </message>

@@ -107,43 +107,15 @@ class MissionParameters(MissionParameterNames):
                 usesStaticStrings=True,
             )
         )
-        alg.addParameter(
-            QgsProcessingParameterEnum(
-                self.FIRMWARE,
-                self.tr("Autopilot of the .plan and .waypoints files"),
-                options=FIRMWARE_CHOICES,
-                defaultValue="px4",
-                usesStaticStrings=True,
-            )
-        )
+        self._add_choice(self.FIRMWARE, self.tr("Autopilot of the .plan and .waypoints files"),
+                         FIRMWARE_CHOICES, "px4")
         if camera:
-            alg.addParameter(
-                QgsProcessingParameterEnum(
-                    self.CAMERA,
-                    self.tr("Camera (the DJI WPML payload)"),
-                    options=list(CAMERAS),
-                    defaultValue=DEFAULT_CAMERA,
-                    usesStaticStrings=True,
-                )
-            )
-        alg.addParameter(
-            QgsProcessingParameterEnum(
-                self.HEIGHT_REF,
-                self.tr("Heights in the mission files"),
-                options=HEIGHT_REF_CHOICES,
-                defaultValue="relative",
-                usesStaticStrings=True,
-            )
-        )
-        alg.addParameter(
-            QgsProcessingParameterEnum(
-                self.VERTICAL_DATUM,
-                self.tr("Vertical datum of the site's heights"),
-                options=VERTICAL_DATUM_CHOICES,
-                defaultValue="unknown",
-                usesStaticStrings=True,
-            )
-        )
+            self._add_choice(self.CAMERA, self.tr("Camera (the DJI WPML payload)"), list(CAMERAS),
+                             DEFAULT_CAMERA)
+        self._add_choice(self.HEIGHT_REF, self.tr("Heights in the mission files"), HEIGHT_REF_CHOICES,
+                         "relative")
+        self._add_choice(self.VERTICAL_DATUM, self.tr("Vertical datum of the site's heights"),
+                         VERTICAL_DATUM_CHOICES, "unknown")
         alg.addParameter(
             QgsProcessingParameterFile(
                 self.GEOID,
@@ -159,6 +131,14 @@ class MissionParameters(MissionParameterNames):
             QgsProcessingParameterFolderDestination(self.MISSIONS, self.tr("Mission folder"))
         )
         alg.addOutput(QgsProcessingOutputNumber(self.FILE_COUNT, self.tr("Number of mission files")))
+
+    def _add_choice(self, name: str, description: str, options: list, default: str) -> None:
+        """Add a required single choice whose value is the option string itself."""
+        self.alg.addParameter(
+            QgsProcessingParameterEnum(
+                name, description, options=options, defaultValue=default, usesStaticStrings=True
+            )
+        )
 
     # -----------------------------------------------------------------------------------------
     def read(self, parameters, context, drone_key: str, crs=None) -> dict:

@@ -232,6 +232,13 @@ def test_subset_views_matches_active_mask():
     assert sub.n_views == vis.n_views and keep[sub.view].all()
     assert sub.nnz == keep[vis.view].sum()
     np.testing.assert_allclose(point_h(sub, None, p), point_h(vis, keep, p), rtol=1e-12)
+    # a subset of a visibility that has its by-view grouping carries it over, unsorted
+    vis.by_view()
+    carried = vis.subset_views(keep)
+    fresh = Visibility(sub.n_views, sub.n_points, sub.indptr, sub.view, sub.ray, sub.dist, sub.cos_normal)
+    for got, want in zip(carried.by_view(), fresh.by_view()):
+        np.testing.assert_array_equal(got, want)
+    np.testing.assert_array_equal(carried.pair_point(), fresh.pair_point())
     with pytest.raises(InputError, match="keep must be a"):
         vis.subset_views(keep[:-1])
 

@@ -10,12 +10,16 @@ from __future__ import annotations
 
 import pytest
 
-# Nothing here imports qgis at module level: the test modules decide between skip and fail.
+# Nothing here imports qgis at module level: the test modules decide between skip and fail
+# (most through helpers.py, which the fixtures below import only when they run).
+
+# helpers.py is no test module: have pytest rewrite its asserts too, for their failure details.
+pytest.register_assert_rewrite("tests.qgis.helpers")
 
 
-@pytest.fixture
-def ovp_plugin(qgis_processing):
-    """The plugin as qgis_process loads it: ``classFactory(None)`` + ``initProcessing()``."""
+def _loaded_plugin():
+    """The plugin as qgis_process loads it: ``classFactory(None)`` + ``initProcessing()``;
+    unloaded when the generator is closed (at a fixture's teardown)."""
     import ovp_planner
 
     plugin = ovp_planner.classFactory(None)
@@ -25,12 +29,40 @@ def ovp_plugin(qgis_processing):
     plugin.unload()
 
 
+@pytest.fixture
+def ovp_plugin(qgis_processing):
+    """The plugin for one test (see :func:`_loaded_plugin`)."""
+    yield from _loaded_plugin()
+
+
+@pytest.fixture(scope="module")
+def plugin(qgis_processing):
+    """The plugin for a whole module, for its module-scoped runs (see :func:`_loaded_plugin`)."""
+    yield from _loaded_plugin()
+
+
 @pytest.fixture(scope="session")
 def campus(tmp_path_factory) -> dict[str, str]:
     """The embedded sample site's files (footprints, dsm, dtm, mesh, mesh_metadata)."""
     from ovp_planner.core.sample import write_campus
 
     return write_campus(str(tmp_path_factory.mktemp("campus")))
+
+
+@pytest.fixture(scope="module")
+def site(plugin, campus) -> dict:
+    """The campus site parameters (footprints file, height field)."""
+    return {"INPUT": campus["footprints"], "HEIGHT_FIELD": "height"}
+
+
+@pytest.fixture(scope="module")
+def views(site):
+    """ovp:planviews of the campus with the coarse ``helpers.FAST`` settings (its VIEWS layer)."""
+    from .helpers import FAST, runner
+
+    res = runner("ovp:planviews")({**site, **FAST, "VIEWS": "TEMPORARY_OUTPUT",
+                                   "INITIAL_VIEWS": "TEMPORARY_OUTPUT", "MODEL_POINTS": "TEMPORARY_OUTPUT"})
+    return res["VIEWS"]
 
 
 def dispose_layers(*layers) -> None:

@@ -10,63 +10,23 @@ from pathlib import Path
 
 import pytest
 
-try:
-    from qgis.core import (
-        QgsFeature,
-        QgsGeometry,
-        QgsProcessingException,
-        QgsProcessingFeedback,
-        QgsVectorLayer,
-    )
-except ImportError:
-    if os.environ.get("OVP_REQUIRE_QGIS") == "1":
-        raise
-    pytest.skip("qgis is not importable (OVP_REQUIRE_QGIS=1 makes this an error)", allow_module_level=True)
+from .helpers import Recorder, files, one_line_error, runner
+
+# .helpers first: without qgis it skips this module (an error with OVP_REQUIRE_QGIS=1)
+# isort: split
+from qgis.core import QgsFeature, QgsGeometry, QgsVectorLayer
 
 pytestmark = pytest.mark.qgis
 
 ALG = "ovp:exportmissions"
-#: coarse views for the campus: 40 m away, sparse views and points (about 230 views, < 1 s)
-FAST = {"DISTANCE": 40, "OVERLAP": 0.5, "VIEW_SPACING": 1.0, "CONSTRAINT_SPACING": 8,
-        "EVALUATION_SPACING": 8, "GROUND_MARGIN": 5}
 EXT = {"kml": "kml", "wpml": "kmz", "plan": "plan", "wpl": "waypoints"}
 GEOID_GRID = "/usr/share/proj/egm96_15.gtx"
 
-
-class Recorder(QgsProcessingFeedback):
-    def __init__(self):
-        super().__init__()
-        self.progress: list[float] = []
-        self.infos: list[str] = []
-        self.progressChanged.connect(self.progress.append)
-
-    def pushInfo(self, text):  # noqa: N802 (QGIS's name)
-        self.infos.append(text)
-        super().pushInfo(text)
-
-
-def run(params: dict, feedback: QgsProcessingFeedback | None = None, alg: str = ALG) -> dict:
-    import processing
-
-    return processing.run(alg, params, feedback=feedback or Recorder())
+run = runner(ALG)
 
 
 @pytest.fixture(scope="module")
-def plugin(qgis_processing):
-    import ovp_planner
-
-    plugin = ovp_planner.classFactory(None)
-    plugin.initProcessing()
-    assert plugin.provider is not None, "the provider 'ovp' was not registered"
-    yield plugin
-    plugin.unload()
-
-
-@pytest.fixture(scope="module")
-def waypoints(plugin, campus):
-    site = {"INPUT": campus["footprints"], "HEIGHT_FIELD": "height"}
-    views = run({**site, **FAST, "VIEWS": "TEMPORARY_OUTPUT", "INITIAL_VIEWS": "TEMPORARY_OUTPUT",
-                 "MODEL_POINTS": "TEMPORARY_OUTPUT"}, alg="ovp:planviews")["VIEWS"]
+def waypoints(site, views):
     res = run({**site, "VIEWS": views, "DRONES": 2, "FLIGHTS": "TEMPORARY_OUTPUT",
                "WAYPOINTS": "TEMPORARY_OUTPUT"}, alg="ovp:trajectories")
     layer = res["WAYPOINTS"]
@@ -79,10 +39,6 @@ def _flights(layer) -> dict[tuple[int, int], list]:
     for f in layer.getFeatures():
         out.setdefault((f["zone"], f["flight"]), []).append(f)
     return {k: sorted(v, key=lambda f: f["sequence"]) for k, v in out.items()}
-
-
-def _files(folder: Path) -> set[str]:
-    return {p.relative_to(folder).as_posix() for p in folder.rglob("*") if p.is_file()}
 
 
 def test_parameters(plugin):
@@ -130,7 +86,7 @@ def test_every_format(waypoints, tmp_path):
     flights = _flights(waypoints)
     expected = {f"zone_{z}/flight_{j}.{e}" for z, j in flights for e in EXT.values()}
     expected |= {f"zone_{z}/zone_{z}.kml" for z, _ in flights} | {"site.kml"}
-    assert _files(out) == expected
+    assert files(out) == expected
     assert res["FILE_COUNT"] == len(expected) and type(res["FILE_COUNT"]) is int
     readers = {"plan": read_plan_mission, "waypoints": read_wpl_mission, "kmz": read_kmz}
     for (z, j), wps in flights.items():
@@ -159,9 +115,9 @@ def test_defaults_for_a_px4_quad(waypoints, tmp_path):
     """Empty FORMATS: every format the drone can fly, so no DJI WPML for QUAD."""
     out = tmp_path / "m"
     res = run({"WAYPOINTS": waypoints, "DRONE": "QUAD", "FIRMWARE": "ardupilot", "MISSIONS": str(out)})
-    exts = {Path(p).suffix for p in _files(out)}
+    exts = {Path(p).suffix for p in files(out)}
     assert exts == {".kml", ".plan", ".waypoints"}
-    assert res["FILE_COUNT"] == len(_files(out))
+    assert res["FILE_COUNT"] == len(files(out))
     from ovp_planner.core.missions.qgc import read_wpl
 
     rows = read_wpl(next(out.rglob("flight_1.waypoints")))
@@ -195,26 +151,21 @@ def test_absolute_heights_with_geoid(waypoints, tmp_path):
 
 
 def _error(params: dict) -> str:
-    with pytest.raises(QgsProcessingException) as info:
-        run(params)
-    msg = str(info.value)
-    assert msg and "\n" not in msg, f"not one line: {msg!r}"
-    assert "Traceback" not in msg and "--" not in msg, msg
-    return msg
+    return one_line_error(run, params)
 
 
 def test_error_wpml_for_a_quad(waypoints, tmp_path):
     out = tmp_path / "m"
     msg = _error({"WAYPOINTS": waypoints, "FORMATS": ["wpml"], "DRONE": "QUAD", "MISSIONS": str(out)})
     assert "QUAD" in msg
-    assert not out.exists() or not _files(out)
+    assert not out.exists() or not files(out)
 
 
 def test_error_absolute_heights_without_datum(waypoints, tmp_path):
     out = tmp_path / "m"
     msg = _error({"WAYPOINTS": waypoints, "HEIGHT_REF": "egm96", "GEOID": GEOID_GRID, "MISSIONS": str(out)})
     assert msg.startswith("HEIGHT_REF egm96: the vertical datum") and "relative" in msg
-    assert not out.exists() or not _files(out)
+    assert not out.exists() or not files(out)
 
 
 def test_error_missing_geoid(waypoints, tmp_path):
@@ -240,5 +191,5 @@ def test_cancel_writes_nothing(waypoints, tmp_path):
     out = tmp_path / "m"
     res = run({"WAYPOINTS": waypoints, "MISSIONS": str(out)}, fb)
     assert res == {}
-    assert not out.exists() or not _files(out)
+    assert not out.exists() or not files(out)
     assert any("Cancelled" in m for m in fb.infos)

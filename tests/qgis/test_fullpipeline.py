@@ -10,63 +10,25 @@ from pathlib import Path
 
 import pytest
 
-try:
-    from qgis.core import QgsProcessingException, QgsProcessingFeedback, QgsWkbTypes
-except ImportError:
-    if os.environ.get("OVP_REQUIRE_QGIS") == "1":
-        raise
-    pytest.skip("qgis is not importable (OVP_REQUIRE_QGIS=1 makes this an error)", allow_module_level=True)
+from .helpers import FAST, CancelInViews, Recorder, files, pre_cancelled, runner, temporary
+
+# .helpers first: without qgis it skips this module (an error with OVP_REQUIRE_QGIS=1)
+# isort: split
+from qgis.core import QgsProcessingException, QgsWkbTypes
 
 pytestmark = pytest.mark.qgis
 
 ALG = "ovp:fullpipeline"
 SINKS = ("ZONES_OUT", "SUBZONES", "FLIGHTS", "WAYPOINTS", "VIEWS")
-#: coarse views for the campus: 40 m away, sparse views and points (about 230 views, < 1 s)
-FAST = {"DISTANCE": 40, "OVERLAP": 0.5, "VIEW_SPACING": 1.0, "CONSTRAINT_SPACING": 8,
-        "EVALUATION_SPACING": 8, "GROUND_MARGIN": 5}
 EXPORT = ("FORMATS", "FIRMWARE", "HEIGHT_REF", "VERTICAL_DATUM", "GEOID", "MISSIONS")
 
-
-class Recorder(QgsProcessingFeedback):
-    def __init__(self):
-        super().__init__()
-        self.progress: list[float] = []
-        self.infos: list[str] = []
-        self.progressChanged.connect(self.progress.append)
-
-    def pushInfo(self, text):  # noqa: N802 (QGIS's name)
-        self.infos.append(text)
-        super().pushInfo(text)
-
-
-def run(params: dict, feedback: QgsProcessingFeedback | None = None, alg: str = ALG) -> dict:
-    import processing
-
-    return processing.run(alg, params, feedback=feedback or Recorder())
+run = runner(ALG)
 
 
 @pytest.fixture(scope="module")
-def plugin(qgis_processing):
-    import ovp_planner
-
-    plugin = ovp_planner.classFactory(None)
-    plugin.initProcessing()
-    assert plugin.provider is not None, "the provider 'ovp' was not registered"
-    yield plugin
-    plugin.unload()
-
-
-@pytest.fixture(scope="module")
-def site(plugin, campus) -> dict:
-    return {"INPUT": campus["footprints"], "HEIGHT_FIELD": "height", **FAST}
-
-
-def _temporary() -> dict:
-    return {k: "TEMPORARY_OUTPUT" for k in SINKS}
-
-
-def _files(folder: Path) -> set[str]:
-    return {p.relative_to(folder).as_posix() for p in folder.rglob("*") if p.is_file()}
+def site(site) -> dict:
+    """The campus site parameters of conftest.py with the coarse view settings."""
+    return {**site, **FAST}
 
 
 def test_parameters(plugin):
@@ -104,7 +66,7 @@ def test_layers_and_missions(site, tmp_path):
     fb = Recorder()
     out = tmp_path / "missions"
     report = tmp_path / "report.json"
-    res = run({**site, "DRONES": 2, "DRONE": "M300", "CAMERA": "P1", **_temporary(),
+    res = run({**site, "DRONES": 2, "DRONE": "M300", "CAMERA": "P1", **temporary(SINKS),
                "REPORT": str(report), "MISSIONS": str(out)}, fb)
     assert res["FLIGHT_COUNT"] == res["FLIGHTS"].featureCount() >= 2
     assert res["ZONES_OUT"].featureCount() == 2
@@ -119,23 +81,23 @@ def test_layers_and_missions(site, tmp_path):
     expected = {f"zone_{z}/flight_{j}.{e}" for z, j in flights for e in ("kml", "kmz", "plan", "waypoints")}
     expected |= {f"zone_{z}/zone_{z}.kml" for z, _ in flights} | {"site.kml"}
     assert Path(res["MISSIONS"]) == out
-    assert _files(out) == expected and res["FILE_COUNT"] == len(expected)
+    assert files(out) == expected and res["FILE_COUNT"] == len(expected)
     assert max(fb.progress) == 100 and fb.progress == sorted(fb.progress)
 
     # the same files as ovp:exportmissions writes from the Waypoints layer
     again = tmp_path / "again"
     ex = run({"WAYPOINTS": res["WAYPOINTS"], "DRONE": "M300", "CAMERA": "P1", "MISSIONS": str(again)},
              alg="ovp:exportmissions")
-    assert ex["FILE_COUNT"] == res["FILE_COUNT"] and _files(again) == expected
+    assert ex["FILE_COUNT"] == res["FILE_COUNT"] and files(again) == expected
     for rel in expected:
         assert (out / rel).read_bytes() == (again / rel).read_bytes(), rel
 
 
 def test_custom_camera_gives_no_wpml_and_ardupilot(site, tmp_path):
     out = tmp_path / "m"
-    res = run({**site, "CAMERA": "Custom", "FIRMWARE": "ardupilot", "FORMATS": ["plan", "wpl"], **_temporary(),
+    res = run({**site, "CAMERA": "Custom", "FIRMWARE": "ardupilot", "FORMATS": ["plan", "wpl"], **temporary(SINKS),
                "MISSIONS": str(out)})
-    assert {Path(p).suffix for p in _files(out)} == {".plan", ".waypoints"}
+    assert {Path(p).suffix for p in files(out)} == {".plan", ".waypoints"}
     doc = json.loads(next(out.rglob("*.plan")).read_text(encoding="utf-8"))
     assert doc["mission"]["firmwareType"] == 3  # MAV_AUTOPILOT_ARDUPILOTMEGA
     assert res["FILE_COUNT"] == 2 * res["FLIGHT_COUNT"]
@@ -164,24 +126,10 @@ def test_error_wpml_for_a_quad_writes_nothing(site, tmp_path):
         run({**site, **out, "DRONE": "QUAD", "FORMATS": ["wpml"], "MISSIONS": str(tmp_path / "m")})
     assert "QUAD" in str(info.value) and "\n" not in str(info.value)
     assert not any(os.path.exists(p) for p in out.values())
-    assert not (tmp_path / "m").exists() or not _files(tmp_path / "m")
+    assert not (tmp_path / "m").exists() or not files(tmp_path / "m")
 
 
-class CancelInViews(Recorder):
-    """Cancels once progress passes 30 % (inside the view planning)."""
-
-    def __init__(self):
-        super().__init__()
-        self.progressChanged.connect(lambda p: self.cancel() if p > 30 else None)
-
-
-def _pre_cancelled():
-    fb = Recorder()
-    fb.cancel()
-    return fb
-
-
-@pytest.mark.parametrize("make_feedback", [_pre_cancelled, CancelInViews])
+@pytest.mark.parametrize("make_feedback", [pre_cancelled, CancelInViews])
 def test_cancel_writes_nothing(site, tmp_path, make_feedback):
     fb = make_feedback()
     out = {k: str(tmp_path / f"{k}.gpkg") for k in SINKS}
@@ -189,5 +137,5 @@ def test_cancel_writes_nothing(site, tmp_path, make_feedback):
     res = run({**site, **out, "REPORT": str(tmp_path / "r.json"), "MISSIONS": str(missions)}, fb)
     assert res == {}
     assert not any(os.path.exists(p) for p in out.values()) and not (tmp_path / "r.json").exists()
-    assert not missions.exists() or not _files(missions)
+    assert not missions.exists() or not files(missions)
     assert any("Cancelled" in m for m in fb.infos)

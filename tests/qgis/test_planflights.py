@@ -8,101 +8,38 @@ import os
 
 import pytest
 
-try:
-    from qgis.core import (
-        QgsFeature,
-        QgsGeometry,
-        QgsProcessingException,
-        QgsProcessingFeedback,
-        QgsVectorLayer,
-        QgsWkbTypes,
-    )
-except ImportError:
-    if os.environ.get("OVP_REQUIRE_QGIS") == "1":
-        raise
-    pytest.skip("qgis is not importable (OVP_REQUIRE_QGIS=1 makes this an error)", allow_module_level=True)
+from .helpers import (
+    X0,
+    Y0,
+    CancelInViews,
+    Recorder,
+    one_line_error,
+    points,
+    polygons,
+    pre_cancelled,
+    runner,
+    temporary,
+    tiny_site,
+)
+
+# .helpers first: without qgis it skips this module (an error with OVP_REQUIRE_QGIS=1)
+# isort: split
+from qgis.core import QgsWkbTypes
 
 pytestmark = pytest.mark.qgis
 
 ALG = "ovp:planflights"
 SINKS = ("ZONES_OUT", "SUBZONES", "FLIGHTS", "WAYPOINTS", "VIEWS")
-X0, Y0 = 800900.0, 2494650.0
 #: fast settings for the tiny site: 25 m away, sparse views and points
 FAST = {"DISTANCE": 25, "OVERLAP": 0.6, "VIEW_SPACING": 1.0, "CONSTRAINT_SPACING": 4,
         "EVALUATION_SPACING": 3, "GROUND_MARGIN": 5}
 
-
-class Recorder(QgsProcessingFeedback):
-    def __init__(self):
-        super().__init__()
-        self.progress: list[float] = []
-        self.infos: list[str] = []
-        self.progressChanged.connect(self.progress.append)
-
-    def pushInfo(self, text):  # noqa: N802 (QGIS's name)
-        self.infos.append(text)
-        super().pushInfo(text)
-
-
-def run(params: dict, feedback: QgsProcessingFeedback | None = None) -> dict:
-    import processing
-
-    return processing.run(ALG, params, feedback=feedback or Recorder())
-
-
-@pytest.fixture(scope="module")
-def plugin(qgis_processing):
-    import ovp_planner
-
-    plugin = ovp_planner.classFactory(None)
-    plugin.initProcessing()
-    assert plugin.provider is not None, "the provider 'ovp' was not registered"
-    yield plugin
-    plugin.unload()
-
-
-def _square(x: float, y: float, size: float = 20.0) -> str:
-    return f"POLYGON(({x} {y},{x + size} {y},{x + size} {y + size},{x} {y + size},{x} {y}))"
+run = runner(ALG)
 
 
 @pytest.fixture(scope="module")
 def tiny(plugin):
-    layer = QgsVectorLayer("Polygon?crs=EPSG:32649&field=height:double", "tiny_site", "memory")
-    assert layer.isValid()
-    feats = []
-    for x, y, h in ((X0, Y0, 12.0), (X0 + 40, Y0, 20.0), (X0, Y0 + 40, 8.0)):
-        f = QgsFeature(layer.fields())
-        f.setGeometry(QgsGeometry.fromWkt(_square(x, y)))
-        f.setAttributes([h])
-        feats.append(f)
-    assert layer.dataProvider().addFeatures(feats)[0]
-    return layer
-
-
-def _points(*xy) -> QgsVectorLayer:
-    layer = QgsVectorLayer("Point?crs=EPSG:32649", "takeoff", "memory")
-    feats = []
-    for x, y in xy:
-        f = QgsFeature(layer.fields())
-        f.setGeometry(QgsGeometry.fromWkt(f"POINT({x} {y})"))
-        feats.append(f)
-    assert layer.dataProvider().addFeatures(feats)[0]
-    return layer
-
-
-def _polygons(*wkts) -> QgsVectorLayer:
-    layer = QgsVectorLayer("Polygon?crs=EPSG:32649", "zones", "memory")
-    feats = []
-    for wkt in wkts:
-        f = QgsFeature(layer.fields())
-        f.setGeometry(QgsGeometry.fromWkt(wkt))
-        feats.append(f)
-    assert layer.dataProvider().addFeatures(feats)[0]
-    return layer
-
-
-def _temporary() -> dict:
-    return {k: "TEMPORARY_OUTPUT" for k in SINKS}
+    return tiny_site()
 
 
 def test_parameters(plugin):
@@ -143,7 +80,7 @@ def test_parameters(plugin):
 def test_two_drones(tiny, tmp_path):
     fb = Recorder()
     report = tmp_path / "report.json"
-    res = run({"INPUT": tiny, **FAST, "DRONES": 2, **_temporary(), "REPORT": str(report)}, fb)
+    res = run({"INPUT": tiny, **FAST, "DRONES": 2, **temporary(SINKS), "REPORT": str(report)}, fb)
     zones = list(res["ZONES_OUT"].getFeatures())
     assert len(zones) == 2
     a, b = (z.geometry() for z in zones)
@@ -177,8 +114,8 @@ def test_user_zones_and_one_takeoff_for_all(tiny):
     west = f"POLYGON(({X0 - 200} {Y0 - 200},{X0 + 30} {Y0 - 200},{X0 + 30} {Y0 + 260},{X0 - 200} {Y0 + 260},{X0 - 200} {Y0 - 200}))"
     east = f"POLYGON(({X0 + 30} {Y0 - 200},{X0 + 260} {Y0 - 200},{X0 + 260} {Y0 + 260},{X0 + 30} {Y0 + 260},{X0 + 30} {Y0 - 200}))"
     tx, ty = X0 + 30, Y0 + 30
-    res = run({"INPUT": tiny, **FAST, "ZONES": _polygons(west, east), "TAKEOFF": _points((tx, ty)),
-               "DRONE": "P4RTK", "SPEED": 4, **_temporary()})
+    res = run({"INPUT": tiny, **FAST, "ZONES": polygons("EPSG:32649", west, east), "TAKEOFF": points((tx, ty)),
+               "DRONE": "P4RTK", "SPEED": 4, **temporary(SINKS)})
     zones = {z["zone"]: z for z in res["ZONES_OUT"].getFeatures()}
     assert set(zones) == {1, 2}
     assert {z["drone"] for z in zones.values()} == {"DJI Phantom 4 RTK"}
@@ -192,12 +129,7 @@ def test_user_zones_and_one_takeoff_for_all(tiny):
 
 
 def _error(params: dict) -> str:
-    with pytest.raises(QgsProcessingException) as info:
-        run({**_temporary(), **params})
-    msg = str(info.value)
-    assert msg and "\n" not in msg, f"not one line: {msg!r}"
-    assert "Traceback" not in msg and "--" not in msg, msg
-    return msg
+    return one_line_error(run, {**temporary(SINKS), **params})
 
 
 def test_error_no_drones(tiny):
@@ -206,12 +138,12 @@ def test_error_no_drones(tiny):
 
 
 def test_error_takeoff_inside_a_building(tiny):
-    msg = _error({"INPUT": tiny, **FAST, "TAKEOFF": _points((X0 + 10, Y0 + 10))})
+    msg = _error({"INPUT": tiny, **FAST, "TAKEOFF": points((X0 + 10, Y0 + 10))})
     assert "take-off point" in msg and "building" in msg
 
 
 def test_error_takeoff_count(tiny):
-    msg = _error({"INPUT": tiny, **FAST, "DRONES": 3, "TAKEOFF": _points((X0 - 20, Y0), (X0 + 30, Y0 - 20))})
+    msg = _error({"INPUT": tiny, **FAST, "DRONES": 3, "TAKEOFF": points((X0 - 20, Y0), (X0 + 30, Y0 - 20))})
     assert msg.startswith("TAKEOFF: 2 points for 3 zones")
 
 
@@ -220,21 +152,7 @@ def test_error_endurance_below_reserve(tiny):
     assert msg.startswith("ENDURANCE_MIN/RESERVE_MIN: ") and "reserve" in msg
 
 
-class CancelInViews(Recorder):
-    """Cancels once progress passes 30 % (inside the view planning)."""
-
-    def __init__(self):
-        super().__init__()
-        self.progressChanged.connect(lambda p: self.cancel() if p > 30 else None)
-
-
-def _pre_cancelled():
-    fb = Recorder()
-    fb.cancel()
-    return fb
-
-
-@pytest.mark.parametrize("make_feedback", [_pre_cancelled, CancelInViews])
+@pytest.mark.parametrize("make_feedback", [pre_cancelled, CancelInViews])
 def test_cancel_stops_without_outputs(tiny, tmp_path, make_feedback):
     fb = make_feedback()
     out = {k: str(tmp_path / f"{k}.gpkg") for k in SINKS}

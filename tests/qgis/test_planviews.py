@@ -10,20 +10,20 @@ from types import SimpleNamespace
 
 import pytest
 
-try:
-    from qgis.core import (
-        QgsFeature,
-        QgsGeometry,
-        QgsProcessingException,
-        QgsProcessingFeedback,
-        QgsRasterLayer,
-        QgsVectorLayer,
-        QgsWkbTypes,
-    )
-except ImportError:
-    if os.environ.get("OVP_REQUIRE_QGIS") == "1":
-        raise
-    pytest.skip("qgis is not importable (OVP_REQUIRE_QGIS=1 makes this an error)", allow_module_level=True)
+from .helpers import (
+    AlwaysCancelled,
+    CancelMidway,
+    Recorder,
+    one_line_error,
+    pre_cancelled,
+    runner,
+    temporary,
+    tiny_site,
+)
+
+# .helpers first: without qgis it skips this module (an error with OVP_REQUIRE_QGIS=1)
+# isort: split
+from qgis.core import QgsRasterLayer, QgsVectorLayer, QgsWkbTypes
 
 pytestmark = pytest.mark.qgis
 
@@ -34,35 +34,7 @@ GROUND = 8.0
 SINKS = ("VIEWS", "INITIAL_VIEWS", "MODEL_POINTS")
 LEVELS = {"I", "II", "III", "IV", "V", "VI"}
 
-
-class Recorder(QgsProcessingFeedback):
-    """A feedback that keeps progress values, warnings, infos and console infos (tables)."""
-
-    def __init__(self):
-        super().__init__()
-        self.progress: list[float] = []
-        self.warnings: list[str] = []
-        self.infos: list[str] = []
-        self.console: list[str] = []
-        self.progressChanged.connect(self.progress.append)
-
-    def pushWarning(self, text):  # noqa: N802 (QGIS's name)
-        self.warnings.append(text)
-        super().pushWarning(text)
-
-    def pushInfo(self, text):  # noqa: N802 (QGIS's name)
-        self.infos.append(text)
-        super().pushInfo(text)
-
-    def pushConsoleInfo(self, text):  # noqa: N802 (QGIS's name)
-        self.console.append(text)
-        super().pushConsoleInfo(text)
-
-
-def run(params: dict, feedback: QgsProcessingFeedback | None = None) -> dict:
-    import processing
-
-    return processing.run(ALG, params, feedback=feedback or Recorder())
+run = runner(ALG)
 
 
 def features(layer) -> list[dict]:
@@ -79,18 +51,6 @@ def features(layer) -> list[dict]:
         row["_z"] = geom.constGet().z()
         out.append(row)
     return out
-
-
-@pytest.fixture(scope="module")
-def plugin(qgis_processing):
-    """The provider for the whole module (the campus run is module-scoped)."""
-    import ovp_planner
-
-    plugin = ovp_planner.classFactory(None)
-    plugin.initProcessing()
-    assert plugin.provider is not None, "the provider 'ovp' was not registered"
-    yield plugin
-    plugin.unload()
 
 
 # ---------------------------------------------------------------------------------------------
@@ -248,42 +208,18 @@ def test_campus_feedback(campus_run):
 # ---------------------------------------------------------------------------------------------
 # a tiny site: three boxes in UTM 49N
 
-X0, Y0 = 800900.0, 2494650.0
 #: fast settings for the tiny site (a few seconds): 20 m away, sparse views and points
 FAST = {"DISTANCE": 20, "OVERLAP": 0.6, "VIEW_SPACING": 1.0, "CONSTRAINT_SPACING": 4,
         "EVALUATION_SPACING": 3, "GROUND_MARGIN": 5}
 
 
-def _square(x: float, y: float, size: float = 20.0) -> str:
-    return f"POLYGON(({x} {y},{x + size} {y},{x + size} {y + size},{x} {y + size},{x} {y}))"
-
-
 @pytest.fixture
 def tiny(plugin):
-    layer = QgsVectorLayer("Polygon?crs=EPSG:32649&field=height:double", "tiny_site", "memory")
-    assert layer.isValid()
-    feats = []
-    for x, y, h in ((X0, Y0, 12.0), (X0 + 40, Y0, 20.0), (X0, Y0 + 40, 8.0)):
-        f = QgsFeature(layer.fields())
-        f.setGeometry(QgsGeometry.fromWkt(_square(x, y)))
-        f.setAttributes([h])
-        feats.append(f)
-    assert layer.dataProvider().addFeatures(feats)[0]
-    return layer
-
-
-def _temporary() -> dict:
-    return {k: "TEMPORARY_OUTPUT" for k in SINKS}
+    return tiny_site()
 
 
 def _error(params: dict) -> str:
-    with pytest.raises(QgsProcessingException) as info:
-        run({**_temporary(), **params})
-    msg = str(info.value)
-    assert msg and "\n" not in msg, f"not one line: {msg!r}"
-    assert "Traceback" not in msg
-    assert "--" not in msg, f"a CLI flag leaked into the message: {msg!r}"
-    return msg
+    return one_line_error(run, {**temporary(SINKS), **params})
 
 
 def test_error_overlap_out_of_range(tiny):
@@ -325,7 +261,7 @@ def test_custom_camera_and_optional_outputs(tiny, tmp_path):
     res = run(
         {"INPUT": tiny, **FAST, "CAMERA": "Custom", "FOCAL_MM": "8.8", "SENSOR_W_MM": "13.2",
          "SENSOR_H_MM": "8.8", "IMAGE_W_PX": "5472", "IMAGE_H_PX": "3648", "SEED": "3",
-         "SUBSTITUTION": "false", **_temporary()},
+         "SUBSTITUTION": "false", **temporary(SINKS)},
         fb,
     )
     assert "EVALUATION_POINTS" not in res and "REPORT" not in res
@@ -340,29 +276,11 @@ def test_custom_camera_and_optional_outputs(tiny, tmp_path):
 
 
 # ---------------------------------------------------------------------------------------------
-# cancel: a cancelled run returns {} and writes nothing
+# cancel: a cancelled run returns {} and writes nothing (CancelMidway: past 30 %, inside the
+# visibility, after the site was built)
 
 
-class AlwaysCancelled(Recorder):
-    def isCanceled(self):  # noqa: N802 (QGIS's name)
-        return True
-
-
-class CancelMidway(Recorder):
-    """Cancels once progress passes 30 % (inside the visibility, after the site was built)."""
-
-    def __init__(self):
-        super().__init__()
-        self.progressChanged.connect(lambda p: self.cancel() if p > 30 else None)
-
-
-def _pre_cancelled():
-    fb = Recorder()
-    fb.cancel()
-    return fb
-
-
-@pytest.mark.parametrize("make_feedback", [AlwaysCancelled, _pre_cancelled, CancelMidway])
+@pytest.mark.parametrize("make_feedback", [AlwaysCancelled, pre_cancelled, CancelMidway])
 def test_cancel_stops_without_outputs(tiny, tmp_path, make_feedback):
     fb = make_feedback()
     out = {k: str(tmp_path / f"{k}.gpkg") for k in (*SINKS, "EVALUATION_POINTS")}

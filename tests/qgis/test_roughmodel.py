@@ -6,19 +6,22 @@ import os
 
 import pytest
 
-try:
-    from qgis.core import (
-        QgsFeature,
-        QgsGeometry,
-        QgsProcessingException,
-        QgsProcessingFeedback,
-        QgsVectorLayer,
-        QgsWkbTypes,
-    )
-except ImportError:
-    if os.environ.get("OVP_REQUIRE_QGIS") == "1":
-        raise
-    pytest.skip("qgis is not importable (OVP_REQUIRE_QGIS=1 makes this an error)", allow_module_level=True)
+from .helpers import (
+    X0,
+    Y0,
+    AlwaysCancelled,
+    CancelMidway,
+    Recorder,
+    memory_layer,
+    one_line_error,
+    pre_cancelled,
+    runner,
+    square,
+)
+
+# .helpers first: without qgis it skips this module (an error with OVP_REQUIRE_QGIS=1)
+# isort: split
+from qgis.core import QgsFeature, QgsGeometry, QgsProcessingException, QgsVectorLayer, QgsWkbTypes
 
 pytestmark = pytest.mark.qgis
 
@@ -26,30 +29,7 @@ ALG = "ovp:roughmodel"
 #: the sample tower (campus_buildings: "office tower", 55 m)
 TOWER_HEIGHT = 55.0
 
-
-class Recorder(QgsProcessingFeedback):
-    """A feedback that keeps progress values, warnings and infos."""
-
-    def __init__(self):
-        super().__init__()
-        self.progress: list[float] = []
-        self.warnings: list[str] = []
-        self.infos: list[str] = []
-        self.progressChanged.connect(self.progress.append)
-
-    def pushWarning(self, text):  # noqa: N802 (QGIS's name)
-        self.warnings.append(text)
-        super().pushWarning(text)
-
-    def pushInfo(self, text):  # noqa: N802 (QGIS's name)
-        self.infos.append(text)
-        super().pushInfo(text)
-
-
-def run(params: dict, feedback: QgsProcessingFeedback | None = None) -> dict:
-    import processing
-
-    return processing.run(ALG, params, feedback=feedback or Recorder())
+run = runner(ALG)
 
 
 def features(layer) -> list[dict]:
@@ -72,27 +52,10 @@ def _tower_fid(footprints: QgsVectorLayer) -> str:
     return str(ids[0])
 
 
-def memory_layer(name: str, crs: str | None, fields: str, rows: list[tuple]) -> QgsVectorLayer:
-    """A polygon memory layer; ``rows`` are ``(wkt, *attributes)``."""
+def footprints_layer(name: str, crs: str | None, fields: str, rows: list[tuple]) -> QgsVectorLayer:
+    """A polygon memory layer (``fields``: ``name:type ...``); ``rows`` are ``(wkt, *attributes)``."""
     uri = "Polygon" + (f"?crs={crs}" if crs else "?") + "".join(f"&field={f}" for f in fields.split())
-    layer = QgsVectorLayer(uri, name, "memory")
-    assert layer.isValid()
-    feats = []
-    for wkt, *attrs in rows:
-        f = QgsFeature(layer.fields())
-        f.setGeometry(QgsGeometry.fromWkt(wkt))
-        f.setAttributes(list(attrs))
-        feats.append(f)
-    assert layer.dataProvider().addFeatures(feats)[0]
-    return layer
-
-
-def square(x: float, y: float, size: float = 20.0) -> str:
-    return f"POLYGON(({x} {y},{x + size} {y},{x + size} {y + size},{x} {y + size},{x} {y}))"
-
-
-# UTM 49N squares near the sample site
-X0, Y0 = 800900.0, 2494650.0
+    return memory_layer(uri, name, rows)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -246,7 +209,7 @@ def test_string_parameters_like_qgis_process(ovp_plugin, campus):
 
 def test_missing_height_is_skipped_or_defaulted(ovp_plugin):
     rows = [(square(X0, Y0), 12.0), (square(X0 + 40, Y0), 20.0), (square(X0 + 80, Y0), None)]
-    layer = memory_layer("partial_heights", "EPSG:32649", "height:double", rows)
+    layer = footprints_layer("partial_heights", "EPSG:32649", "height:double", rows)
     missing_id = str([f.id() for f in layer.getFeatures()][2])
 
     fb = Recorder()
@@ -270,7 +233,7 @@ def test_missing_height_is_skipped_or_defaulted(ovp_plugin):
 
 
 def test_storey_field_uses_storey_height(ovp_plugin):
-    layer = memory_layer("storeys", "EPSG:32649", "levels:integer", [(square(X0, Y0), 4)])
+    layer = footprints_layer("storeys", "EPSG:32649", "levels:integer", [(square(X0, Y0), 4)])
     res = run(
         {"INPUT": layer, "STOREY_HEIGHT": "3.5", "BUILDINGS": "TEMPORARY_OUTPUT", "SAFE_ZONE": "TEMPORARY_OUTPUT"}
     )
@@ -322,18 +285,14 @@ def test_selected_features_only(ovp_plugin, campus_layers):
 
 
 def _error(params: dict) -> str:
-    with pytest.raises(QgsProcessingException) as info:
-        run({"BUILDINGS": "TEMPORARY_OUTPUT", "SAFE_ZONE": "TEMPORARY_OUTPUT", **params})
-    msg = str(info.value)
-    assert msg and "\n" not in msg, f"not one line: {msg!r}"
-    assert "Traceback" not in msg
-    return msg
+    return one_line_error(run, {"BUILDINGS": "TEMPORARY_OUTPUT", "SAFE_ZONE": "TEMPORARY_OUTPUT", **params},
+                          no_cli_flags=False)
 
 
 def test_error_layer_without_crs(ovp_plugin):
     from qgis.core import QgsCoordinateReferenceSystem
 
-    layer = memory_layer("nocrs_footprints", None, "height:double", [(square(0, 0), 10.0)])
+    layer = footprints_layer("nocrs_footprints", None, "height:double", [(square(0, 0), 10.0)])
     # QGIS may give a new layer its default CRS (settings); a layer without one has none.
     layer.setCrs(QgsCoordinateReferenceSystem())
     assert not layer.crs().isValid()
@@ -343,14 +302,14 @@ def test_error_layer_without_crs(ovp_plugin):
 
 
 def test_error_no_height_field_and_no_dsm(ovp_plugin):
-    layer = memory_layer("noheight_footprints", "EPSG:32649", "name:string", [(square(X0, Y0), "a")])
+    layer = footprints_layer("noheight_footprints", "EPSG:32649", "name:string", [(square(X0, Y0), "a")])
     msg = _error({"INPUT": layer})
     assert msg.startswith("noheight_footprints: ")
     assert "no height field" in msg and "DSM" in msg
 
 
 def test_error_empty_layer(ovp_plugin):
-    layer = memory_layer("empty_footprints", "EPSG:32649", "height:double", [])
+    layer = footprints_layer("empty_footprints", "EPSG:32649", "height:double", [])
     msg = _error({"INPUT": layer})
     assert msg.startswith("empty_footprints: ")
     assert "no features" in msg
@@ -393,26 +352,7 @@ def test_error_unsupported_mesh_format(ovp_plugin, campus):
 # outputs and writes nothing.
 
 
-class AlwaysCancelled(Recorder):
-    def isCanceled(self):  # noqa: N802 (QGIS's name)
-        return True
-
-
-class CancelMidway(Recorder):
-    """Cancels once progress passes 30 %."""
-
-    def __init__(self):
-        super().__init__()
-        self.progressChanged.connect(lambda p: self.cancel() if p > 30 else None)
-
-
-def _pre_cancelled():
-    fb = Recorder()
-    fb.cancel()
-    return fb
-
-
-@pytest.mark.parametrize("make_feedback", [AlwaysCancelled, _pre_cancelled, CancelMidway])
+@pytest.mark.parametrize("make_feedback", [AlwaysCancelled, pre_cancelled, CancelMidway])
 def test_cancel_stops_without_outputs(ovp_plugin, campus_layers, tmp_path, make_feedback):
     fb = make_feedback()
     out = {k: str(tmp_path / f"{k}.gpkg") for k in ("BUILDINGS", "SAFE_ZONE")}

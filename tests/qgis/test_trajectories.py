@@ -9,84 +9,28 @@ import os
 
 import pytest
 
-try:
-    from qgis.core import (
-        QgsFeature,
-        QgsGeometry,
-        QgsProcessingException,
-        QgsProcessingFeedback,
-        QgsVectorLayer,
-        QgsWkbTypes,
-    )
-except ImportError:
-    if os.environ.get("OVP_REQUIRE_QGIS") == "1":
-        raise
-    pytest.skip("qgis is not importable (OVP_REQUIRE_QGIS=1 makes this an error)", allow_module_level=True)
+from .helpers import (
+    FAST,
+    CancelMidway,
+    Recorder,
+    one_line_error,
+    points,
+    pre_cancelled,
+    runner,
+    temporary,
+)
+
+# .helpers first: without qgis it skips this module (an error with OVP_REQUIRE_QGIS=1)
+# isort: split
+from qgis.core import QgsFeature, QgsGeometry, QgsVectorLayer, QgsWkbTypes
 
 pytestmark = pytest.mark.qgis
 
 ALG = "ovp:trajectories"
 SINKS = ("FLIGHTS", "WAYPOINTS")
 PLANFLIGHTS_SINKS = ("ZONES_OUT", "SUBZONES", "FLIGHTS", "WAYPOINTS", "VIEWS")
-#: coarse views for the campus: 40 m away, sparse views and points (about 230 views, < 1 s)
-FAST = {"DISTANCE": 40, "OVERLAP": 0.5, "VIEW_SPACING": 1.0, "CONSTRAINT_SPACING": 8,
-        "EVALUATION_SPACING": 8, "GROUND_MARGIN": 5}
 
-
-class Recorder(QgsProcessingFeedback):
-    def __init__(self):
-        super().__init__()
-        self.progress: list[float] = []
-        self.infos: list[str] = []
-        self.progressChanged.connect(self.progress.append)
-
-    def pushInfo(self, text):  # noqa: N802 (QGIS's name)
-        self.infos.append(text)
-        super().pushInfo(text)
-
-
-def run(params: dict, feedback: QgsProcessingFeedback | None = None, alg: str = ALG) -> dict:
-    import processing
-
-    return processing.run(alg, params, feedback=feedback or Recorder())
-
-
-@pytest.fixture(scope="module")
-def plugin(qgis_processing):
-    import ovp_planner
-
-    plugin = ovp_planner.classFactory(None)
-    plugin.initProcessing()
-    assert plugin.provider is not None, "the provider 'ovp' was not registered"
-    yield plugin
-    plugin.unload()
-
-
-@pytest.fixture(scope="module")
-def site(plugin, campus) -> dict:
-    return {"INPUT": campus["footprints"], "HEIGHT_FIELD": "height"}
-
-
-@pytest.fixture(scope="module")
-def views(site):
-    res = run({**site, **FAST, "VIEWS": "TEMPORARY_OUTPUT", "INITIAL_VIEWS": "TEMPORARY_OUTPUT",
-               "MODEL_POINTS": "TEMPORARY_OUTPUT"}, alg="ovp:planviews")
-    return res["VIEWS"]
-
-
-def _temporary() -> dict:
-    return {k: "TEMPORARY_OUTPUT" for k in SINKS}
-
-
-def _points(*xy, crs="EPSG:32649") -> QgsVectorLayer:
-    layer = QgsVectorLayer(f"Point?crs={crs}", "takeoff", "memory")
-    feats = []
-    for x, y in xy:
-        f = QgsFeature(layer.fields())
-        f.setGeometry(QgsGeometry.fromWkt(f"POINT({x} {y})"))
-        feats.append(f)
-    assert layer.dataProvider().addFeatures(feats)[0]
-    return layer
+run = runner(ALG)
 
 
 def _xyz(f) -> tuple[float, float, float]:
@@ -150,7 +94,7 @@ def test_parameters(plugin):
 def test_flies_the_views_with_two_drones(site, views, tmp_path):
     fb = Recorder()
     report = tmp_path / "report.json"
-    res = run({**site, "VIEWS": views, "DRONES": 2, **_temporary(), "REPORT": str(report)}, fb)
+    res = run({**site, "VIEWS": views, "DRONES": 2, **temporary(SINKS), "REPORT": str(report)}, fb)
     flights, wps = res["FLIGHTS"], res["WAYPOINTS"]
     assert flights.wkbType() == QgsWkbTypes.LineStringZ and wps.wkbType() == QgsWkbTypes.PointZ
     assert flights.crs().authid() == "EPSG:32649"
@@ -181,7 +125,7 @@ def test_same_flights_as_planflights(site, views):
     """ovp:planviews -> ovp:trajectories flies what ovp:planflights plans with the same settings:
     the same views per zone and sub-zone, about the same length.  (Not waypoint for waypoint:
     the views layer keeps headings to 0.001 degree, which can swap near-tied tour steps.)"""
-    ours = run({**site, "VIEWS": views, "DRONES": 2, "DRONE": "M3E", **_temporary()})
+    ours = run({**site, "VIEWS": views, "DRONES": 2, "DRONE": "M3E", **temporary(SINKS)})
     theirs = run({**site, **FAST, "DRONES": 2, "DRONE": "M3E", **{k: "TEMPORARY_OUTPUT" for k in PLANFLIGHTS_SINKS}},
                  alg="ovp:planflights")
 
@@ -204,7 +148,7 @@ def test_chained_after_zones(site, views):
     zones = run({**site, "VIEWS": views, "DRONES": 3, "SUBZONE_AREA": 4000,
                  **{k: "TEMPORARY_OUTPUT" for k in ("ZONES_OUT", "SUBZONES", "VIEWS_OUT")}}, alg="ovp:zones")
     res = run({**site, "VIEWS": zones["VIEWS_OUT"], "ZONES": zones["ZONES_OUT"], "DRONES": 1,
-               "SUBZONE_AREA": 4000, **_temporary()})
+               "SUBZONE_AREA": 4000, **temporary(SINKS)})
     zone_of = {f["view_id"]: (f["zone"], f["subzone"]) for f in zones["VIEWS_OUT"].getFeatures()}
     photos = [f for f in res["WAYPOINTS"].getFeatures() if f["action"] == "photo"]
     assert {f["zone"] for f in res["FLIGHTS"].getFeatures()} == {1, 2, 3}  # DRONES=1 is not used
@@ -224,14 +168,14 @@ def test_one_takeoff_point_in_wgs84(site, views):
         QgsProject,
     )
 
-    res0 = run({**site, "VIEWS": views, "DRONES": 1, **_temporary()})
+    res0 = run({**site, "VIEWS": views, "DRONES": 1, **temporary(SINKS)})
     first = next(f for f in res0["WAYPOINTS"].getFeatures() if f["action"] == "takeoff")
     x, y, _ = _xyz(first)  # open ground chosen by the core
     tr = QgsCoordinateTransform(QgsCoordinateReferenceSystem("EPSG:32649"),
                                 QgsCoordinateReferenceSystem("EPSG:4326"), QgsProject.instance())
     p = tr.transform(QgsPointXY(x, y))
-    res = run({**site, "VIEWS": views, "DRONES": 1, "TAKEOFF": _points((p.x(), p.y()), crs="EPSG:4326"),
-               **_temporary()})
+    res = run({**site, "VIEWS": views, "DRONES": 1, "TAKEOFF": points((p.x(), p.y()), crs="EPSG:4326"),
+               **temporary(SINKS)})
     for f in res["FLIGHTS"].getFeatures():
         line = f.geometry().constGet()
         for i in (0, line.numPoints() - 1):
@@ -239,18 +183,13 @@ def test_one_takeoff_point_in_wgs84(site, views):
 
 
 def _error(params: dict) -> str:
-    with pytest.raises(QgsProcessingException) as info:
-        run({**_temporary(), **params})
-    msg = str(info.value)
-    assert msg and "\n" not in msg, f"not one line: {msg!r}"
-    assert "Traceback" not in msg and "--" not in msg, msg
-    return msg
+    return one_line_error(run, {**temporary(SINKS), **params})
 
 
 def test_error_takeoff_count(site, views):
     e = views.extent()
     msg = _error({**site, "VIEWS": views, "DRONES": 3,
-                  "TAKEOFF": _points((e.xMinimum(), e.yMinimum()), (e.xMaximum(), e.yMaximum()))})
+                  "TAKEOFF": points((e.xMinimum(), e.yMinimum()), (e.xMaximum(), e.yMaximum()))})
     assert msg.startswith("TAKEOFF: 2 points for 3 zones")
 
 
@@ -273,21 +212,13 @@ def test_error_empty_views_and_bad_numbers(site):
     assert _error({**site, "VIEWS": empty, "ENDURANCE_MIN": 5, "RESERVE_MIN": 6}).startswith("ENDURANCE_MIN/RESERVE_MIN: ")
 
 
-class CancelInFlights(Recorder):
+class CancelInFlights(CancelMidway):
     """Cancels once progress passes 40 % (inside the flight planning)."""
 
-    def __init__(self):
-        super().__init__()
-        self.progressChanged.connect(lambda p: self.cancel() if p > 40 else None)
+    PERCENT = 40
 
 
-def _pre_cancelled():
-    fb = Recorder()
-    fb.cancel()
-    return fb
-
-
-@pytest.mark.parametrize("make_feedback", [_pre_cancelled, CancelInFlights])
+@pytest.mark.parametrize("make_feedback", [pre_cancelled, CancelInFlights])
 def test_cancel_stops_without_outputs(site, views, tmp_path, make_feedback):
     fb = make_feedback()
     out = {k: str(tmp_path / f"{k}.gpkg") for k in SINKS}

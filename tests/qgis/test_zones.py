@@ -8,92 +8,31 @@ import os
 
 import pytest
 
-try:
-    from qgis.core import (
-        QgsFeature,
-        QgsGeometry,
-        QgsProcessingException,
-        QgsProcessingFeedback,
-        QgsVectorLayer,
-        QgsWkbTypes,
-    )
-except ImportError:
-    if os.environ.get("OVP_REQUIRE_QGIS") == "1":
-        raise
-    pytest.skip("qgis is not importable (OVP_REQUIRE_QGIS=1 makes this an error)", allow_module_level=True)
+from .helpers import FAST, Recorder, memory_layer, one_line_error, polygons, runner, temporary
+
+# .helpers first: without qgis it skips this module (an error with OVP_REQUIRE_QGIS=1)
+# isort: split
+from qgis.core import QgsGeometry, QgsVectorLayer, QgsWkbTypes
 
 pytestmark = pytest.mark.qgis
 
 ALG = "ovp:zones"
 SINKS = ("ZONES_OUT", "SUBZONES", "VIEWS_OUT")
-#: coarse views for the campus: 40 m away, sparse views and points (about 230 views, < 1 s)
-FAST = {"DISTANCE": 40, "OVERLAP": 0.5, "VIEW_SPACING": 1.0, "CONSTRAINT_SPACING": 8,
-        "EVALUATION_SPACING": 8, "GROUND_MARGIN": 5}
 
-
-class Recorder(QgsProcessingFeedback):
-    def __init__(self):
-        super().__init__()
-        self.progress: list[float] = []
-        self.infos: list[str] = []
-        self.progressChanged.connect(self.progress.append)
-
-    def pushInfo(self, text):  # noqa: N802 (QGIS's name)
-        self.infos.append(text)
-        super().pushInfo(text)
-
-
-def run(params: dict, feedback: QgsProcessingFeedback | None = None, alg: str = ALG) -> dict:
-    import processing
-
-    return processing.run(alg, params, feedback=feedback or Recorder())
+run = runner(ALG)
 
 
 @pytest.fixture(scope="module")
-def plugin(qgis_processing):
-    import ovp_planner
-
-    plugin = ovp_planner.classFactory(None)
-    plugin.initProcessing()
-    assert plugin.provider is not None, "the provider 'ovp' was not registered"
-    yield plugin
-    plugin.unload()
-
-
-@pytest.fixture(scope="module")
-def site(plugin, campus) -> dict:
-    """The campus site parameters (footprints file, height field)."""
-    return {"INPUT": campus["footprints"], "HEIGHT_FIELD": "height"}
-
-
-@pytest.fixture(scope="module")
-def views(site):
-    res = run({**site, **FAST, "VIEWS": "TEMPORARY_OUTPUT", "INITIAL_VIEWS": "TEMPORARY_OUTPUT",
-               "MODEL_POINTS": "TEMPORARY_OUTPUT"}, alg="ovp:planviews")
-    layer = res["VIEWS"]
-    assert 100 < layer.featureCount() < 1000
-    return layer
-
-
-def _temporary() -> dict:
-    return {k: "TEMPORARY_OUTPUT" for k in SINKS}
+def views(views):
+    """The campus views of conftest.py, as many as these tests expect."""
+    assert 100 < views.featureCount() < 1000
+    return views
 
 
 def shp(geometry: QgsGeometry):
     import shapely
 
     return shapely.from_wkb(bytes(geometry.asWkb()))
-
-
-def _polygons(crs: str, *wkts) -> QgsVectorLayer:
-    layer = QgsVectorLayer(f"Polygon?crs={crs}", "zones", "memory")
-    feats = []
-    for wkt in wkts:
-        f = QgsFeature(layer.fields())
-        f.setGeometry(QgsGeometry.fromWkt(wkt))
-        feats.append(f)
-    assert layer.dataProvider().addFeatures(feats)[0]
-    return layer
 
 
 def _box(x0, y0, x1, y1) -> str:
@@ -196,7 +135,7 @@ def test_three_drones(site, views, tmp_path):
 def test_same_zones_as_planflights(site, views):
     """ovp:planflights with the same view settings plans the same views, and its zones are the
     ones ovp:zones makes from them."""
-    res = run({**site, "VIEWS": views, "DRONES": 2, "DRONE": "P4RTK", **_temporary()})
+    res = run({**site, "VIEWS": views, "DRONES": 2, "DRONE": "P4RTK", **temporary(SINKS)})
     pf = run({**site, **FAST, "DRONES": 2, "DRONE": "P4RTK",
               **{k: "TEMPORARY_OUTPUT" for k in ("ZONES_OUT", "SUBZONES", "FLIGHTS", "WAYPOINTS", "VIEWS")}},
              alg="ovp:planflights")
@@ -222,8 +161,8 @@ def test_user_zones_and_small_subzones(site, views):
     mid = (box.xMinimum() + box.xMaximum()) / 2
     west = _box(box.xMinimum(), box.yMinimum(), mid, box.yMaximum())
     east = _box(mid, box.yMinimum(), box.xMaximum(), box.yMaximum())
-    res = run({**site, "VIEWS": views, "DRONES": 5, "ZONES": _polygons("EPSG:4326", west, east),
-               "SUBZONE_AREA": 3000, **_temporary()})
+    res = run({**site, "VIEWS": views, "DRONES": 5, "ZONES": polygons("EPSG:4326", west, east),
+               "SUBZONE_AREA": 3000, **temporary(SINKS)})
     assert res["ZONE_COUNT"] == 2
     zones, subs, _ = _check_partition(res, views, 2)
     # kept as drawn: the shared edge runs the whole height of the boxes
@@ -244,8 +183,8 @@ def test_views_in_wgs84_without_z(site, views):
     wgs = processing.run("native:reprojectlayer", {"INPUT": flat, "TARGET_CRS": "EPSG:4326",
                                                    "OUTPUT": "memory:"})["OUTPUT"]
     assert not QgsWkbTypes.hasZ(wgs.wkbType())
-    a = run({**site, "VIEWS": views, "DRONES": 2, **_temporary()})
-    b = run({**site, "VIEWS": wgs, "DRONES": 2, **_temporary()})
+    a = run({**site, "VIEWS": views, "DRONES": 2, **temporary(SINKS)})
+    b = run({**site, "VIEWS": wgs, "DRONES": 2, **temporary(SINKS)})
     za, zb = _zones_by_id(a["ZONES_OUT"]), _zones_by_id(b["ZONES_OUT"])
     for zid in za:
         assert za[zid].symmetric_difference(zb[zid]).area < 0.5
@@ -257,24 +196,13 @@ def test_views_in_wgs84_without_z(site, views):
 
 
 def _error(params: dict) -> str:
-    with pytest.raises(QgsProcessingException) as info:
-        run({**_temporary(), **params})
-    msg = str(info.value)
-    assert msg and "\n" not in msg, f"not one line: {msg!r}"
-    assert "Traceback" not in msg and "--" not in msg, msg
-    return msg
+    return one_line_error(run, {**temporary(SINKS), **params})
 
 
 def _points(crs: str, fields: str, rows) -> QgsVectorLayer:
-    layer = QgsVectorLayer(f"PointZ?crs={crs}{fields}", "views", "memory")
-    feats = []
-    for (x, y, z), attrs in rows:
-        f = QgsFeature(layer.fields())
-        f.setGeometry(QgsGeometry.fromWkt(f"POINT Z({x} {y} {z})"))
-        f.setAttributes(attrs)
-        feats.append(f)
-    assert layer.dataProvider().addFeatures(feats)[0]
-    return layer
+    """Views: PointZ with ``fields`` (``&field=...``); ``rows`` are ``((x, y, z), attributes)``."""
+    return memory_layer(f"PointZ?crs={crs}{fields}", "views",
+                        [(f"POINT Z({x} {y} {z})", *attrs) for (x, y, z), attrs in rows])
 
 
 def test_error_views_without_heading(site, views):
@@ -306,7 +234,7 @@ def test_error_overlapping_user_zones(site, views):
     e = views.extent()
     a = _box(e.xMinimum() - 10, e.yMinimum() - 10, e.center().x() + 20, e.yMaximum() + 10)
     b = _box(e.center().x() - 20, e.yMinimum() - 10, e.xMaximum() + 10, e.yMaximum() + 10)
-    msg = _error({**site, "VIEWS": views, "ZONES": _polygons("EPSG:32649", a, b)})
+    msg = _error({**site, "VIEWS": views, "ZONES": polygons("EPSG:32649", a, b)})
     assert msg.startswith("zones 1 and 2 overlap by") and "disjoint" in msg
 
 
