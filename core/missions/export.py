@@ -90,7 +90,8 @@ def vertical_datum_of(crs) -> str | None:
         if sub.is_vertical:
             name = (sub.datum.name if sub.datum is not None else "") + " " + sub.name
             return "egm96" if "EGM96" in name.upper().replace(" ", "") else None
-    if crs.is_geographic and len(crs.axis_info) == 3 and crs.datum is not None and "WGS" in crs.datum.name.upper().replace(" ", ""):
+    if crs.is_geographic and len(crs.axis_info) == 3 and crs.ellipsoid is not None \
+            and crs.ellipsoid.name.upper().replace(" ", "") == "WGS84":
         return "wgs84"
     return None
 

@@ -233,3 +233,13 @@ def test_reader_rejects_mixed_frames(tmp_path, shenzhen, flight_views):
 def test_mission_model_rejects_unknown_reference():
     with pytest.raises(InputError, match="height reference"):
         Mission(0, 1, [MissionItem("takeoff", 0, 0, 0), MissionItem("land", 0, 0, 0)], height_ref="msl")
+
+
+def test_vertical_datum_from_the_input_crs():
+    from ovp_planner.core.missions.export import vertical_datum_of
+
+    assert vertical_datum_of(CRS.from_user_input("EPSG:32649+5773")) == "egm96"  # UTM 49N + EGM96 height
+    assert vertical_datum_of(CRS.from_epsg(4979)) == "wgs84"  # ellipsoidal 3D
+    assert vertical_datum_of(CRS.from_user_input("EPSG:25832+7837")) is None  # DHHN2016: not EGM96
+    assert vertical_datum_of(CRS.from_epsg(32649)) is None  # says nothing about heights
+    assert vertical_datum_of(None) is None
