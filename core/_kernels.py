@@ -169,34 +169,57 @@ def _w13(dot, table):
 
 
 @numba.njit(cache=True, nogil=True, fastmath=True)
-def _loss(indptr, view, ray, dist, cos_normal, active, table, d_max, p, e):
-    """Sum of q(p, v, u) over the active u != v for the pair ``e`` = (p, v): p's loss without v."""
-    if dist[e] >= d_max or cos_normal[e] <= 0:
+def _loss(indptr, ray, w2, cn, table, p, e):
+    """Sum of q(p, v, u) over the other pairs of p for the pair ``e`` = (p, v): p's loss without v.
+
+    ``w2`` is 0 for the pairs of removed views (and for pairs at or beyond d_max), ``cn`` the
+    cosines clamped at 0, so those pairs add exactly 0 and the loops need no branch: the
+    compiler vectorises them.
+    """
+    we = w2[e]
+    if we <= 0.0:
         return 0.0
     x = np.float64(ray[e, 0])
     y = np.float64(ray[e, 1])
     z = np.float64(ray[e, 2])
-    inv = 1.0 / d_max
-    w2e = 1.0 - dist[e] * inv
-    ce = np.float64(cos_normal[e])
+    ce = cn[e]
+    if ce <= 0.0:
+        return 0.0
     s = 0.0
-    for f in range(indptr[p], indptr[p + 1]):
-        if f == e or not active[view[f]] or dist[f] >= d_max or cos_normal[f] <= 0:
-            continue
+    for f in range(indptr[p], e):
         dot = x * ray[f, 0] + y * ray[f, 1] + z * ray[f, 2]
-        s += _w13(dot, table) * min(w2e, 1.0 - dist[f] * inv) * min(ce, cos_normal[f])
+        s += _w13(dot, table) * min(we, w2[f]) * min(ce, cn[f])
+    for f in range(e + 1, indptr[p + 1]):
+        dot = x * ray[f, 0] + y * ray[f, 1] + z * ray[f, 2]
+        s += _w13(dot, table) * min(we, w2[f]) * min(ce, cn[f])
     return s
 
 
 @numba.njit(cache=True, nogil=True)
-def remove_chunk(hk, hv, size, indptr, view, ray, dist, cos_normal, indptr_v, pair_ids, pair_point,
-                 h, guard, active, table, d_max, t_h, stop_active, n_active, max_tries, counts, buf):
+def pair_weights(view, dist, cos_normal, active, d_max):
+    """``(w2, cn)`` per pair: 1 - dist / d_max (0 for inactive views and at or beyond d_max)
+    and the cosine clamped at 0, the inputs of :func:`_loss`."""
+    n = len(view)
+    w2 = np.empty(n)
+    cn = np.empty(n)
+    inv = 1.0 / d_max
+    for e in range(n):
+        c = np.float64(cos_normal[e])
+        w = 1.0 - dist[e] * inv
+        w2[e] = w if active[view[e]] and dist[e] < d_max and c > 0 else 0.0
+        cn[e] = c if c > 0 else 0.0
+    return w2, cn
+
+
+@numba.njit(cache=True, nogil=True)
+def remove_chunk(hk, hv, size, indptr, ray, w2, cn, indptr_v, pair_ids, pair_point,
+                 h, guard, active, table, t_h, stop_active, n_active, max_tries, counts, buf):
     """Step 1 of the optimiser (see ``optimize.remove_redundant``) until the heap is empty,
     ``n_active < stop_active`` (time to compact the visibility) or ``max_tries`` removals were
     tried (time to report progress).  The heap ``hk, hv`` (keys -r(v), view ids) of ``size``
     entries, ``h``, ``active`` and ``counts`` (tried, removed, requeued) are updated in place;
     returns ``(size, n_active)``.  A removal stops at the first point that would fall to
-    ``h <= t_h`` (rolled back)."""
+    ``h <= t_h`` (rolled back); a removal that stands zeroes the view's ``w2``."""
     tries = 0
     while size > 0 and n_active >= stop_active and tries < max_tries:
         key, v, size = heap_pop(hk, hv, size)
@@ -214,7 +237,7 @@ def remove_chunk(hk, hv, size, indptr, view, ray, dist, cos_normal, indptr_v, pa
         for t in range(m):
             e = pair_ids[a + t]
             p = pair_point[e]
-            s = _loss(indptr, view, ray, dist, cos_normal, active, table, d_max, p, e)
+            s = _loss(indptr, ray, w2, cn, table, p, e)
             buf[t] = s
             if guard[p] and h[p] - s <= t_h:
                 ok = False
@@ -222,7 +245,9 @@ def remove_chunk(hk, hv, size, indptr, view, ray, dist, cos_normal, indptr_v, pa
         if not ok:
             continue  # rollback: keep v for good
         for t in range(m):
-            h[pair_point[pair_ids[a + t]]] -= buf[t]
+            e = pair_ids[a + t]
+            h[pair_point[e]] -= buf[t]
+            w2[e] = 0.0
         active[v] = False
         n_active -= 1
         counts[1] += 1

@@ -79,6 +79,7 @@ def _redundancy(vis: Visibility, v: int, h: np.ndarray, guard: np.ndarray) -> fl
 
 try:
     from ._kernels import heap_push as _heap_push
+    from ._kernels import pair_weights as _pair_weights
     from ._kernels import remove_chunk as _remove_chunk
     from ._kernels import view_min_h as _view_min_h
 except ImportError:  # numba missing
@@ -167,14 +168,20 @@ def _remove_jitted(cv: _Compacting, params: ReconParams, h: np.ndarray, guard: n
     counts = np.zeros(3, dtype=np.int64)
     n_active = int(active.sum())
     guard = np.ascontiguousarray(guard, dtype=np.bool_)
+    w = None
     while size > 0:
         vis = cv.vis
         indptr_v, pair_ids = vis.by_view()
         buf = np.empty(int(np.diff(indptr_v).max()) if vis.n_views else 0)
         stop = int(math.ceil(cv.shrink * cv.at)) if cv.at > 1 else 0
-        size, n_active = _remove_chunk(hk, hv, size, *vis.arrays(), indptr_v, pair_ids, vis.pair_point(), h, guard,
-                                       active, table, float(d_max), float(params.t_h), stop, n_active, 64, counts, buf)
+        if w is None:
+            w = _pair_weights(vis.view, vis.dist, vis.cos_normal, active, float(d_max))
+        size, n_active = _remove_chunk(hk, hv, size, vis.indptr, vis.ray, *w, indptr_v, pair_ids, vis.pair_point(), h,
+                                       guard, active, table, float(params.t_h), stop, n_active, 64, counts, buf)
+        before = cv.vis
         cv.update(active, n_active)
+        if cv.vis is not before:
+            w = None  # the pairs were compacted: weights anew
         if progress is not None:
             progress(int(counts[0]) / max(n, 1))
     return active, h, {"tried": int(counts[0]), "removed": int(counts[1]), "requeued": int(counts[2])}
