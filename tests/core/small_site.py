@@ -15,3 +15,34 @@ def small_site(margin: float = 3.0, min_agl: float = 5.0):
     polys = [shapely.affinity.translate(p, X0, Y0) for p in (ell, box)]
     fp = Footprints(np.array(polys, dtype=object), ["L", "B"], {"height": [20.0, 10.0]}, "EPSG:32649", "small")
     return build_site(SiteInputs(footprints=fp), SiteOptions(margin=margin, min_agl=min_agl, ground_elevation=5.0))
+
+
+def sample_flight(zone: int = 3, fid: int = 7, shift=(0.0, 0.0), heading=(359.5, 90.0, 12.25)):
+    """A flight with every waypoint kind and three views (pitches down to nadir), and its Views.
+
+    Local metres; views 0, 1, 2 are flown in the order 2, 0, 1.  ``shift`` moves it in plan.
+    """
+    from ovp_planner.core.trajectory import Flight
+    from ovp_planner.core.viewpoints import Views
+
+    d = np.array([shift[0], shift[1], 0.0])
+    takeoff = np.array([10.0, -5.0, 1.5]) + d
+    views_xyz = np.array([[60.0, 40.0, 30.0], [80.0, 55.5, 32.25], [70.0, 90.0, 41.0]]) + d
+    path = np.vstack([
+        takeoff,
+        takeoff + [0, 0, 40.0],  # climb
+        [40.0, 20.0, 41.5] + d,  # transit
+        views_xyz[0],
+        [70.0, 48.0, 55.0] + d,  # detour
+        views_xyz[1],
+        views_xyz[2],
+        [40.0, 40.0, 45.0] + d,  # return
+        takeoff + [0, 0, 43.5],  # return above the take-off point
+        takeoff,  # land
+    ])
+    kind = np.array(["takeoff", "climb", "transit", "view", "detour", "view", "view", "return", "return", "land"], dtype=object)
+    view = np.array([-1, -1, -1, 2, -1, 0, 1, -1, -1, -1])
+    flight = Flight(zone, 1, fid, path, kind, view, 600.0)
+    pitch = np.array([-30.0, -45.0, -90.0])
+    return flight, Views(views_xyz[[1, 2, 0]], np.tile([0.0, 1.0, 0.0], (3, 1)), np.array(heading, dtype=float),
+                         pitch, np.full(3, -1))

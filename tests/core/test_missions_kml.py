@@ -16,9 +16,10 @@ from ovp_planner.core.geo import LocalFrame
 from ovp_planner.core.missions import Mission, MissionItem, mission_from_flight
 from ovp_planner.core.missions.geoid import find_geoid
 from ovp_planner.core.missions.kml import KML_NS, kml_document, read_kml, write_kml
-from ovp_planner.core.trajectory import Flight
 from ovp_planner.core.viewpoints import Views
 from pyproj import CRS
+
+from .small_site import sample_flight
 
 K = "{" + KML_NS + "}"
 NS = {"k": KML_NS}
@@ -65,33 +66,11 @@ def geoid():
         _missing("EGM96 grid (/usr/share/proj/egm96_15.gtx, Debian proj-data)")
 
 
-def _flight_views(zone: int = 3, fid: int = 7, shift=(0.0, 0.0)):
-    """A flight with every waypoint kind and three views (headings incl. 359.5, pitches to nadir)."""
-    d = np.array([shift[0], shift[1], 0.0])
-    takeoff = np.array([10.0, -5.0, 1.5]) + d
-    views_xyz = np.array([[60.0, 40.0, 30.0], [80.0, 55.5, 32.25], [70.0, 90.0, 41.0]]) + d
-    path = np.vstack([
-        takeoff,
-        takeoff + [0, 0, 40.0],  # climb
-        [40.0, 20.0, 41.5] + d,  # transit
-        views_xyz[0],
-        [70.0, 48.0, 55.0] + d,  # detour
-        views_xyz[1],
-        views_xyz[2],
-        [40.0, 40.0, 45.0] + d,  # return
-        takeoff + [0, 0, 43.5],  # return above the take-off point
-        takeoff,  # land
-    ])
-    kind = np.array(["takeoff", "climb", "transit", "view", "detour", "view", "view", "return", "return", "land"], dtype=object)
-    view = np.array([-1, -1, -1, 2, -1, 0, 1, -1, -1, -1])
-    flight = Flight(zone, 1, fid, path, kind, view, 600.0)
-    heading = np.array([359.5, 90.0, 12.25])
-    pitch = np.array([-30.0, -45.0, -90.0])
-    return flight, Views(views_xyz[[1, 2, 0]], np.tile([0.0, 1.0, 0.0], (3, 1)), heading, pitch, np.full(3, -1))
+
 
 
 def _mission(frame, zone=3, fid=7, shift=(0.0, 0.0), **kw):
-    flight, views = _flight_views(zone, fid, shift)
+    flight, views = sample_flight(zone, fid, shift)
     return mission_from_flight(flight, views, frame, 5.0, SHOT, drone_name=kw.pop("drone_name", "P4RTK"), **kw)
 
 

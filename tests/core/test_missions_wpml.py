@@ -33,9 +33,10 @@ from ovp_planner.core.missions.wpml import (
     wpml_waypoints,
     write_kmz,
 )
-from ovp_planner.core.trajectory import Flight
 from ovp_planner.core.viewpoints import Views
 from pyproj import CRS
+
+from .small_site import sample_flight
 
 GOLDEN = json.loads((Path(__file__).resolve().parents[1] / "data" / "wpml" / "structure.json").read_text())
 SHOT = 2.0
@@ -51,27 +52,7 @@ def frame():
 
 @pytest.fixture(scope="module")
 def flight_views():
-    takeoff = np.array([10.0, -5.0, 1.5])
-    views_xyz = np.array([[60.0, 40.0, 30.0], [80.0, 55.5, 32.25], [70.0, 90.0, 41.0]])
-    path = np.vstack([
-        takeoff,
-        takeoff + [0, 0, 40.0],  # climb
-        [40.0, 20.0, 41.5],  # transit
-        views_xyz[0],
-        [70.0, 48.0, 55.0],  # detour
-        views_xyz[1],
-        views_xyz[2],
-        [40.0, 40.0, 45.0],  # return
-        takeoff + [0, 0, 43.5],  # return above the take-off point
-        takeoff,  # land
-    ])
-    kind = np.array(["takeoff", "climb", "transit", "view", "detour", "view", "view", "return", "return", "land"], dtype=object)
-    view = np.array([-1, -1, -1, 2, -1, 0, 1, -1, -1, -1])
-    flight = Flight(3, 1, 7, path, kind, view, 600.0)
-    pos = views_xyz[[1, 2, 0]]
-    heading = np.array([359.5, 90.0, 200.0])  # 200 -> -160 in WPML's [-180, 180]
-    pitch = np.array([-30.0, -45.0, -90.0])
-    return flight, Views(pos, np.tile([0.0, 1.0, 0.0], (3, 1)), heading, pitch, np.full(3, -1))
+    return sample_flight(heading=(359.5, 90.0, 200.0))  # 200 -> -160 in WPML's [-180, 180]
 
 
 @pytest.fixture(scope="module")
