@@ -11,7 +11,6 @@ import argparse
 import os
 import sys
 import time
-from dataclasses import dataclass
 
 from .config import SiteOptions
 from .errors import Cancelled, OvpError
@@ -123,70 +122,35 @@ def add_mission_arguments(p: argparse.ArgumentParser) -> None:
                    help="EGM96 geoid grid (.gtx or GeoTIFF; default /usr/share/proj/egm96_15.gtx from Debian's proj-data)")
 
 
-@dataclass
-class MissionArgs:
-    formats: list
-    firmware: str
-    height_ref: str
-    vertical_datum: str | None
-    geoid: object | None
-    drone: str
-    camera: str
+def mission_args(a: argparse.Namespace, inputs, camera_name: str):
+    """The mission flags, checked before any planning (:func:`.missions.export.export_settings`)."""
+    from .missions.export import export_settings, site_vertical_datum
+
+    return export_settings(a.drone, camera_name, getattr(a, "formats", "auto"), a.firmware,
+                           getattr(a, "height_ref", "relative"),
+                           getattr(a, "vertical_datum", None) or site_vertical_datum(inputs), getattr(a, "geoid", None))
 
 
-def mission_args(a: argparse.Namespace, inputs, camera_name: str) -> MissionArgs:
-    """Check the mission flags before any planning: formats, datum and geoid grid."""
-    from .drones import drone_key
-    from .errors import InputError
-    from .missions.export import default_formats, parse_formats, vertical_datum_of
-    from .missions.geoid import find_geoid
+def write_flight_outputs(site, plan, fplan, fopts, out: str, settings, report: dict, timings: dict) -> None:
+    """Layers zones, subzones, flights and waypoints, the mission files (``out/missions/...``, see
+    :mod:`.missions.export`) and their entries in ``report``."""
+    from .io import write_layers
+    from .missions.export import missions_from_plan, write_missions
+    from .plan import flights_layers, zones_layers
 
-    drone = drone_key(a.drone)
-    fmt = getattr(a, "formats", "auto")
-    formats = default_formats(drone, camera_name) if fmt.strip().lower() == "auto" else parse_formats(fmt)
-    if "wpml" in formats:
-        from .missions.wpml import wpml_enums
-
-        wpml_enums(drone, camera_name)  # an unsupported drone/payload fails before the planning
-    height_ref = getattr(a, "height_ref", "relative")
-    datum = getattr(a, "vertical_datum", None) or _inputs_datum(inputs, vertical_datum_of)
-    geoid = None
-    if height_ref != "relative":
-        if datum is None:
-            raise InputError(f"--height-ref {height_ref}: the vertical datum of the site's heights is unknown; "
-                             "give --vertical-datum egm96|wgs84 or use --height-ref relative")
-        if height_ref == "wgs84" and set(formats) & {"plan", "wpl"}:
-            raise InputError("--height-ref wgs84: MAVLink missions (.plan/.waypoints) take AMSL heights; use --height-ref egm96 "
-                             "or --formats kml,wpml")
-        geoid = find_geoid(getattr(a, "geoid", None))
-    elif getattr(a, "geoid", None):
-        find_geoid(a.geoid)  # a bad --geoid is an error even when not needed
-    return MissionArgs(formats, a.firmware, height_ref, datum, geoid, drone, camera_name)
-
-
-def _inputs_datum(inputs, vertical_datum_of) -> str | None:
-    from .geo import parse_crs
-
-    for src in (inputs.dtm, inputs.dsm, inputs.footprints):
-        if src is not None:
-            d = vertical_datum_of(src.crs)
-            if d:
-                return d
-    if inputs.mesh_crs:
-        return vertical_datum_of(parse_crs(inputs.mesh_crs, "--mesh-crs"))
-    return None
-
-
-def write_missions(site, views, fplan, fopts, out: str, margs: MissionArgs) -> list[str]:
-    """``out/missions/...`` (see :mod:`.missions.export`); returns the written paths relative to ``out``."""
-    from .missions.export import missions_from_plan
-    from .missions.export import write_missions as write
-
+    zl, sl = zones_layers(site, fplan)
+    fl, wl = flights_layers(site, plan.views, fplan, fopts.drone.name)
+    write_layers(os.path.join(out, "site.gpkg"), {k: (v.geometries, v.columns, v.crs_wkt) for k, v in
+                                                   {"zones": zl, "subzones": sl, "flights": fl, "waypoints": wl}.items()})
     speed = fopts.flight.speed or fopts.drone.cruise_speed
-    missions = missions_from_plan(site, fplan, views, speed, fopts.flight.shot_time_s, fopts.drone.name,
-                                  margs.height_ref, margs.vertical_datum, margs.geoid)
-    files = write(missions, os.path.join(out, "missions"), margs.formats, margs.firmware, margs.drone, margs.camera)
-    return ["missions/" + f for f in files]
+    missions = missions_from_plan(site, fplan, plan.views, speed, fopts.flight.shot_time_s, fopts.drone.name,
+                                  settings.height_ref, settings.vertical_datum, settings.geoid)
+    files = write_missions(missions, os.path.join(out, "missions"), settings.formats, settings.firmware,
+                           settings.drone, settings.camera)
+    report["mission_files"] = ["missions/" + f for f in files]
+    report["missions"] = settings.summary()
+    report.update(fplan.report)
+    report["timings_s"].update(timings)
 
 
 def flight_options_from_args(a: argparse.Namespace, site):
@@ -439,8 +403,8 @@ def write_views(plan, site, out: str) -> None:
 def _run_views(a: argparse.Namespace, site, options, bar, tmp: str, timings: dict, fopts=None):
     """Plan the views (and with ``fopts`` the flights), write the site and view layers.
 
-    Returns ``(report, view plan)`` or, with ``fopts``, ``(report, view plan, flight plan)``;
-    views the flight planner moved to keep drones apart are the ones written and evaluated.
+    Returns ``(report, view plan, flight plan or None)``; views the flight planner moved to keep
+    drones apart are the ones written and evaluated.
     """
     from .planviews import plan_views, reevaluate
 
@@ -465,7 +429,7 @@ def _run_views(a: argparse.Namespace, site, options, bar, tmp: str, timings: dic
     out = dict(plan.report)
     out["timings_s"] = {**plan.report["timings_s"], **timings}
     out["site"] = report
-    return (out, plan) if fopts is None else (out, plan, fplan)
+    return out, plan, fplan
 
 
 def cmd_views(a: argparse.Namespace) -> int:
@@ -483,23 +447,13 @@ def cmd_views(a: argparse.Namespace) -> int:
         site = build_site(inputs, options_from_args(a), Progress(bar).sub(0.0, 0.1))
         timings["rough_model"] = round(time.perf_counter() - t, 3)
         with atomic_output_dir(a.out, a.overwrite) as tmp:
-            report, plan = _run_views(a, site, options, bar, tmp, timings)
+            report, plan, _ = _run_views(a, site, options, bar, tmp, timings)
             write_json(os.path.join(tmp, "report.json"), report)
     finally:
         bar.close()
     if not a.quiet:
         _summary(site, a.out, plan)
     return 0
-
-
-def write_flights(site, plan, fplan, drone_name: str, out: str) -> None:
-    from .io import write_layers
-    from .plan import flights_layers, zones_layers
-
-    zl, sl = zones_layers(site, fplan)
-    fl, wl = flights_layers(site, plan.views, fplan, drone_name)
-    write_layers(os.path.join(out, "site.gpkg"), {k: (v.geometries, v.columns, v.crs_wkt) for k, v in
-                                                   {"zones": zl, "subzones": sl, "flights": fl, "waypoints": wl}.items()})
 
 
 def cmd_plan(a: argparse.Namespace) -> int:
@@ -520,13 +474,7 @@ def cmd_plan(a: argparse.Namespace) -> int:
         fopts = flight_options_from_args(a, site)
         with atomic_output_dir(a.out, a.overwrite) as tmp:
             report, plan, fplan = _run_views(a, site, options, bar, tmp, timings, fopts)
-            write_flights(site, plan, fplan, fopts.drone.name, tmp)
-            report["mission_files"] = write_missions(site, plan.views, fplan, fopts, tmp, margs)
-            report["missions"] = {"formats": margs.formats, "firmware": margs.firmware, "height_ref": margs.height_ref,
-                                  "vertical_datum": margs.vertical_datum,
-                                  "geoid": None if margs.geoid is None else margs.geoid.path}
-            report.update(fplan.report)
-            report["timings_s"].update(timings)
+            write_flight_outputs(site, plan, fplan, fopts, tmp, margs, report, timings)
             write_json(os.path.join(tmp, "report.json"), report)
     finally:
         bar.close()
@@ -623,10 +571,12 @@ def cmd_demo(a: argparse.Namespace) -> int:
     from .camera import camera_preset
     from .drones import drone_preset
     from .io import atomic_output_dir, check_output_dir, read_footprints, read_raster, write_json
+    from .missions.export import export_settings, flight_limits
     from .plan import FlightPlanOptions
     from .planviews import ViewPlanOptions
     from .sample import write_campus
     from .site import SiteInputs, build_site
+    from .trajectory import FlightOptions
 
     check_output_dir(a.out, a.overwrite)
     timings: dict[str, float] = {}
@@ -642,19 +592,10 @@ def cmd_demo(a: argparse.Namespace) -> int:
             timings["rough_model"] = round(time.perf_counter() - t, 3)
             final = os.path.abspath(a.out)
             site.model.sources = {k: v.replace(tmp, final) if isinstance(v, str) else v for k, v in site.model.sources.items()}
-            from .missions.export import flight_limits
-            from .trajectory import FlightOptions
-
             drone = drone_preset("M300")
             fopts = FlightPlanOptions(drone=drone, n_drones=2, flight=FlightOptions(**flight_limits(drone, "px4")))
             report, plan, fplan = _run_views(a, site, ViewPlanOptions(camera=camera_preset("P1")), bar, tmp, timings, fopts)
-            write_flights(site, plan, fplan, drone.name, tmp)
-            from .missions.export import default_formats
-
-            margs = MissionArgs(default_formats("M300", "P1"), "px4", "relative", None, None, "M300", "P1")
-            report["mission_files"] = write_missions(site, plan.views, fplan, fopts, tmp, margs)
-            report.update(fplan.report)
-            report["timings_s"].update(timings)
+            write_flight_outputs(site, plan, fplan, fopts, tmp, export_settings("M300", "P1"), report, timings)
             report["pipeline"] = ["sample", "rough_model", "safe_zone", "views", "zones", "tours", "flights"]
             write_json(os.path.join(tmp, "report.json"), report)
     finally:

@@ -17,11 +17,12 @@ from __future__ import annotations
 
 import os
 from collections.abc import Sequence
+from dataclasses import dataclass
 
 import numpy as np
 
 from ..errors import InputError
-from .model import HEIGHT_REFS, Mission, MissionItem, mission_from_flight
+from .model import Mission, MissionItem, check_height_ref, mission_from_flight
 
 __all__ = [
     "MISSION_FORMATS",
@@ -29,6 +30,9 @@ __all__ = [
     "VERTICAL_DATUMS",
     "parse_formats",
     "flight_limits",
+    "ExportSettings",
+    "export_settings",
+    "site_vertical_datum",
     "default_formats",
     "vertical_datum_of",
     "missions_from_plan",
@@ -96,17 +100,84 @@ def vertical_datum_of(crs) -> str | None:
     return None
 
 
-def _check_ref(height_ref: str, vertical_datum: str | None) -> None:
-    if height_ref not in HEIGHT_REFS:
-        raise InputError(f"--height-ref {height_ref!r} is not one of {', '.join(HEIGHT_REFS)}")
-    if vertical_datum is not None and vertical_datum not in VERTICAL_DATUMS:
-        raise InputError(f"--vertical-datum {vertical_datum!r} is not one of {', '.join(VERTICAL_DATUMS)}")
+@dataclass(frozen=True)
+class ExportSettings:
+    """Checked mission-file settings (see :func:`export_settings`)."""
+
+    formats: list
+    firmware: str
+    height_ref: str
+    vertical_datum: str | None
+    geoid: object | None
+    drone: str
+    camera: str
+
+    def summary(self) -> dict:
+        """The settings as report.json gives them."""
+        return {"formats": list(self.formats), "firmware": self.firmware, "height_ref": self.height_ref,
+                "vertical_datum": self.vertical_datum, "geoid": None if self.geoid is None else self.geoid.path}
+
+
+def export_settings(drone: str, camera: str, formats=None, firmware: str = "px4", height_ref: str = "relative",
+                    vertical_datum: str | None = None, geoid=None) -> ExportSettings:
+    """Check the mission settings before any planning, so that a bad one costs no planning time.
+
+    Parameters
+    ----------
+    drone, camera : str
+        drone and camera preset names
+    formats : str, sequence of str or None
+        :func:`parse_formats` input; None, empty or ``auto``: :func:`default_formats`
+    firmware : str
+        ``px4`` or ``ardupilot``
+    height_ref : str
+        one of :data:`~.model.HEIGHT_REFS`
+    vertical_datum : str or None
+        datum of the site's heights (:data:`VERTICAL_DATUMS`), None = unknown
+    geoid : path or None
+        geoid grid; default :data:`~.geoid.GEOID_SEARCH` when absolute heights need one
+    """
+    from ..drones import drone_key
+    from .geoid import find_geoid
+    from .model import check_height_ref
+    from .qgc import _firmware
+
+    drone = drone_key(drone)
+    _firmware(firmware)
+    auto = formats is None or (isinstance(formats, str) and formats.strip().lower() in ("", "auto")) or \
+        (not isinstance(formats, str) and not list(formats))
+    fmts = default_formats(drone, camera) if auto else parse_formats(formats)
+    if "wpml" in fmts:
+        from .wpml import wpml_enums
+
+        wpml_enums(drone, camera)
+    check_height_ref(height_ref, vertical_datum)
+    # Relative heights need no grid; one that is given must still be readable (each item's N is kept).
+    grid = find_geoid(geoid) if (geoid or height_ref != "relative") else None
+    if height_ref == "wgs84" and set(fmts) & {"plan", "wpl"}:
+        raise InputError("--height-ref wgs84: MAVLink missions (.plan/.waypoints) take AMSL heights; "
+                         "use --height-ref egm96 or --formats kml,wpml")
+    return ExportSettings(fmts, str(firmware).lower(), height_ref, vertical_datum, grid, drone, camera)
+
+
+def site_vertical_datum(inputs) -> str | None:
+    """The vertical datum the site's inputs (:class:`~ovp_planner.core.site.SiteInputs`) declare:
+    from the first of DTM, DSM, footprints and mesh CRS that has one."""
+    from ..geo import parse_crs
+
+    for src in (inputs.dtm, inputs.dsm, inputs.footprints):
+        if src is not None:
+            d = vertical_datum_of(src.crs)
+            if d:
+                return d
+    if inputs.mesh_crs:
+        return vertical_datum_of(parse_crs(inputs.mesh_crs, "--mesh-crs"))
+    return None
 
 
 def missions_from_plan(site, fplan, views, speed: float, shot_time_s: float, drone_name: str = "",
                        height_ref: str = "relative", vertical_datum: str | None = None, geoid=None) -> list[Mission]:
     """One :class:`Mission` per flight of ``fplan`` (a :class:`~ovp_planner.core.plan.FlightPlan`)."""
-    _check_ref(height_ref, vertical_datum)
     return [mission_from_flight(f, views, site.model.frame, speed, shot_time_s, drone_name,
                                 height_ref, vertical_datum, geoid) for f in fplan.flights]
 
@@ -130,7 +201,7 @@ def missions_from_waypoints(lon, lat, z, zone, flight, sequence, action, heading
     heading_deg, pitch_deg : (n,) float
         view heading and gimbal pitch (used for ``photo`` waypoints)
     """
-    _check_ref(height_ref, vertical_datum)
+    check_height_ref(height_ref, vertical_datum, geoid)
     cols = [np.asarray(c) for c in (lon, lat, z, zone, flight, sequence, heading_deg, pitch_deg)]
     action = np.asarray(action, dtype=object)
     n = len(action)
@@ -141,12 +212,6 @@ def missions_from_waypoints(lon, lat, z, zone, flight, sequence, action, heading
     lon, lat, z, zone, flight, sequence, heading_deg, pitch_deg = (c.astype(float) for c in cols)
     if not np.isfinite(np.column_stack([lon, lat, z])).all():
         raise InputError("waypoints: every waypoint needs a longitude, latitude and Z (a PointZ layer)")
-    if height_ref != "relative":
-        if vertical_datum is None:
-            raise InputError(f"--height-ref {height_ref}: the vertical datum of the waypoints' heights is unknown; "
-                             "give it (egm96 or wgs84) or use relative heights")
-        if geoid is None:
-            raise InputError(f"--height-ref {height_ref} needs an EGM96 geoid grid (--geoid PATH, or install proj-data)")
     n_geoid = geoid.height(lat, lon) if geoid is not None else None
     missions = []
     keys = sorted({(int(a), int(b)) for a, b in zip(zone, flight)})
@@ -175,7 +240,9 @@ def missions_from_waypoints(lon, lat, z, zone, flight, sequence, action, heading
 
 def _render(missions: list[Mission], formats: list[str], firmware: str, drone: str, camera: str) -> dict[str, bytes]:
     """Every file's bytes by relative path; raises before anything is written."""
-    import json
+    from .kml import kml_document
+    from .qgc import plan_text, wpl_text
+    from .wpml import kmz_bytes
 
     files: dict[str, bytes] = {}
     by_zone: dict[int, list[Mission]] = {}
@@ -183,28 +250,14 @@ def _render(missions: list[Mission], formats: list[str], firmware: str, drone: s
         by_zone.setdefault(m.zone, []).append(m)
         stem = f"zone_{m.zone}/flight_{m.flight}"
         if "wpml" in formats:
-            from .wpml import check_wpml, kmz_bytes
-
-            check_wpml(m, drone)
-            files[f"{stem}.kmz"] = kmz_bytes(m, drone, camera, template_id=0)
-        if "plan" in formats or "wpl" in formats:
-            from .qgc import plan_dict, validate_plan, wpl_text
-
-            if "plan" in formats:
-                data = plan_dict(m, firmware)
-                problems = validate_plan(data)
-                if problems:
-                    raise InputError(f"zone {m.zone} flight {m.flight}: the {firmware} mission would be rejected: " + "; ".join(problems))
-                files[f"{stem}.plan"] = (json.dumps(data, indent=4, sort_keys=True, allow_nan=False) + "\n").encode()
-            if "wpl" in formats:
-                files[f"{stem}.waypoints"] = wpl_text(m, firmware).encode()
+            files[f"{stem}.kmz"] = kmz_bytes(m, drone, camera, template_id=0)  # checks the DJI limits
+        if "plan" in formats:
+            files[f"{stem}.plan"] = plan_text(m, firmware)[0].encode()  # checks what QGC/PX4 reject
+        if "wpl" in formats:
+            files[f"{stem}.waypoints"] = wpl_text(m, firmware).encode()
         if "kml" in formats:
-            from .kml import kml_document
-
             files[f"{stem}.kml"] = kml_document([m], f"zone {m.zone} flight {m.flight}")
     if "kml" in formats:
-        from .kml import kml_document
-
         for zk, ms in sorted(by_zone.items()):
             files[f"zone_{zk}/zone_{zk}.kml"] = kml_document(ms, f"zone {zk} ({ms[0].drone_name or 'drone'})")
         files["site.kml"] = kml_document(missions, "OVP Planner site")

@@ -18,7 +18,7 @@ import numpy as np
 
 from ..errors import InputError
 
-__all__ = ["ACTIONS", "HEIGHT_REFS", "MissionItem", "Mission", "mission_from_flight"]
+__all__ = ["ACTIONS", "HEIGHT_REFS", "MissionItem", "Mission", "check_height_ref", "mission_from_flight"]
 
 ACTIONS = ("takeoff", "climb", "transit", "detour", "view", "return", "land")
 #: height references of mission files: above the take-off ground, EGM96 orthometric, WGS84 ellipsoidal
@@ -147,6 +147,25 @@ class Mission:
         return [self.item_height(it, ref) for it in self.items]
 
 
+_NO_GRID = object()
+
+
+def check_height_ref(height_ref: str, vertical_datum: str | None, geoid=_NO_GRID) -> None:
+    """``height_ref`` is known, and absolute heights have the site's vertical datum and (when
+    ``geoid`` is given, None meaning missing) a geoid grid."""
+    if height_ref not in HEIGHT_REFS:
+        raise InputError(f"--height-ref {height_ref!r} is not one of {', '.join(HEIGHT_REFS)}")
+    if vertical_datum not in (None, "egm96", "wgs84"):
+        raise InputError(f"--vertical-datum {vertical_datum!r} is not egm96 or wgs84")
+    if height_ref == "relative":
+        return
+    if vertical_datum is None:
+        raise InputError(f"--height-ref {height_ref}: the vertical datum of the site's heights is unknown; "
+                         "give --vertical-datum egm96|wgs84 (the datum of the DSM/footprint heights) or use --height-ref relative")
+    if geoid is None:
+        raise InputError(f"--height-ref {height_ref} needs an EGM96 geoid grid (--geoid PATH, or install proj-data)")
+
+
 def mission_from_flight(flight, views, frame, speed: float, shot_time_s: float, drone_name: str = "",
                         height_ref: str = "relative", vertical_datum: str | None = None, geoid=None) -> Mission:
     """The mission of one :class:`~ovp_planner.core.trajectory.Flight`.
@@ -171,14 +190,7 @@ def mission_from_flight(flight, views, frame, speed: float, shot_time_s: float, 
         geoid grid for each item's N; required for absolute ``height_ref`` (DJI WPML carries
         both EGM96 and ellipsoidal heights)
     """
-    if height_ref not in HEIGHT_REFS:
-        raise InputError(f"--height-ref {height_ref!r} is not one of {', '.join(HEIGHT_REFS)}")
-    if height_ref != "relative":
-        if vertical_datum not in ("egm96", "wgs84"):
-            raise InputError(f"--height-ref {height_ref}: the vertical datum of the site's heights is unknown; "
-                             "give --vertical-datum egm96|wgs84 (the datum of the DSM/footprint heights) or use --height-ref relative")
-        if geoid is None:
-            raise InputError(f"--height-ref {height_ref} needs an EGM96 geoid grid (--geoid PATH, or install proj-data)")
+    check_height_ref(height_ref, vertical_datum, geoid)
     path = np.array(flight.path, dtype=float)  # a copy: stations may be merged below
     if path.ndim != 2 or path.shape[1] != 3 or len(path) < 2:
         raise InputError(f"flight {flight.id}: path must be (m, 3) with m >= 2, got {path.shape}")

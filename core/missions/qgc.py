@@ -36,6 +36,7 @@ __all__ = [
     "RawItem",
     "mission_items",
     "plan_dict",
+    "plan_text",
     "write_plan",
     "write_wpl",
     "read_plan",
@@ -273,13 +274,20 @@ def _write_text(path, text: str) -> None:
         raise OutputError(f"cannot write mission file {path}: {exc.strerror}; choose a writable output path") from None
 
 
-def write_plan(mission: Mission, path, firmware: str = "px4") -> dict:
-    """Write ``mission`` as a QGroundControl ``.plan`` file; returns the document."""
+def plan_text(mission: Mission, firmware: str = "px4") -> tuple[str, dict]:
+    """``mission`` as ``.plan`` JSON text and document, after :func:`validate_plan` passed."""
     data = plan_dict(mission, firmware)
     problems = validate_plan(data)
     if problems:
-        raise OutputError(f"flight {mission.flight}: the {firmware} mission would be rejected: " + "; ".join(problems))
-    _write_text(path, json.dumps(data, indent=4, sort_keys=True, allow_nan=False) + "\n")
+        raise OutputError(f"zone {mission.zone} flight {mission.flight}: the {firmware} mission would be rejected: "
+                          + "; ".join(problems))
+    return json.dumps(data, indent=4, sort_keys=True, allow_nan=False) + "\n", data
+
+
+def write_plan(mission: Mission, path, firmware: str = "px4") -> dict:
+    """Write ``mission`` as a QGroundControl ``.plan`` file; returns the document."""
+    text, data = plan_text(mission, firmware)
+    _write_text(path, text)
     return data
 
 

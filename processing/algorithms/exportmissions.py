@@ -15,7 +15,7 @@ from qgis.core import (
 from qgis.PyQt.QtCore import QCoreApplication
 
 from ...core.camera import CAMERAS
-from ...core.errors import Cancelled, InputError
+from ...core.errors import Cancelled
 from .. import qgis_io
 from ..compat import FILE_BEHAVIOR_FILE, SOURCE_VECTOR_POINT, set_advanced
 from ..view_params import DEFAULT_CAMERA
@@ -146,37 +146,24 @@ class MissionParameters(MissionParameterNames):
         ``vertical_datum`` (``unknown``: the one ``crs``, a pyproj CRS, tells, else None),
         ``geoid`` (a core ``Geoid`` or None) and ``folder``, checked before anything is planned.
         """
-        from ...core.missions.export import default_formats, parse_formats, vertical_datum_of
-        from ...core.missions.geoid import find_geoid
+        from ...core.missions.export import export_settings, vertical_datum_of
 
         alg = self.alg
         camera = alg.parameterAsEnumString(parameters, self.CAMERA, context) or DEFAULT_CAMERA
         # An empty optional choice reads as [""] on QGIS 3.22.
         chosen = [f for f in alg.parameterAsEnumStrings(parameters, self.FORMATS, context) if f]
-        formats = parse_formats(chosen, self.FORMATS) if chosen else default_formats(drone_key, camera)
         datum = alg.parameterAsEnumString(parameters, self.VERTICAL_DATUM, context) or "unknown"
-        vertical = vertical_datum_of(crs) if datum == "unknown" else datum
-        height_ref = alg.parameterAsEnumString(parameters, self.HEIGHT_REF, context) or "relative"
-        if height_ref != "relative" and vertical is None:
-            raise InputError(
-                f"{self.HEIGHT_REF} {height_ref}: the vertical datum of the site's heights is "
-                f"unknown; give {self.VERTICAL_DATUM} egm96 or wgs84, or use {self.HEIGHT_REF} relative"
-            )
-        grid = (alg.parameterAsFile(parameters, self.GEOID, context) or "").strip()
-        # Relative heights need no geoid; one given is still used (each item's N is written).
-        geoid = find_geoid(grid or None) if (grid or height_ref != "relative") else None
+        settings = export_settings(
+            drone_key, camera, chosen,
+            alg.parameterAsEnumString(parameters, self.FIRMWARE, context) or "px4",
+            alg.parameterAsEnumString(parameters, self.HEIGHT_REF, context) or "relative",
+            vertical_datum_of(crs) if datum == "unknown" else datum,
+            (alg.parameterAsFile(parameters, self.GEOID, context) or "").strip() or None,
+        )
         folder = alg.parameterAsFileOutput(parameters, self.MISSIONS, context)
         if not folder:
             raise QgsProcessingException(alg.invalidSinkError(parameters, self.MISSIONS))
-        return {
-            "formats": formats,
-            "firmware": alg.parameterAsEnumString(parameters, self.FIRMWARE, context) or "px4",
-            "camera": camera,
-            "height_ref": height_ref,
-            "vertical_datum": vertical,
-            "geoid": geoid,
-            "folder": folder,
-        }
+        return {**vars(settings), "folder": folder}
 
     def missions(self, columns: dict, export: dict, drone, speed: float, shot_time_s: float) -> list:
         """Core ``Mission`` objects of waypoint ``columns`` (:func:`..qgis_io.waypoints_from_source`)."""
