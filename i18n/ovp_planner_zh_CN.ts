@@ -4,17 +4,17 @@
 <context>
     <name>ExportMissionsAlgorithm</name>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="219"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="206"/>
         <source>Export missions</source>
         <translation>导出任务</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="222"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="209"/>
         <source>Missions</source>
         <translation>任务</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="232"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="219"/>
         <source>Writes the mission files of planned flights: one folder per zone (one drone), one file per flight and format, for the drone&apos;s app or ground station.
 
 WAYPOINTS: the Waypoints layer of Plan trajectories for views or Plan flights per drone (PointZ with absolute heights, or a z_m field; zone, flight, sequence, action, heading_deg and pitch_deg), in any CRS. Each flight&apos;s first waypoint is its take-off point on the ground.
@@ -39,12 +39,12 @@ DRONE（P4RTK、M300、M350、M3E、QUAD）与 CAMERA（P1、FC6310R、PSDK102S�
 输出：MISSIONS，即文件夹；FILE_COUNT，写入的文件数量。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="260"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="247"/>
         <source>Waypoints (from Plan trajectories or Plan flights)</source>
         <translation>航点（来自“规划视角航线”或“按无人机规划航线”）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="271"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="258"/>
         <source>Cancelled: no files were written.</source>
         <translation>已取消：未写入任何文件。</translation>
     </message>
@@ -239,7 +239,7 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
         <translation>任务文件数量</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="201"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="188"/>
         <source>{0} mission files ({1}) for {2} flights in {3}.</source>
         <translation>已在 {3} 中为 {2} 条航线写入 {0} 个任务文件（{1}）。</translation>
     </message>
