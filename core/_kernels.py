@@ -168,62 +168,151 @@ def _w13(dot, table):
     return table[i] + (f - i) * (table[i + 1] - table[i])
 
 
-@numba.njit(cache=True, nogil=True, fastmath=True)
-def _loss(indptr, ray, w2, cn, table, p, e):
-    """Sum of q(p, v, u) over the other pairs of p for the pair ``e`` = (p, v): p's loss without v.
+#: columns of the packed pairs of step 1: the ray (x, y, z), the distance and the clamped cosine
+STEP1_COLUMNS = 5
 
-    ``w2`` is 0 for the pairs of removed views (and for pairs at or beyond d_max), ``cn`` the
-    cosines clamped at 0, so those pairs add exactly 0 and the loops need no branch: the
-    compiler vectorises them.
+
+@numba.njit(cache=True, nogil=True)
+def step1_pairs(ray, dist, cos_normal, view, active, d_max):
+    """``(nnz, 5) float32`` rows ``x, y, z, dist, cn`` for :func:`remove_chunk`.
+
+    One row per pair, so that a point's pairs are one contiguous stream (the loss loop is
+    memory-bound: five separate arrays ran 10-20 % slower).  ``cn`` is the normal cosine, set to
+    0 for pairs that cannot give q > 0 (inactive view, at or beyond ``d_max``, back-facing): a
+    pair with ``cn = 0`` adds exactly 0 to every sum, so the loops need no branch.
     """
-    we = w2[e]
-    if we <= 0.0:
-        return 0.0
-    x = np.float64(ray[e, 0])
-    y = np.float64(ray[e, 1])
-    z = np.float64(ray[e, 2])
-    ce = cn[e]
+    n = len(view)
+    out = np.empty((n, STEP1_COLUMNS), dtype=np.float32)
+    for e in range(n):
+        out[e, 0] = ray[e, 0]
+        out[e, 1] = ray[e, 1]
+        out[e, 2] = ray[e, 2]
+        out[e, 3] = dist[e]
+        c = cos_normal[e]
+        out[e, 4] = c if active[view[e]] and dist[e] < d_max and c > 0 else 0.0
+    return out
+
+
+@numba.njit(cache=True, nogil=True)
+def compact_step1(packed, indptr, view, active):
+    """The pairs of the active views only: ``(packed, indptr, view)`` with the same order."""
+    n_points = len(indptr) - 1
+    keep = 0
+    for e in range(len(view)):
+        if active[view[e]]:
+            keep += 1
+    out = np.empty((keep, STEP1_COLUMNS), dtype=np.float32)
+    out_view = np.empty(keep, dtype=view.dtype)
+    out_indptr = np.zeros(n_points + 1, dtype=np.int64)
+    k = 0
+    for p in range(n_points):
+        for e in range(indptr[p], indptr[p + 1]):
+            if active[view[e]]:
+                for c in range(STEP1_COLUMNS):
+                    out[k, c] = packed[e, c]
+                out_view[k] = view[e]
+                k += 1
+        out_indptr[p + 1] = k
+    return out, out_indptr, out_view
+
+
+@numba.njit(cache=True, nogil=True)
+def by_view(indptr, view, n_views):
+    """``(indptr_v, pair_ids, view_points)``: the pairs grouped by view (ascending within a
+    view) and the point of each, in that grouping, so that walking a view is sequential."""
+    pair_ids = counting_order(view, n_views)
+    indptr_v = np.zeros(n_views + 1, dtype=np.int64)
+    for e in range(len(view)):
+        indptr_v[view[e] + 1] += 1
+    for v in range(n_views):
+        indptr_v[v + 1] += indptr_v[v]
+    point = np.empty(len(view), dtype=np.int64)
+    for p in range(len(indptr) - 1):
+        for e in range(indptr[p], indptr[p + 1]):
+            point[e] = p
+    view_points = np.empty(len(view), dtype=np.int64)
+    for t in range(len(view)):
+        view_points[t] = point[pair_ids[t]]
+    return indptr_v, pair_ids, view_points
+
+
+@numba.njit(cache=True, nogil=True)
+def _view_min(indptr_v, view_points, h, guard, v):
+    m = np.inf
+    for t in range(indptr_v[v], indptr_v[v + 1]):
+        p = view_points[t]
+        if guard[p] and h[p] < m:
+            m = h[p]
+    return m
+
+
+@numba.njit(cache=True, nogil=True)
+def heap_init(ids, indptr_v, view_points, h, guard):
+    """The heap of step 1 over the views ``ids``: keys -r(v), ties by view id."""
+    n = len(ids)
+    hk = np.empty(n + 1)
+    hv = np.empty(n + 1, dtype=np.int64)
+    size = 0
+    for v in ids:
+        size = heap_push(hk, hv, size, -_view_min(indptr_v, view_points, h, guard, v), v)
+    return hk, hv, size
+
+
+@numba.njit(cache=True, nogil=True, fastmath=True)
+def _loss(indptr, packed, table, inv_d_max, p, e):
+    """Sum of q(p, v, u) over the other pairs of p for the pair ``e`` = (p, v): p's loss without
+    v.  The sum runs over all of p's pairs, ``e`` included, and drops ``e``'s own term after:
+    one branch-free loop (pairs with ``cn = 0`` add 0)."""
+    ce = np.float64(packed[e, 4])
     if ce <= 0.0:
         return 0.0
+    x = np.float64(packed[e, 0])
+    y = np.float64(packed[e, 1])
+    z = np.float64(packed[e, 2])
+    we = 1.0 - packed[e, 3] * inv_d_max
     s = 0.0
-    for f in range(indptr[p], e):
-        dot = x * ray[f, 0] + y * ray[f, 1] + z * ray[f, 2]
-        s += _w13(dot, table) * min(we, w2[f]) * min(ce, cn[f])
-    for f in range(e + 1, indptr[p + 1]):
-        dot = x * ray[f, 0] + y * ray[f, 1] + z * ray[f, 2]
-        s += _w13(dot, table) * min(we, w2[f]) * min(ce, cn[f])
-    return s
+    for f in range(indptr[p], indptr[p + 1]):
+        dot = x * packed[f, 0] + y * packed[f, 1] + z * packed[f, 2]
+        s += _w13(dot, table) * min(we, 1.0 - packed[f, 3] * inv_d_max) * min(ce, np.float64(packed[f, 4]))
+    return s - _w13(x * x + y * y + z * z, table) * we * ce
 
 
 @numba.njit(cache=True, nogil=True)
-def pair_weights(view, dist, cos_normal, active, d_max):
-    """``(w2, cn)`` per pair: 1 - dist / d_max (0 for inactive views and at or beyond d_max)
-    and the cosine clamped at 0, the inputs of :func:`_loss`."""
-    n = len(view)
-    w2 = np.empty(n)
-    cn = np.empty(n)
-    inv = 1.0 / d_max
-    for e in range(n):
-        c = np.float64(cos_normal[e])
-        w = 1.0 - dist[e] * inv
-        w2[e] = w if active[view[e]] and dist[e] < d_max and c > 0 else 0.0
-        cn[e] = c if c > 0 else 0.0
-    return w2, cn
+def _losses(c, nt, a, m, indptr, packed, pair_ids, view_points, h, guard, table, inv_d_max, t_h, buf, failed):
+    """Part ``c`` of ``nt`` of a removal's losses into ``buf``; stops at the first point that
+    would fall to ``h <= t_h``, or when another part found one (``failed``)."""
+    for t in range(c * m // nt, (c + 1) * m // nt):
+        if failed[0]:
+            return
+        p = view_points[a + t]
+        s = _loss(indptr, packed, table, inv_d_max, p, pair_ids[a + t])
+        buf[t] = s
+        if guard[p] and h[p] - s <= t_h:
+            failed[0] = True
+            return
 
 
-@numba.njit(cache=True, nogil=True)
-def remove_chunk(hk, hv, size, indptr, ray, w2, cn, indptr_v, pair_ids, pair_point,
-                 h, guard, active, table, t_h, stop_active, n_active, max_tries, counts, buf):
+@numba.njit(cache=True, nogil=True, parallel=True)
+def remove_chunk(hk, hv, size, indptr, packed, indptr_v, pair_ids, view_points,
+                 h, guard, active, table, d_max, t_h, stop_active, n_active, max_tries, counts, buf, threads):
     """Step 1 of the optimiser (see ``optimize.remove_redundant``) until the heap is empty,
-    ``n_active < stop_active`` (time to compact the visibility) or ``max_tries`` removals were
-    tried (time to report progress).  The heap ``hk, hv`` (keys -r(v), view ids) of ``size``
-    entries, ``h``, ``active`` and ``counts`` (tried, removed, requeued) are updated in place;
-    returns ``(size, n_active)``.  A removal stops at the first point that would fall to
-    ``h <= t_h`` (rolled back); a removal that stands zeroes the view's ``w2``."""
+    ``n_active < stop_active`` (time to compact the pairs) or ``max_tries`` removals were tried
+    (time to report progress).  The heap ``hk, hv`` (keys -r(v), view ids) of ``size``
+    entries, ``h``, ``active``, ``packed`` and ``counts`` (tried, removed, requeued) are updated
+    in place; returns ``(size, n_active)``.
+
+    A removal's losses are shared among ``threads`` threads (a removal is about 0.5 ms of
+    work, and the views must go one at a time); whichever part finds a point that would fall to
+    ``h <= t_h`` stops all parts and the removal is rolled back.  Which point is found first
+    does not matter: one is enough, so the outcome is that of the serial loop.  A removal that
+    stands zeroes its pairs' ``cn``.
+    """
     tries = 0
+    inv = 1.0 / d_max
+    failed = np.zeros(1, dtype=np.bool_)
     while size > 0 and n_active >= stop_active and tries < max_tries:
         key, v, size = heap_pop(hk, hv, size)
-        r = view_min_h(indptr_v, pair_ids, pair_point, h, guard, v)
+        r = _view_min(indptr_v, view_points, h, guard, v)
         # h only falls, so a key can only be too high: re-queue with the current value.
         if r < -key - 1e-9:
             size = heap_push(hk, hv, size, -r, v)
@@ -233,21 +322,18 @@ def remove_chunk(hk, hv, size, indptr, ray, w2, cn, indptr_v, pair_ids, pair_poi
         tries += 1
         a = indptr_v[v]
         m = indptr_v[v + 1] - a
-        ok = True
-        for t in range(m):
-            e = pair_ids[a + t]
-            p = pair_point[e]
-            s = _loss(indptr, ray, w2, cn, table, p, e)
-            buf[t] = s
-            if guard[p] and h[p] - s <= t_h:
-                ok = False
-                break
-        if not ok:
+        failed[0] = False
+        if threads <= 1 or m < 64:
+            _losses(0, 1, a, m, indptr, packed, pair_ids, view_points, h, guard, table, inv, t_h, buf, failed)
+        else:
+            for c in numba.prange(threads):
+                _losses(c, threads, a, m, indptr, packed, pair_ids, view_points, h, guard, table, inv, t_h, buf,
+                        failed)
+        if failed[0]:
             continue  # rollback: keep v for good
         for t in range(m):
-            e = pair_ids[a + t]
-            h[pair_point[e]] -= buf[t]
-            w2[e] = 0.0
+            h[view_points[a + t]] -= buf[t]
+            packed[pair_ids[a + t], 4] = 0.0
         active[v] = False
         n_active -= 1
         counts[1] += 1

@@ -78,12 +78,10 @@ def _redundancy(vis: Visibility, v: int, h: np.ndarray, guard: np.ndarray) -> fl
 
 
 try:
-    from ._kernels import heap_push as _heap_push
-    from ._kernels import pair_weights as _pair_weights
-    from ._kernels import remove_chunk as _remove_chunk
+    from . import _kernels
     from ._kernels import view_min_h as _view_min_h
 except ImportError:  # numba missing
-    _view_min_h = _remove_chunk = _heap_push = None
+    _kernels = _view_min_h = None
 
 
 class _Compacting:
@@ -121,9 +119,9 @@ def remove_redundant(
     h = h.copy()
     t_h = params.t_h
     table, d_max = params.kernel_args()
+    if _kernels is not None:
+        return _remove_jitted(vis, params, h, guard, active, progress)
     cv = _Compacting(vis, active)
-    if _remove_chunk is not None:
-        return _remove_jitted(cv, params, h, guard, active, progress)
     heap = [(-cv.redundancy(int(v), h, guard), int(v)) for v in np.nonzero(active)[0]]
     heapq.heapify(heap)
     tried = removed = stale = 0
@@ -153,35 +151,40 @@ def remove_redundant(
     return active, h, {"tried": tried, "removed": removed, "requeued": stale}
 
 
-def _remove_jitted(cv: _Compacting, params: ReconParams, h: np.ndarray, guard: np.ndarray, active: np.ndarray,
-                   progress=None) -> tuple[np.ndarray, np.ndarray, dict]:
-    """:func:`remove_redundant`'s loop in numba, in chunks: between chunks the visibility is
-    compacted and progress reported.  The same removals, in the same order, as the Python loop."""
+def _threads() -> int:
+    import numba
+
+    return int(numba.get_num_threads())
+
+
+def _remove_jitted(vis: Visibility, params: ReconParams, h: np.ndarray, guard: np.ndarray, active: np.ndarray,
+                   progress=None, shrink: float = 0.6) -> tuple[np.ndarray, np.ndarray, dict]:
+    """:func:`remove_redundant`'s loop in numba, in chunks: between chunks the pairs of removed
+    views are dropped (once fewer than ``shrink`` of the views are left) and progress reported.
+    The same removals, in the same order, as the Python loop."""
+    k = _kernels
     table, d_max = params.kernel_args()
-    ids = np.nonzero(active)[0]
-    n = len(ids)
-    hk = np.empty(n + 1)
-    hv = np.empty(n + 1, dtype=np.int64)
-    size = 0
-    for v in ids:
-        size = _heap_push(hk, hv, size, -cv.redundancy(int(v), h, guard), int(v))
-    counts = np.zeros(3, dtype=np.int64)
-    n_active = int(active.sum())
     guard = np.ascontiguousarray(guard, dtype=np.bool_)
-    w = None
+    packed = k.step1_pairs(vis.ray, vis.dist, vis.cos_normal, vis.view, active, float(d_max))
+    indptr, view = vis.indptr, vis.view
+    if not active.all():
+        packed, indptr, view = k.compact_step1(packed, indptr, view, active)
+    indptr_v, pair_ids, view_points = k.by_view(indptr, view, vis.n_views)
+    n = int(active.sum())
+    hk, hv, size = k.heap_init(np.flatnonzero(active), indptr_v, view_points, h, guard)
+    buf = np.empty(int(np.diff(indptr_v).max()) if vis.n_views else 0)
+    counts = np.zeros(3, dtype=np.int64)
+    n_active = at = n
+    threads = _threads()
     while size > 0:
-        vis = cv.vis
-        indptr_v, pair_ids = vis.by_view()
-        buf = np.empty(int(np.diff(indptr_v).max()) if vis.n_views else 0)
-        stop = int(math.ceil(cv.shrink * cv.at)) if cv.at > 1 else 0
-        if w is None:
-            w = _pair_weights(vis.view, vis.dist, vis.cos_normal, active, float(d_max))
-        size, n_active = _remove_chunk(hk, hv, size, vis.indptr, vis.ray, *w, indptr_v, pair_ids, vis.pair_point(), h,
-                                       guard, active, table, float(params.t_h), stop, n_active, 64, counts, buf)
-        before = cv.vis
-        cv.update(active, n_active)
-        if cv.vis is not before:
-            w = None  # the pairs were compacted: weights anew
+        stop = int(math.ceil(shrink * at)) if at > 1 else 0
+        size, n_active = k.remove_chunk(hk, hv, size, indptr, packed, indptr_v, pair_ids, view_points, h, guard,
+                                        active, table, float(d_max), float(params.t_h), stop, n_active, 64, counts,
+                                        buf, threads)
+        if n_active < shrink * at:
+            packed, indptr, view = k.compact_step1(packed, indptr, view, active)
+            indptr_v, pair_ids, view_points = k.by_view(indptr, view, vis.n_views)
+            at = n_active
         if progress is not None:
             progress(int(counts[0]) / max(n, 1))
     return active, h, {"tried": int(counts[0]), "removed": int(counts[1]), "requeued": int(counts[2])}

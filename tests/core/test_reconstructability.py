@@ -355,21 +355,23 @@ print(repr(float(rc.point_h(vis, None, p)[0])), repr(float(rc.removal_loss(vis, 
     assert loss == pytest.approx(removal_loss(vis, 2, None, p)[1][0], rel=1e-10)
 
 
-@pytest.mark.parametrize("seed", [0, 1, 2])
-def test_jitted_step1_removes_what_the_python_loop_removes(seed, monkeypatch):
-    """The numba step 1 (chunks, compaction, early rollback, zeroed weights) against the plain
-    loop, on visibilities with pairs beyond d_max and back-facing ones."""
+@pytest.mark.parametrize(("seed", "threads"), [(0, 1), (1, 2), (2, 3), (3, 2)])
+def test_jitted_step1_removes_what_the_python_loop_removes(seed, threads, monkeypatch):
+    """The numba step 1 (chunks, compaction, early rollback, zeroed weights, a removal's losses
+    shared among threads) against the plain loop, on visibilities with pairs beyond d_max and
+    back-facing ones."""
     import ovp_planner.core.optimize as opt
 
-    if opt._remove_chunk is None:
+    if opt._kernels is None:
         pytest.skip("numba missing: only the Python loop exists")
+    monkeypatch.setattr(opt, "_threads", lambda: threads)
     vis = _random_vis(seed, n_views=60, n_points=300, density=0.4)
     p = ReconParams(d_max=100.0, t_h=1.0)
     active = np.ones(vis.n_views, dtype=bool)
     h0 = point_h(vis, active, p)
     guard = h0 > p.t_h
     got = opt.remove_redundant(vis, p, h0, guard, active)
-    monkeypatch.setattr(opt, "_remove_chunk", None)
+    monkeypatch.setattr(opt, "_kernels", None)
     want = opt.remove_redundant(vis, p, h0, guard, active)
     np.testing.assert_array_equal(got[0], want[0])
     np.testing.assert_allclose(got[1], want[1], rtol=1e-9, atol=1e-12)
