@@ -340,6 +340,118 @@ def remove_chunk(hk, hv, size, indptr, packed, indptr_v, pair_ids, view_points,
     return size, n_active
 
 
+@numba.njit(cache=True, nogil=True, fastmath=True)
+def _gain(indptr, packed, table, inv_d_max, p, e, ce):
+    """Sum of q(p, w, u) over p's active pairs for the pair ``e`` = (p, w) of an inactive view w
+    (whose own rows have ``cn = 0``, so they add nothing); ``ce`` is w's own cosine."""
+    if ce <= 0.0:
+        return 0.0
+    x = np.float64(packed[e, 0])
+    y = np.float64(packed[e, 1])
+    z = np.float64(packed[e, 2])
+    we = 1.0 - packed[e, 3] * inv_d_max
+    s = 0.0
+    for f in range(indptr[p], indptr[p + 1]):
+        dot = x * packed[f, 0] + y * packed[f, 1] + z * packed[f, 2]
+        s += _w13(dot, table) * min(we, 1.0 - packed[f, 3] * inv_d_max) * min(ce, np.float64(packed[f, 4]))
+    return s
+
+
+@numba.njit(cache=True, nogil=True)
+def _set_cn(packed, cn, indptr_v, pair_ids, v, on):
+    for t in range(indptr_v[v], indptr_v[v + 1]):
+        e = pair_ids[t]
+        packed[e, 4] = cn[e] if on else 0.0
+
+
+@numba.njit(cache=True, nogil=True)
+def _candidate(w, a_v, m_v, indptr, packed, cn, indptr_v, pair_ids, view_points, guard, base, table, inv, t_h, out):
+    """Gains of the inactive view ``w`` at its points into ``out``; returns the guarded gain
+    sum, or -inf when some guarded point of the view being replaced (``base`` at its ``m_v``
+    points from ``a_v``) would stay at ``h <= t_h``."""
+    a = indptr_v[w]
+    m = indptr_v[w + 1] - a
+    total = 0.0
+    for t in range(m):
+        e = pair_ids[a + t]
+        p = view_points[a + t]
+        g = _gain(indptr, packed, table, inv, p, e, np.float64(cn[e]))
+        out[t] = g
+        if guard[p]:
+            total += g
+    # both point lists ascend: walk them together
+    j = 0
+    for i in range(m_v):
+        p = view_points[a_v + i]
+        if not guard[p]:
+            continue
+        while j < m and view_points[a + j] < p:
+            j += 1
+        gain = out[j] if j < m and view_points[a + j] == p else 0.0
+        if base[i] + gain <= t_h:
+            return -np.inf
+    return total
+
+
+@numba.njit(cache=True, nogil=True, parallel=True)
+def substitute_chunk(k0, k1, kept, near_ptr, near, indptr, packed, cn, indptr_v, pair_ids, view_points,
+                     h, guard, active, table, d_max, t_h, gbuf, stats):
+    """Step 2 of the optimiser (see ``optimize.substitute_views``) for the kept views
+    ``kept[k0:k1]``; ``near[near_ptr[k]:near_ptr[k + 1]]`` are the candidates of ``kept[k]``.
+    The candidates' gains are computed in parallel, then the first with the largest sum wins,
+    so the outcome is that of the serial loop.  ``h``, ``active`` and ``packed``'s cosines are
+    updated in place; ``stats`` accumulates (swaps, H gain)."""
+    inv = 1.0 / d_max
+    cand = np.empty(near.shape[0] if near.shape[0] > 0 else 1, dtype=np.int64)
+    score = np.empty(cand.shape[0])
+    base = np.empty(gbuf.shape[1])
+    loss = np.empty(gbuf.shape[1])
+    for k in range(k0, k1):
+        v = kept[k]
+        nc = 0
+        for t in range(near_ptr[k], near_ptr[k + 1]):
+            if not active[near[t]]:  # an earlier swap may have taken it
+                cand[nc] = near[t]
+                nc += 1
+        if nc == 0:
+            continue
+        a_v = indptr_v[v]
+        m_v = indptr_v[v + 1] - a_v
+        lost = 0.0
+        for t in range(m_v):
+            p = view_points[a_v + t]
+            s = _loss(indptr, packed, table, inv, p, pair_ids[a_v + t])
+            loss[t] = s
+            base[t] = h[p] - s
+            if guard[p]:
+                lost += s
+        active[v] = False
+        _set_cn(packed, cn, indptr_v, pair_ids, v, False)
+        for c in numba.prange(nc):
+            score[c] = _candidate(cand[c], a_v, m_v, indptr, packed, cn, indptr_v, pair_ids, view_points, guard,
+                                  base, table, inv, t_h, gbuf[c])
+        best = -1
+        best_gain = lost + 1e-9
+        for c in range(nc):
+            if score[c] > best_gain:
+                best = c
+                best_gain = score[c]
+        if best < 0:
+            active[v] = True
+            _set_cn(packed, cn, indptr_v, pair_ids, v, True)
+            continue
+        w = cand[best]
+        for t in range(m_v):
+            h[view_points[a_v + t]] = base[t]
+        a = indptr_v[w]
+        for t in range(indptr_v[w + 1] - a):
+            h[view_points[a + t]] += gbuf[best, t]
+        active[w] = True
+        _set_cn(packed, cn, indptr_v, pair_ids, w, True)
+        stats[0] += 1
+        stats[1] += best_gain - lost
+
+
 @numba.njit(cache=True, nogil=True)
 def counting_order(keys, n):
     """The stable ``argsort`` of ``keys`` (ints in ``[0, n)``) in O(len + n): a counting sort."""

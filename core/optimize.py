@@ -206,6 +206,8 @@ def substitute_views(
     for v in kept:
         near = np.asarray(tree.query_ball_point(positions[v], options.neighbour_radius), dtype=np.int64)
         omega.append(near[(~active[near]) & (directions[near] @ directions[v] >= cos_lim)])
+    if _kernels is not None:
+        return _substitute_jitted(vis, params, h, guard, active, kept, omega, progress)
     # Only the kept views and their candidates matter from here on: drop every other pair.
     useful = active.copy()
     for near in omega:
@@ -245,6 +247,37 @@ def substitute_views(
         swaps += 1
         gain_total += best_gain - lost
     return active, h, {"substituted": swaps, "H_gain": round(gain_total, 3)}
+
+
+def _substitute_jitted(vis: Visibility, params: ReconParams, h: np.ndarray, guard: np.ndarray, active: np.ndarray,
+                       kept: np.ndarray, omega: list[np.ndarray], progress=None) -> tuple[np.ndarray, np.ndarray, dict]:
+    """:func:`substitute_views`'s loop in numba, the candidates of a view scored in parallel:
+    the same substitutions, in the same order, as the Python loop."""
+    k = _kernels
+    table, d_max = params.kernel_args()
+    guard = np.ascontiguousarray(guard, dtype=np.bool_)
+    useful = active.copy()
+    for near in omega:
+        useful[near] = True
+    packed = k.step1_pairs(vis.ray, vis.dist, vis.cos_normal, vis.view, useful, float(d_max))
+    packed, indptr, view = k.compact_step1(packed, vis.indptr, vis.view, useful)
+    cn = packed[:, 4].copy()
+    packed[~active[view], 4] = 0.0
+    indptr_v, pair_ids, view_points = k.by_view(indptr, view, vis.n_views)
+    near_ptr = np.zeros(len(kept) + 1, dtype=np.int64)
+    np.cumsum([len(o) for o in omega], out=near_ptr[1:])
+    near = np.concatenate(omega).astype(np.int64) if len(omega) else np.zeros(0, dtype=np.int64)
+    widest = int(np.diff(indptr_v).max()) if vis.n_views else 0
+    most = int(np.diff(near_ptr).max()) if len(kept) else 0
+    gbuf = np.empty((max(most, 1), widest))
+    stats = np.zeros(2)
+    step = 32
+    for k0 in range(0, len(kept), step):
+        if progress is not None:
+            progress(k0 / max(len(kept), 1))
+        k.substitute_chunk(k0, min(k0 + step, len(kept)), kept, near_ptr, near, indptr, packed, cn, indptr_v,
+                           pair_ids, view_points, h, guard, active, table, float(d_max), float(params.t_h), gbuf, stats)
+    return active, h, {"substituted": int(stats[0]), "H_gain": round(float(stats[1]), 3)}
 
 
 def optimize_views(

@@ -376,3 +376,31 @@ def test_jitted_step1_removes_what_the_python_loop_removes(seed, threads, monkey
     np.testing.assert_array_equal(got[0], want[0])
     np.testing.assert_allclose(got[1], want[1], rtol=1e-9, atol=1e-12)
     assert got[2] == want[2] and 0 < got[2]["removed"] < vis.n_views
+
+
+@pytest.mark.parametrize(("seed", "threads"), [(0, 1), (2, 2), (3, 3)])
+def test_jitted_step2_substitutes_what_the_python_loop_substitutes(seed, threads, monkeypatch):
+    """The numba step 2 (candidates scored in parallel, cosines switched on and off) against the
+    plain loop: the same views, the same h and the same counts."""
+    import ovp_planner.core.optimize as opt
+
+    if opt._kernels is None:
+        pytest.skip("numba missing: only the Python loop exists")
+    monkeypatch.setattr(opt, "_threads", lambda: threads)
+    vis = _random_vis(seed, n_views=80, n_points=300, density=0.6)
+    p = ReconParams(d_max=100.0, t_h=2.0)
+    rng = np.random.default_rng(seed)
+    positions = rng.uniform(0, 30, (vis.n_views, 3))
+    directions = rng.normal(size=(vis.n_views, 3)) * [0.3, 0.3, 1.0]
+    directions /= np.linalg.norm(directions, axis=1)[:, None]
+    h0 = point_h(vis, None, p)
+    guard = h0 > p.t_h
+    step1, h1, _ = opt.remove_redundant(vis, p, h0, guard, np.ones(vis.n_views, dtype=bool))
+    o = opt.OptimizeOptions(neighbour_radius=15.0, neighbour_angle_deg=60.0)
+    got = opt.substitute_views(vis, p, h1, guard, step1, positions, directions, o)
+    monkeypatch.setattr(opt, "_kernels", None)
+    want = opt.substitute_views(vis, p, h1, guard, step1, positions, directions, o)
+    np.testing.assert_array_equal(got[0], want[0])
+    np.testing.assert_allclose(got[1], want[1], rtol=1e-9, atol=1e-12)
+    assert got[2]["substituted"] == want[2]["substituted"] > 0
+    assert got[2]["H_gain"] == pytest.approx(want[2]["H_gain"], rel=1e-9, abs=1e-3)
