@@ -38,14 +38,34 @@ def view_min_h(indptr_v, pair_ids, pair_point, h, guard, v):
 
 
 @numba.njit(cache=True, nogil=True, fastmath=True)
-def _frustum_view(v, P, N, pos, fwd, right, up, tx, ty, d2max, cos_max, cell_start, cell_pts, gx0, gy0, gcell, gnx, gny, out_p, out_d, out_r, out_c, k):
-    """Pairs of view ``v`` with the points in its FOV, d_max and normal cone; fills from ``k``."""
+def _frustum_view(v, P, N, pos, fwd, right, up, tx, ty, d_max, cos_max, cell_start, cell_pts, gx0, gy0, gcell, gnx, gny, out_p, out_d, out_r, out_c, k):
+    """Pairs of view ``v`` with the points in its FOV, d_max and normal cone; fills from ``k``.
+
+    Only the grid cells under the view's pyramid (apex at the view, base at depth d_max, which
+    holds every point within d_max inside the FOV) are searched."""
     px, py, pz = pos[v, 0], pos[v, 1], pos[v, 2]
-    cx = int((px - gx0) // gcell)
-    cy = int((py - gy0) // gcell)
+    d2max = d_max * d_max
+    xlo = xhi = px
+    ylo = yhi = py
+    for sx in (-1.0, 1.0):
+        for sy in (-1.0, 1.0):
+            cx = px + d_max * (fwd[v, 0] + sx * tx * right[v, 0] + sy * ty * up[v, 0])
+            cy = py + d_max * (fwd[v, 1] + sx * tx * right[v, 1] + sy * ty * up[v, 1])
+            xlo = min(xlo, cx)
+            xhi = max(xhi, cx)
+            ylo = min(ylo, cy)
+            yhi = max(yhi, cy)
+    xlo = max(xlo, px - d_max)
+    xhi = min(xhi, px + d_max)
+    ylo = max(ylo, py - d_max)
+    yhi = min(yhi, py + d_max)
+    ix0 = max(int((xlo - gx0) // gcell), 0)
+    ix1 = min(int((xhi - gx0) // gcell), gnx - 1)
+    iy0 = max(int((ylo - gy0) // gcell), 0)
+    iy1 = min(int((yhi - gy0) // gcell), gny - 1)
     n = 0
-    for iy in range(max(cy - 1, 0), min(cy + 2, gny)):
-        for ix in range(max(cx - 1, 0), min(cx + 2, gnx)):
+    for iy in range(iy0, iy1 + 1):
+        for ix in range(ix0, ix1 + 1):
             c = iy * gnx + ix
             for e in range(cell_start[c], cell_start[c + 1]):
                 p = cell_pts[e]
@@ -84,18 +104,17 @@ def _frustum_view(v, P, N, pos, fwd, right, up, tx, ty, d2max, cos_max, cell_sta
 def frustum_pairs(P, N, pos, fwd, right, up, tx, ty, d_max, cos_max, cell_start, cell_pts, gx0, gy0, gcell, gnx, gny):
     """All (point, view) pairs that pass distance, FOV and normal tests, grouped by view.
 
-    Two passes (count, then fill) over a grid of ``gcell >= d_max`` cells, parallel over
-    views.  Returns point ids, view ids, distances, unit rays point->view and normal cosines.
+    Two passes (count, then fill) over a grid of cells, parallel over views.  Returns point
+    ids, view ids, distances, unit rays point->view and normal cosines.
     """
     nv = pos.shape[0]
-    d2max = d_max * d_max
     counts = np.zeros(nv, dtype=np.int64)
     e_p = np.zeros(0, dtype=np.int64)
     e_d = np.zeros(0, dtype=np.float32)
     e_r = np.zeros((0, 3), dtype=np.float32)
     e_c = np.zeros(0, dtype=np.float32)
     for v in numba.prange(nv):
-        counts[v] = _frustum_view(v, P, N, pos, fwd, right, up, tx, ty, d2max, cos_max, cell_start, cell_pts,
+        counts[v] = _frustum_view(v, P, N, pos, fwd, right, up, tx, ty, d_max, cos_max, cell_start, cell_pts,
                                   gx0, gy0, gcell, gnx, gny, e_p, e_d, e_r, e_c, 0)
     offs = np.zeros(nv + 1, dtype=np.int64)
     for v in range(nv):
@@ -106,13 +125,58 @@ def frustum_pairs(P, N, pos, fwd, right, up, tx, ty, d_max, cos_max, cell_start,
     out_r = np.empty((total, 3), dtype=np.float32)
     out_c = np.empty(total, dtype=np.float32)
     for v in numba.prange(nv):
-        _frustum_view(v, P, N, pos, fwd, right, up, tx, ty, d2max, cos_max, cell_start, cell_pts,
+        _frustum_view(v, P, N, pos, fwd, right, up, tx, ty, d_max, cos_max, cell_start, cell_pts,
                       gx0, gy0, gcell, gnx, gny, out_p, out_d, out_r, out_c, offs[v])
     out_v = np.empty(total, dtype=np.int64)
     for v in numba.prange(nv):
         for e in range(offs[v], offs[v + 1]):
             out_v[e] = v
     return out_p, out_v, out_d, out_r, out_c
+
+
+@numba.njit(cache=True, nogil=True, parallel=True)
+def ray_starts(P, pi, ray, dist, off, a, b):
+    """Origins ``P[pi] + off * ray`` and lengths ``dist - 2 off`` of the occlusion rays of the
+    pairs ``a:b`` (float32, as Embree takes them)."""
+    n = b - a
+    origin = np.empty((n, 3), dtype=np.float32)
+    tmax = np.empty(n, dtype=np.float32)
+    for i in numba.prange(n):
+        e = a + i
+        p = pi[e]
+        for c in range(3):
+            origin[i, c] = P[p, c] + off * ray[e, c]
+        tmax[i] = dist[e] - 2.0 * off
+    return origin, tmax
+
+
+@numba.njit(cache=True, nogil=True)
+def pairs_to_csr(pi, vi, dist, ray, cosn, keep, n_points):
+    """The kept pairs by point (a stable counting sort: views keep their order within a point):
+    ``indptr, view (int32), ray, dist, cos_normal`` of :class:`~.reconstructability.Visibility`."""
+    indptr = np.zeros(n_points + 1, dtype=np.int64)
+    for e in range(len(pi)):
+        if keep[e]:
+            indptr[pi[e] + 1] += 1
+    for p in range(n_points):
+        indptr[p + 1] += indptr[p]
+    nnz = indptr[n_points]
+    view = np.empty(nnz, dtype=np.int32)
+    r = np.empty((nnz, 3), dtype=np.float32)
+    d = np.empty(nnz, dtype=np.float32)
+    c = np.empty(nnz, dtype=np.float32)
+    at = indptr[:-1].copy()
+    for e in range(len(pi)):
+        if keep[e]:
+            k = at[pi[e]]
+            at[pi[e]] += 1
+            view[k] = vi[e]
+            r[k, 0] = ray[e, 0]
+            r[k, 1] = ray[e, 1]
+            r[k, 2] = ray[e, 2]
+            d[k] = dist[e]
+            c[k] = cosn[e]
+    return indptr, view, r, d, c
 
 
 @numba.njit(cache=True, nogil=True, inline="always")

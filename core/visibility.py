@@ -149,43 +149,56 @@ def compute_visibility(
         pi, vi, dist, ray, cosn = _numpy_frustum(P, N, pos, fwd, right, up, tx, ty, d_max, cos_max, chunk_views, progress)
     if progress is not None:
         progress(0.3)
+    keep = np.ones(len(pi), dtype=bool)
     if occluder is not None and len(pi):
         # From the point towards the camera, off the surface by the ray offset at both ends;
         # in chunks, so the ray origins never exist all at once.
         off = np.float32(tol.ray_offset)
         P32 = P.astype(np.float32)
-        keep = np.empty(len(pi), dtype=bool)
         step = 2_000_000
         for a in range(0, len(pi), step):
             b = min(a + step, len(pi))
-            origin = P32[pi[a:b]] + off * ray[a:b]
-            keep[a:b] = ~occluder.occluded_rays(origin, ray[a:b], dist[a:b] - 2 * off)
+            if _ray_starts is not None:
+                origin, tmax = _ray_starts(P32, pi, ray, dist, off, a, b)
+            else:
+                origin, tmax = P32[pi[a:b]] + off * ray[a:b], dist[a:b] - 2 * off
+            keep[a:b] = ~occluder.occluded_rays(origin, ray[a:b], tmax)
+    if progress is not None:
+        progress(0.9)
+    if _pairs_to_csr is not None:
+        indptr, view, ray, dist, cosn = _pairs_to_csr(pi, vi, dist, ray, cosn, keep, n_p)
+    else:
         pi, vi, dist, ray, cosn = pi[keep], vi[keep], dist[keep], ray[keep], cosn[keep]
-    # Pairs come grouped by view with ascending points; a stable sort by point keeps the views
-    # ascending within each point, which is the CSR order Visibility wants.
-    order = _counting_order(pi, n_p) if _counting_order is not None else np.argsort(pi, kind="stable")
-    indptr = np.zeros(n_p + 1, dtype=np.int64)
-    np.cumsum(np.bincount(pi, minlength=n_p), out=indptr[1:])
+        # Pairs come grouped by view; a stable sort by point keeps the views ascending within
+        # each point, which is the CSR order Visibility wants.
+        order = np.argsort(pi, kind="stable")
+        indptr = np.zeros(n_p + 1, dtype=np.int64)
+        np.cumsum(np.bincount(pi, minlength=n_p), out=indptr[1:])
+        view, ray, dist, cosn = vi[order].astype(np.int32), ray[order], dist[order], cosn[order]
     if progress is not None:
         progress(1.0)
     return Visibility(
-        n_v, n_p, indptr, vi[order].astype(np.int32), np.ascontiguousarray(ray[order], dtype=np.float32),
-        dist[order].astype(np.float32), cosn[order].astype(np.float32),
+        n_v, n_p, indptr, view, np.ascontiguousarray(ray, dtype=np.float32),
+        dist.astype(np.float32, copy=False), cosn.astype(np.float32, copy=False),
     )
 
 
 try:
-    from ._kernels import counting_order as _counting_order
     from ._kernels import frustum_pairs as _frustum_pairs
+    from ._kernels import pairs_to_csr as _pairs_to_csr
+    from ._kernels import ray_starts as _ray_starts
 except ImportError:  # numba missing
-    _frustum_pairs = _counting_order = None
+    _frustum_pairs = _pairs_to_csr = _ray_starts = None
 
 
 def _grid_frustum(P, N, pos, fwd, right, up, tx, ty, d_max, cos_max):
-    """Candidate pairs through a grid of d_max cells, in numba (parallel over views)."""
-    gcell = max(float(d_max), 1.0)
+    """Candidate pairs through a grid of cells, in numba (parallel over views).
+
+    Cells of a quarter of d_max: a view searches only the cells under its pyramid, a few
+    times fewer points than the d_max disc around it (at most 2048 cells a side)."""
     lo = np.minimum(P[:, :2].min(axis=0), pos[:, :2].min(axis=0)) - 1.0
     hi = np.maximum(P[:, :2].max(axis=0), pos[:, :2].max(axis=0)) + 1.0
+    gcell = max(float(d_max) / 4.0, float((hi - lo).max()) / 2048.0, 0.5)
     gnx, gny = (np.ceil((hi - lo) / gcell).astype(np.int64) + 1).tolist()
     ix = ((P[:, 0] - lo[0]) // gcell).astype(np.int64)
     iy = ((P[:, 1] - lo[1]) // gcell).astype(np.int64)

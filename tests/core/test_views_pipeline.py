@@ -120,6 +120,27 @@ def test_embree_and_numpy_engines_agree(site):
     assert e.mean() > 0.1 and np.mean(e == n) > 0.999
 
 
+def test_numba_and_numpy_visibility_agree(site, plan, monkeypatch):
+    """The jitted frustum search (cells under each view's pyramid), ray starts and CSR build
+    give the very pairs of the numpy path."""
+    import ovp_planner.core.visibility as vmod
+
+    if vmod._frustum_pairs is None:
+        pytest.skip("numba missing: only the numpy path exists")
+    occ = Occluder(site.model.vertices, site.model.faces)
+    args = (plan.initial, plan.constraint, camera_preset("P1"), plan.params.d_max, occ, plan.params.max_normal_angle)
+    got = compute_visibility(*args)
+    for name in ("_frustum_pairs", "_pairs_to_csr", "_ray_starts"):
+        monkeypatch.setattr(vmod, name, None)
+    want = compute_visibility(*args)
+    assert got.nnz == want.nnz > 1000
+    np.testing.assert_array_equal(got.indptr, want.indptr)
+    np.testing.assert_array_equal(got.view, want.view)
+    np.testing.assert_allclose(got.dist, want.dist, rtol=1e-6)
+    np.testing.assert_allclose(got.ray, want.ray, atol=1e-6)
+    np.testing.assert_allclose(got.cos_normal, want.cos_normal, atol=1e-6)
+
+
 def test_step1_views_are_all_needed(site, plan):
     """Removing any single view that step 1 kept drops some constraint point to h <= t_h."""
     res = plan.result
