@@ -101,7 +101,7 @@ def _frustum_view(v, P, N, pos, fwd, right, up, tx, ty, d_max, cos_max, cell_sta
 
 
 @numba.njit(cache=True, nogil=True, parallel=True)
-def frustum_pairs(P, N, pos, fwd, right, up, tx, ty, d_max, cos_max, cell_start, cell_pts, gx0, gy0, gcell, gnx, gny):
+def frustum_pairs(P, N, pos, fwd, right, up, tx, ty, d_max, cos_max, cell_start, cell_pts, gx0, gy0, gcell, gnx, gny, nt):
     """All (point, view) pairs that pass distance, FOV and normal tests, grouped by view.
 
     Two passes (count, then fill) over a grid of cells, parallel over views.  Returns point
@@ -113,9 +113,11 @@ def frustum_pairs(P, N, pos, fwd, right, up, tx, ty, d_max, cos_max, cell_start,
     e_d = np.zeros(0, dtype=np.float32)
     e_r = np.zeros((0, 3), dtype=np.float32)
     e_c = np.zeros(0, dtype=np.float32)
-    for v in numba.prange(nv):
-        counts[v] = _frustum_view(v, P, N, pos, fwd, right, up, tx, ty, d_max, cos_max, cell_start, cell_pts,
-                                  gx0, gy0, gcell, gnx, gny, e_p, e_d, e_r, e_c, 0)
+    # views dealt round-robin to the ``nt`` parts: neighbours (alike in work) go apart
+    for c in numba.prange(nt):
+        for v in range(c, nv, nt):
+            counts[v] = _frustum_view(v, P, N, pos, fwd, right, up, tx, ty, d_max, cos_max, cell_start, cell_pts,
+                                      gx0, gy0, gcell, gnx, gny, e_p, e_d, e_r, e_c, 0)
     offs = np.zeros(nv + 1, dtype=np.int64)
     for v in range(nv):
         offs[v + 1] = offs[v] + counts[v]
@@ -124,9 +126,10 @@ def frustum_pairs(P, N, pos, fwd, right, up, tx, ty, d_max, cos_max, cell_start,
     out_d = np.empty(total, dtype=np.float32)
     out_r = np.empty((total, 3), dtype=np.float32)
     out_c = np.empty(total, dtype=np.float32)
-    for v in numba.prange(nv):
-        _frustum_view(v, P, N, pos, fwd, right, up, tx, ty, d_max, cos_max, cell_start, cell_pts,
-                      gx0, gy0, gcell, gnx, gny, out_p, out_d, out_r, out_c, offs[v])
+    for c in numba.prange(nt):
+        for v in range(c, nv, nt):
+            _frustum_view(v, P, N, pos, fwd, right, up, tx, ty, d_max, cos_max, cell_start, cell_pts,
+                          gx0, gy0, gcell, gnx, gny, out_p, out_d, out_r, out_c, offs[v])
     out_v = np.empty(total, dtype=np.int64)
     for v in numba.prange(nv):
         for e in range(offs[v], offs[v + 1]):
@@ -342,10 +345,34 @@ def _loss(indptr, packed, table, inv_d_max, p, e):
 
 
 @numba.njit(cache=True, nogil=True)
-def _losses(c, nt, a, m, indptr, packed, pair_ids, view_points, h, guard, table, inv_d_max, t_h, buf, failed):
-    """Part ``c`` of ``nt`` of a removal's losses into ``buf``; stops at the first point that
-    would fall to ``h <= t_h``, or when another part found one (``failed``)."""
-    for t in range(c * m // nt, (c + 1) * m // nt):
+def _split(a, m, indptr, view_points, bounds):
+    """``bounds`` (nt + 1,): the view's points ``a:a + m`` cut into parts of about equal work
+    (the pairs of their points), as the parts run in parallel."""
+    nt = len(bounds) - 1
+    total = 0
+    for t in range(m):
+        p = view_points[a + t]
+        total += indptr[p + 1] - indptr[p]
+    bounds[0] = 0
+    c = 1
+    run = 0
+    for t in range(m):
+        if c == nt:
+            break
+        p = view_points[a + t]
+        run += indptr[p + 1] - indptr[p]
+        while c < nt and run * nt >= total * c:
+            bounds[c] = t + 1
+            c += 1
+    for k in range(c, nt + 1):
+        bounds[k] = m
+
+
+@numba.njit(cache=True, nogil=True)
+def _losses(lo, hi, a, indptr, packed, pair_ids, view_points, h, guard, table, inv_d_max, t_h, buf, failed):
+    """The losses of the view's points ``lo:hi`` (from ``a``) into ``buf``; stops at the first
+    point that would fall to ``h <= t_h``, or when another part found one (``failed``)."""
+    for t in range(lo, hi):
         if failed[0]:
             return
         p = view_points[a + t]
@@ -374,6 +401,7 @@ def remove_chunk(hk, hv, size, indptr, packed, indptr_v, pair_ids, view_points,
     tries = 0
     inv = 1.0 / d_max
     failed = np.zeros(1, dtype=np.bool_)
+    bounds = np.empty(max(threads, 1) + 1, dtype=np.int64)
     while size > 0 and n_active >= stop_active and tries < max_tries:
         key, v, size = heap_pop(hk, hv, size)
         r = _view_min(indptr_v, view_points, h, guard, v)
@@ -388,11 +416,12 @@ def remove_chunk(hk, hv, size, indptr, packed, indptr_v, pair_ids, view_points,
         m = indptr_v[v + 1] - a
         failed[0] = False
         if threads <= 1 or m < 64:
-            _losses(0, 1, a, m, indptr, packed, pair_ids, view_points, h, guard, table, inv, t_h, buf, failed)
+            _losses(0, m, a, indptr, packed, pair_ids, view_points, h, guard, table, inv, t_h, buf, failed)
         else:
+            _split(a, m, indptr, view_points, bounds)
             for c in numba.prange(threads):
-                _losses(c, threads, a, m, indptr, packed, pair_ids, view_points, h, guard, table, inv, t_h, buf,
-                        failed)
+                _losses(bounds[c], bounds[c + 1], a, indptr, packed, pair_ids, view_points, h, guard, table, inv, t_h,
+                        buf, failed)
         if failed[0]:
             continue  # rollback: keep v for good
         for t in range(m):

@@ -446,34 +446,45 @@ if HAVE_NUMBA:
         return table[i] + (f - i) * (table[i + 1] - table[i])
 
     @numba.njit(cache=True, fastmath=True, nogil=True, parallel=True)
-    def _point_h_numba(indptr, view, ray, dist, cos_normal, active, table, d_max):
+    def _point_h_parts(indptr, view, ray, dist, cos_normal, active, table, d_max, order, nt):
         n = indptr.shape[0] - 1
         h = np.zeros(n)
-        for p in numba.prange(n):
-            a = indptr[p]
-            b = indptr[p + 1]
-            # The useful pairs of p (see _useful), gathered into small contiguous arrays.
-            rx = np.empty(b - a)
-            ry = np.empty(b - a)
-            rz = np.empty(b - a)
-            w2_ = np.empty(b - a)
-            cos_ = np.empty(b - a)
-            k = 0
-            for e in range(a, b):
-                if active[view[e]] and dist[e] < d_max and cos_normal[e] > 0:
-                    rx[k] = ray[e, 0]
-                    ry[k] = ray[e, 1]
-                    rz[k] = ray[e, 2]
-                    w2_[k] = 1.0 - dist[e] / d_max
-                    cos_[k] = cos_normal[e]
-                    k += 1
-            s = 0.0
-            for i in range(k):
-                for j in range(i + 1, k):
-                    dot = rx[i] * rx[j] + ry[i] * ry[j] + rz[i] * rz[j]
-                    s += _w13_nb(dot, table) * min(w2_[i], w2_[j]) * min(cos_[i], cos_[j])
-            h[p] = s
+        widest = 0
+        for p in range(n):
+            widest = max(widest, indptr[p + 1] - indptr[p])
+        for c in numba.prange(nt):
+            # The useful pairs of a point (see _useful), gathered into small contiguous arrays.
+            rx = np.empty(widest)
+            ry = np.empty(widest)
+            rz = np.empty(widest)
+            w2_ = np.empty(widest)
+            cos_ = np.empty(widest)
+            for q in range(c, n, nt):
+                p = order[q]
+                k = 0
+                for e in range(indptr[p], indptr[p + 1]):
+                    if active[view[e]] and dist[e] < d_max and cos_normal[e] > 0:
+                        rx[k] = ray[e, 0]
+                        ry[k] = ray[e, 1]
+                        rz[k] = ray[e, 2]
+                        w2_[k] = 1.0 - dist[e] / d_max
+                        cos_[k] = cos_normal[e]
+                        k += 1
+                s = 0.0
+                for i in range(k):
+                    for j in range(i + 1, k):
+                        dot = rx[i] * rx[j] + ry[i] * ry[j] + rz[i] * rz[j]
+                        s += _w13_nb(dot, table) * min(w2_[i], w2_[j]) * min(cos_[i], cos_[j])
+                h[p] = s
         return h
+
+    def _point_h_numba(indptr, view, ray, dist, cos_normal, active, table, d_max):
+        # Points by descending view count, dealt round-robin to the threads: their k^2 work
+        # then splits evenly (numba's prange alone cuts the points into equal runs, and on the
+        # campus one run had 63 % of the work).
+        order = np.argsort(-np.diff(indptr), kind="stable")
+        return _point_h_parts(indptr, view, ray, dist, cos_normal, active, table, d_max, order,
+                              int(numba.get_num_threads()))
 
     @numba.njit(cache=True, fastmath=True, nogil=True)
     def _find_pair(indptr, view, p, v):

@@ -191,6 +191,12 @@ except ImportError:  # numba missing
     _frustum_pairs = _pairs_to_csr = _ray_starts = None
 
 
+def _threads() -> int:
+    import numba
+
+    return int(numba.get_num_threads())
+
+
 def _grid_frustum(P, N, pos, fwd, right, up, tx, ty, d_max, cos_max):
     """Candidate pairs through a grid of cells, in numba (parallel over views).
 
@@ -207,7 +213,8 @@ def _grid_frustum(P, N, pos, fwd, right, up, tx, ty, d_max, cos_max):
     cell_start = np.zeros(gnx * gny + 1, dtype=np.int64)
     np.cumsum(np.bincount(cell, minlength=gnx * gny), out=cell_start[1:])
     return _frustum_pairs(P, N, pos, np.ascontiguousarray(fwd), np.ascontiguousarray(right), np.ascontiguousarray(up),
-                          tx, ty, float(d_max), cos_max, cell_start, cell_pts, float(lo[0]), float(lo[1]), gcell, gnx, gny)
+                          tx, ty, float(d_max), cos_max, cell_start, cell_pts, float(lo[0]), float(lo[1]), gcell, gnx, gny,
+                          _threads())
 
 
 def _numpy_frustum(P, N, pos, fwd, right, up, tx, ty, d_max, cos_max, chunk_views, progress):
