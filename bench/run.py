@@ -1,6 +1,7 @@
-"""On-demand benchmarks (not tests): `make bench` or `.venv/bin/python bench/run.py [names]`.
+"""On-demand benchmarks (not tests): `make bench` or `.venv/bin/python bench/run.py [--repeat=N] [names]`.
 
-Each case runs in its own subprocess so that its peak RSS is its own.  Cases:
+Each case runs in its own subprocess so that its peak RSS is its own; the timed planning cases
+report the fastest of N runs (default 2) and list every run.  Cases:
 
 * ``campus``     view planning on the sample campus at the paper's scale (P1, 1 cm, 85 %),
                  per-stage seconds and peak RSS, against the targets (10 s, 2 GB)
@@ -189,18 +190,34 @@ def _run_case(name: str, *args) -> dict:
     raise RuntimeError(f"bench case {name} failed:\n{r.stderr[-3000:]}")
 
 
+def _best_of(repeat: int, name: str, *args) -> dict:
+    """The fastest of ``repeat`` runs (each in a fresh process), with every run's wall time:
+    the machines we bench on are shared, and their speed drifts by tens of percent."""
+    runs = [_run_case(name, *args) for _ in range(repeat)]
+    best = min(runs, key=lambda r: r["wall_s"])
+    best["runs_wall_s"] = [r["wall_s"] for r in runs]
+    return best
+
+
 def main(argv: list[str]) -> int:
+    repeat = 2
+    if argv and argv[0].startswith("--repeat="):
+        repeat = max(1, int(argv[0].split("=", 1)[1]))
+        argv = argv[1:]
     names = argv or ["campus", "rays", "growth", "safezone"]
     results = {}
     for name in names:
         if name == "growth":
-            one = results.get("campus") or _run_case("campus")
-            two = _run_case("campus", 2)
+            one = results.get("campus") or _best_of(repeat, "campus")
+            two = _best_of(repeat, "campus", 2)
             results["growth"] = {
                 "campus_x1_s": one["wall_s"], "campus_x2_s": two["wall_s"],
                 "ratio": round(two["wall_s"] / one["wall_s"], 2), "target_ratio": 2.3,
+                "x2_runs_wall_s": two["runs_wall_s"], "x2_stages_s": two["stages_s"],
                 "x2_counts": two["counts"], "x2_peak_rss_mb": two["peak_rss_mb"],
             }
+        elif name == "campus":
+            results[name] = _best_of(repeat, name)
         else:
             results[name] = _run_case(name)
         print(f"{name}: {json.dumps(results[name])}", flush=True)
