@@ -8,6 +8,11 @@ import numba
 import numpy as np
 
 
+def threads() -> int:
+    """How many threads the parallel kernels may use (numba's setting, ``NUMBA_NUM_THREADS``)."""
+    return int(numba.get_num_threads())
+
+
 @numba.njit(cache=True, nogil=True)
 def greedy_mis(order, indptr, nbr):
     """Greedy maximal independent set visiting nodes in ``order``; sorted kept indices."""

@@ -152,9 +152,7 @@ def remove_redundant(
 
 
 def _threads() -> int:
-    import numba
-
-    return int(numba.get_num_threads())
+    return _kernels.threads()  # a function of its own, so tests can pin the count
 
 
 def _remove_jitted(vis: Visibility, params: ReconParams, h: np.ndarray, guard: np.ndarray, active: np.ndarray,

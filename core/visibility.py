@@ -187,14 +187,9 @@ try:
     from ._kernels import frustum_pairs as _frustum_pairs
     from ._kernels import pairs_to_csr as _pairs_to_csr
     from ._kernels import ray_starts as _ray_starts
+    from ._kernels import threads as _kernel_threads
 except ImportError:  # numba missing
-    _frustum_pairs = _pairs_to_csr = _ray_starts = None
-
-
-def _threads() -> int:
-    import numba
-
-    return int(numba.get_num_threads())
+    _frustum_pairs = _pairs_to_csr = _ray_starts = _kernel_threads = None
 
 
 def _grid_frustum(P, N, pos, fwd, right, up, tx, ty, d_max, cos_max):
@@ -214,7 +209,7 @@ def _grid_frustum(P, N, pos, fwd, right, up, tx, ty, d_max, cos_max):
     np.cumsum(np.bincount(cell, minlength=gnx * gny), out=cell_start[1:])
     return _frustum_pairs(P, N, pos, np.ascontiguousarray(fwd), np.ascontiguousarray(right), np.ascontiguousarray(up),
                           tx, ty, float(d_max), cos_max, cell_start, cell_pts, float(lo[0]), float(lo[1]), gcell, gnx, gny,
-                          _threads())
+                          _kernel_threads())
 
 
 def _numpy_frustum(P, N, pos, fwd, right, up, tx, ty, d_max, cos_max, chunk_views, progress):
