@@ -418,6 +418,16 @@ def _pv(q, m):
 
 
 @_jit
+def _step(x, forward, tour, pos, ec):
+    """The node after ``x`` in the tour (``forward``) or before it, and that edge's cost."""
+    q = pos[x]
+    if forward:
+        return tour[_nx(q, tour.shape[0])], ec[q]
+    q = _pv(q, tour.shape[0])
+    return tour[q], ec[q]
+
+
+@_jit
 def _ahead(q0, q, m):
     """How many steps forward position ``q`` is from ``q0``."""
     d = q - q0
@@ -433,12 +443,7 @@ def _improve(t1, or_len, s, g):
     K = cand.shape[1]
     for dirn in range(2):
         # 2-opt: remove (t1, t2), (t3, t4), add (t1, t3), (t2, t4)
-        if dirn == 0:
-            t2 = tour[_nx(pos[t1], m)]
-            d12 = ec[pos[t1]]
-        else:
-            t2 = tour[_pv(pos[t1], m)]
-            d12 = ec[_pv(pos[t1], m)]
+        t2, d12 = _step(t1, dirn == 0, tour, pos, ec)
         if _is_fixed(t1, t2, fa, fb):
             continue
         for k in range(K):
@@ -448,12 +453,7 @@ def _improve(t1, or_len, s, g):
             d13 = cc[t1, k]
             if d13 >= d12:
                 break
-            if dirn == 0:
-                t4 = tour[_nx(pos[t3], m)]
-                d34 = ec[pos[t3]]
-            else:
-                t4 = tour[_pv(pos[t3], m)]
-                d34 = ec[_pv(pos[t3], m)]
+            t4, d34 = _step(t3, dirn == 0, tour, pos, ec)
             if t3 == t2 or t4 == t1 or _is_fixed(t3, t4, fa, fb):
                 continue
             rest = d13 - d12 - d34
@@ -473,23 +473,16 @@ def _improve(t1, or_len, s, g):
     for dirn in range(2):
         # Or-opt: the segment t1 .. s2 (from t1, direction dirn) goes between c and d,
         # t1 next to c
-        step = 1 if dirn == 0 else -1
         s2 = t1
-        if dirn == 0:
-            p = tour[_pv(pos[t1], m)]
-            dp1 = ec[_pv(pos[t1], m)]
-        else:
-            p = tour[_nx(pos[t1], m)]
-            dp1 = ec[pos[t1]]
+        p, dp1 = _step(t1, dirn != 0, tour, pos, ec)
         if _is_fixed(p, t1, fa, fb):
             continue
         for length in range(1, or_len + 1):
             if length > 1:
-                s2 = tour[_nx(pos[s2], m) if step == 1 else _pv(pos[s2], m)]  # a fixed edge may be inside: it stays
-            nx = tour[_nx(pos[s2], m) if step == 1 else _pv(pos[s2], m)]
+                s2 = _step(s2, dirn == 0, tour, pos, ec)[0]  # a fixed edge may be inside: it stays
+            nx, d2n = _step(s2, dirn == 0, tour, pos, ec)
             if m < length + 3 or nx == p:
                 break
-            d2n = ec[pos[s2]] if dirn == 0 else ec[_pv(pos[s2], m)]
             if _is_fixed(s2, nx, fa, fb):
                 continue
             gain = dp1 + d2n
@@ -509,12 +502,7 @@ def _improve(t1, or_len, s, g):
                 if _ahead(pos[first], pos[c], m) < length:
                     continue
                 for side in range(2):
-                    if side == 0:
-                        d = tour[_nx(pos[c], m)]
-                        dcd = ec[pos[c]]
-                    else:
-                        d = tour[_pv(pos[c], m)]
-                        dcd = ec[_pv(pos[c], m)]
+                    d, dcd = _step(c, side == 0, tour, pos, ec)
                     if _ahead(pos[first], pos[d], m) < length or _is_fixed(c, d, fa, fb):
                         continue
                     rest = d1 - dcd - gain
@@ -560,12 +548,7 @@ def _improve3(t1, s, g):
     m = tour.shape[0]
     K = cand.shape[1]
     for dirn in range(2):
-        if dirn == 0:
-            t2 = tour[_nx(pos[t1], m)]
-            d12 = ec[pos[t1]]
-        else:
-            t2 = tour[_pv(pos[t1], m)]
-            d12 = ec[_pv(pos[t1], m)]
+        t2, d12 = _step(t1, dirn == 0, tour, pos, ec)
         if _is_fixed(t1, t2, fa, fb):
             continue
         for k in range(K):
@@ -577,14 +560,9 @@ def _improve3(t1, s, g):
                 break
             if t3 == t1:
                 continue
-            if dirn == 0:
-                t4 = tour[_nx(pos[t3], m)]
-                d34 = ec[pos[t3]]
-                span = _ahead(pos[t2], pos[t3], m)  # t2 .. t3, forward
-            else:
-                t4 = tour[_pv(pos[t3], m)]
-                d34 = ec[_pv(pos[t3], m)]
-                span = _ahead(pos[t3], pos[t2], m)
+            t4, d34 = _step(t3, dirn == 0, tour, pos, ec)
+            # t2 .. t3, in the direction of t1 -> t2
+            span = _ahead(pos[t2], pos[t3], m) if dirn == 0 else _ahead(pos[t3], pos[t2], m)
             if t4 == t2 or _is_fixed(t3, t4, fa, fb):
                 continue
             for k2 in range(K):
@@ -598,24 +576,10 @@ def _improve3(t1, s, g):
                 if at > span:
                     continue  # t5 not on t2 .. t3
                 for side in range(2):
-                    if side == 0:  # t6 after t5 (in the direction of t1 -> t2)
-                        if t5 == t3:
-                            continue
-                        if dirn == 0:
-                            t6 = tour[_nx(pos[t5], m)]
-                            d56 = ec[pos[t5]]
-                        else:
-                            t6 = tour[_pv(pos[t5], m)]
-                            d56 = ec[_pv(pos[t5], m)]
-                    else:
-                        if t5 == t2:
-                            continue
-                        if dirn == 0:
-                            t6 = tour[_pv(pos[t5], m)]
-                            d56 = ec[_pv(pos[t5], m)]
-                        else:
-                            t6 = tour[_nx(pos[t5], m)]
-                            d56 = ec[pos[t5]]
+                    # side 0: t6 after t5 (in the direction of t1 -> t2); side 1: before it
+                    if t5 == (t3 if side == 0 else t2):
+                        continue
+                    t6, d56 = _step(t5, (dirn == 0) == (side == 0), tour, pos, ec)
                     if _is_fixed(t5, t6, fa, fb):
                         continue
                     rest = g2 + d56
