@@ -31,17 +31,6 @@ def greedy_mis(order, indptr, nbr):
     return np.sort(keep[:k])
 
 
-@numba.njit(cache=True, nogil=True)
-def view_min_h(indptr_v, pair_ids, pair_point, h, guard, v):
-    """r(v): the least h over the guarded points that view ``v`` sees (inf if none)."""
-    m = np.inf
-    for e in range(indptr_v[v], indptr_v[v + 1]):
-        p = pair_point[pair_ids[e]]
-        if guard[p] and h[p] < m:
-            m = h[p]
-    return m
-
-
 @numba.njit(cache=True, nogil=True, fastmath=True)
 def _frustum_view(v, P, N, pos, fwd, right, up, tx, ty, d_max, cos_max, cell_start, cell_pts, gx0, gy0, gcell, gnx, gny, out_p, out_d, out_r, out_c, k):
     """Pairs of view ``v`` with the points in its FOV, d_max and normal cone; fills from ``k``.
@@ -331,11 +320,10 @@ def heap_init(ids, indptr_v, view_points, h, guard):
 
 
 @numba.njit(cache=True, nogil=True, fastmath=True)
-def _loss(indptr, packed, table, inv_d_max, p, e):
-    """Sum of q(p, v, u) over the other pairs of p for the pair ``e`` = (p, v): p's loss without
-    v.  The sum runs over all of p's pairs, ``e`` included, and drops ``e``'s own term after:
-    one branch-free loop (pairs with ``cn = 0`` add 0)."""
-    ce = np.float64(packed[e, 4])
+def _pair_sum(indptr, packed, table, inv_d_max, p, e, ce):
+    """Sum of q over the couples of the pair ``e`` (of point ``p``) with each of p's pairs, ``e``
+    included, ``ce`` standing for e's cosine: one branch-free loop (pairs with ``cn = 0``, of
+    removed views, add exactly 0)."""
     if ce <= 0.0:
         return 0.0
     x = np.float64(packed[e, 0])
@@ -346,7 +334,21 @@ def _loss(indptr, packed, table, inv_d_max, p, e):
     for f in range(indptr[p], indptr[p + 1]):
         dot = x * packed[f, 0] + y * packed[f, 1] + z * packed[f, 2]
         s += _w13(dot, table) * min(we, 1.0 - packed[f, 3] * inv_d_max) * min(ce, np.float64(packed[f, 4]))
-    return s - _w13(x * x + y * y + z * z, table) * we * ce
+    return s
+
+
+@numba.njit(cache=True, nogil=True, fastmath=True)
+def _loss(indptr, packed, table, inv_d_max, p, e):
+    """p's loss without the active view of pair ``e`` = (p, v): the sum of q(p, v, u) over the
+    other active views, i.e. :func:`_pair_sum` less e's couple with itself."""
+    ce = np.float64(packed[e, 4])
+    if ce <= 0.0:
+        return 0.0
+    x = np.float64(packed[e, 0])
+    y = np.float64(packed[e, 1])
+    z = np.float64(packed[e, 2])
+    self_q = _w13(x * x + y * y + z * z, table) * (1.0 - packed[e, 3] * inv_d_max) * ce
+    return _pair_sum(indptr, packed, table, inv_d_max, p, e, ce) - self_q
 
 
 @numba.njit(cache=True, nogil=True)
@@ -438,23 +440,6 @@ def remove_chunk(hk, hv, size, indptr, packed, indptr_v, pair_ids, view_points,
     return size, n_active
 
 
-@numba.njit(cache=True, nogil=True, fastmath=True)
-def _gain(indptr, packed, table, inv_d_max, p, e, ce):
-    """Sum of q(p, w, u) over p's active pairs for the pair ``e`` = (p, w) of an inactive view w
-    (whose own rows have ``cn = 0``, so they add nothing); ``ce`` is w's own cosine."""
-    if ce <= 0.0:
-        return 0.0
-    x = np.float64(packed[e, 0])
-    y = np.float64(packed[e, 1])
-    z = np.float64(packed[e, 2])
-    we = 1.0 - packed[e, 3] * inv_d_max
-    s = 0.0
-    for f in range(indptr[p], indptr[p + 1]):
-        dot = x * packed[f, 0] + y * packed[f, 1] + z * packed[f, 2]
-        s += _w13(dot, table) * min(we, 1.0 - packed[f, 3] * inv_d_max) * min(ce, np.float64(packed[f, 4]))
-    return s
-
-
 @numba.njit(cache=True, nogil=True)
 def _set_cn(packed, cn, indptr_v, pair_ids, v, on):
     for t in range(indptr_v[v], indptr_v[v + 1]):
@@ -473,7 +458,8 @@ def _candidate(w, a_v, m_v, indptr, packed, cn, indptr_v, pair_ids, view_points,
     for t in range(m):
         e = pair_ids[a + t]
         p = view_points[a + t]
-        g = _gain(indptr, packed, table, inv, p, e, np.float64(cn[e]))
+        # w is inactive: its own row has cn = 0 and adds nothing
+        g = _pair_sum(indptr, packed, table, inv, p, e, np.float64(cn[e]))
         out[t] = g
         if guard[p]:
             total += g

@@ -79,20 +79,20 @@ def _redundancy(vis: Visibility, v: int, h: np.ndarray, guard: np.ndarray) -> fl
 
 try:
     from . import _kernels
-    from ._kernels import view_min_h as _view_min_h
 except ImportError:  # numba missing
-    _kernels = _view_min_h = None
+    _kernels = None
+
+
+#: the pairs of removed views are dropped once fewer than this share of the views is left: the
+#: loss loops walk every stored pair of a point, active or not, and after most views are gone
+#: that is mostly dead weight (each rebuild is O(nnz), and their sizes fall geometrically)
+_SHRINK = 0.6
 
 
 class _Compacting:
-    """The visibility restricted to the active views, rebuilt whenever enough views left.
+    """The Python loop's visibility restricted to the active views, rebuilt at :data:`_SHRINK`."""
 
-    The kernels walk every stored pair of a point, active or not; after most views are gone
-    that is mostly dead weight, so the pairs of removed views are dropped now and then
-    (each rebuild is O(nnz), and their sizes fall geometrically).
-    """
-
-    def __init__(self, vis: Visibility, active: np.ndarray, shrink: float = 0.6) -> None:
+    def __init__(self, vis: Visibility, active: np.ndarray, shrink: float = _SHRINK) -> None:
         self.full = vis
         self.shrink = shrink
         self.vis = vis.subset_views(active) if not active.all() else vis
@@ -104,11 +104,7 @@ class _Compacting:
             self.at = n_active
 
     def redundancy(self, v: int, h: np.ndarray, guard: np.ndarray) -> float:
-        vis = self.vis
-        if _view_min_h is None:
-            return _redundancy(vis, v, h, guard)
-        indptr_v, pair_ids = vis.by_view()
-        return float(_view_min_h(indptr_v, pair_ids, vis.pair_point(), h, guard, v))
+        return _redundancy(self.vis, v, h, guard)
 
 
 def remove_redundant(
@@ -156,9 +152,9 @@ def _threads() -> int:
 
 
 def _remove_jitted(vis: Visibility, params: ReconParams, h: np.ndarray, guard: np.ndarray, active: np.ndarray,
-                   progress=None, shrink: float = 0.6) -> tuple[np.ndarray, np.ndarray, dict]:
+                   progress=None, shrink: float = _SHRINK) -> tuple[np.ndarray, np.ndarray, dict]:
     """:func:`remove_redundant`'s loop in numba, in chunks: between chunks the pairs of removed
-    views are dropped (once fewer than ``shrink`` of the views are left) and progress reported.
+    views are dropped (see :data:`_SHRINK`) and progress reported.
     The same removals, in the same order, as the Python loop."""
     k = _kernels
     table, d_max = params.kernel_args()
