@@ -148,28 +148,24 @@ def _key(name: str) -> str:
     return str(name).strip().upper().replace(" ", "").replace("-", "").replace("_", "")
 
 
+def _preset(name: str, table: dict, what: str, enum: str):
+    """``(preset name, its enums)`` for a drone or camera name in any spelling, or a one-line
+    error: unknown, or known but without a DJI WPML enum."""
+    keys = {_key(n): n for n in table}
+    if _key(name) not in keys:
+        raise InputError(f"unknown {what} {name!r} for DJI WPML; presets are {', '.join(table)}")
+    found = keys[_key(name)]
+    if table[found] is None:
+        raise InputError(_NO_WPML.get(found, f"{what} {found} has no DJI WPML {enum} enum; use --formats kml,plan"))
+    return found, table[found]
+
+
 def _drone(drone: str) -> tuple[str, WpmlDrone]:
-    k = _key(drone)
-    keys = {_key(n): n for n in WPML_DRONES}
-    if k not in keys:
-        raise InputError(f"unknown drone {drone!r} for DJI WPML; presets are {', '.join(WPML_DRONES)}")
-    name = keys[k]
-    info = WPML_DRONES[name]
-    if info is None:
-        raise InputError(_NO_WPML.get(name, f"drone {name} has no DJI WPML drone enum; use --formats kml,plan"))
-    return name, info
+    return _preset(drone, WPML_DRONES, "drone", "drone")
 
 
 def _payload(camera: str) -> tuple[str, WpmlPayload]:
-    k = _key(camera)
-    keys = {_key(n): n for n in WPML_PAYLOADS}
-    if k not in keys:
-        raise InputError(f"unknown camera {camera!r} for DJI WPML; presets are {', '.join(WPML_PAYLOADS)}")
-    name = keys[k]
-    info = WPML_PAYLOADS[name]
-    if info is None:
-        raise InputError(_NO_WPML.get(name, f"camera {name} has no DJI WPML payload enum; use --formats kml,plan"))
-    return name, info
+    return _preset(camera, WPML_PAYLOADS, "camera", "payload")
 
 
 def wpml_enums(drone: str, camera: str) -> tuple[int, int, int]:
