@@ -17,6 +17,25 @@ def small_site(margin: float = 3.0, min_agl: float = 5.0):
     return build_site(SiteInputs(footprints=fp), SiteOptions(margin=margin, min_agl=min_agl, ground_elevation=5.0))
 
 
+def built_flight(drone: str = "P4RTK"):
+    """``(site, flight, views)``: three views around the small site's first building, flown by
+    the planner's own :func:`~ovp_planner.core.trajectory.build_flights` from a take-off point
+    20 m off its corner."""
+    from ovp_planner.core.drones import drone_preset
+    from ovp_planner.core.trajectory import build_flights
+    from ovp_planner.core.viewpoints import Views, orientation
+
+    site = small_site()
+    b = site.model.buildings[0].footprint.bounds
+    takeoff = np.array([b[0] - 20, b[1] - 20, site.model.ground.z[0, 0]])
+    pos = np.array([[b[0] + 15, b[1] + 5, 40.0], [b[0] + 45, b[1] + 30, 40.0], [b[0] - 8, b[1] + 12, 30.0]])
+    direction = np.array([[0.0, 0.6, -0.8], [-0.6, 0.0, -0.8], [0.0, 0.0, -1.0]])
+    heading, pitch = orientation(direction)
+    views = Views(pos, direction, heading, pitch, np.full(3, -1))
+    (flight,) = build_flights(pos, np.arange(3), takeoff, site.zone, drone_preset(drone))
+    return site, flight, views
+
+
 def sample_flight(zone: int = 3, fid: int = 7, shift=(0.0, 0.0), heading=(359.5, 90.0, 12.25)):
     """A flight with every waypoint kind and three views (pitches down to nadir), and its Views.
 

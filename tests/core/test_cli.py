@@ -16,7 +16,16 @@ OVP = [sys.executable, "-c", "import sys; from ovp_planner.core.cli import main;
 
 
 def run(*args, cwd=None):
-    return subprocess.run([*OVP, *map(str, args)], capture_output=True, text=True, cwd=cwd, timeout=300)
+    return subprocess.run([*OVP, *map(str, args)], capture_output=True, text=True, cwd=cwd, timeout=600)
+
+
+def assert_cli_error(r, message: str, out) -> None:
+    """Exit 1 with one ``ovp: error:`` line matching ``message`` on stderr, and no ``out``."""
+    assert r.returncode == 1, r.stderr
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("ovp: error: "), r.stderr
+    assert re.search(message, lines[0]), lines[0]
+    assert not out.exists()
 
 
 def test_roughmodel_from_footprints_writes_everything(tmp_path, campus_files):
@@ -180,8 +189,4 @@ def test_existing_output_folder(tmp_path, campus_files):
 def test_views_bad_inputs(tmp_path, campus_files, args, message):
     out = tmp_path / "out"
     r = run("views", "--footprints", campus_files["footprints"], *args, "--out", out, "-q")
-    assert r.returncode == 1, r.stderr
-    lines = r.stderr.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("ovp: error: "), r.stderr
-    assert re.search(message, lines[0]), lines[0]
-    assert not out.exists()
+    assert_cli_error(r, message, out)

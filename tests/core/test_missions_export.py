@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import re
 
 import pytest
 from ovp_planner.core.missions.kml import read_kml
@@ -15,6 +14,7 @@ from ovp_planner.core.missions.qgc import (
 )
 from ovp_planner.core.missions.wpml import read_kmz
 
+from .test_cli import assert_cli_error
 from .test_missions_kml import schema  # noqa: F401  (a fixture)
 from .test_plan import FAST, run, small_files  # noqa: F401  (small_files is a fixture)
 
@@ -81,11 +81,7 @@ def test_mission_files_are_byte_identical_across_runs(planned_out):
 def _fails(tmp_path, small_files, args, message):  # noqa: F811
     out = tmp_path / "out"
     r = run("plan", "--footprints", small_files["fp"], *M300, *args, "--out", out, "-q")
-    assert r.returncode == 1, r.stderr
-    lines = r.stderr.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("ovp: error: "), r.stderr
-    assert re.search(message, lines[0]), lines[0]
-    assert not out.exists()
+    assert_cli_error(r, message, out)
 
 
 @pytest.mark.parametrize(

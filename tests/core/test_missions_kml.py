@@ -16,7 +16,6 @@ from ovp_planner.core.geo import LocalFrame
 from ovp_planner.core.missions import Mission, MissionItem, mission_from_flight
 from ovp_planner.core.missions.geoid import find_geoid
 from ovp_planner.core.missions.kml import KML_NS, kml_document, read_kml, write_kml
-from ovp_planner.core.viewpoints import Views
 from pyproj import CRS
 
 from .small_site import sample_flight
@@ -233,20 +232,9 @@ def test_broken_documents_fail_validation(schema, mission):
 
 
 def test_built_flight_on_small_site(schema, tmp_path):
-    from ovp_planner.core.drones import drone_preset
-    from ovp_planner.core.trajectory import build_flights
-    from ovp_planner.core.viewpoints import orientation
+    from .small_site import built_flight
 
-    from .small_site import small_site
-
-    s = small_site()
-    b = s.model.buildings[0].footprint.bounds
-    takeoff = np.array([b[0] - 20, b[1] - 20, s.model.ground.z[0, 0]])
-    pos = np.array([[b[0] + 15, b[1] + 5, 40.0], [b[0] + 45, b[1] + 30, 40.0], [b[0] - 8, b[1] + 12, 30.0]])
-    direction = np.array([[0.0, 0.6, -0.8], [-0.6, 0.0, -0.8], [0.0, 0.0, -1.0]])
-    heading, pitch = orientation(direction)
-    views = Views(pos, direction, heading, pitch, np.full(3, -1))
-    (flight,) = build_flights(pos, np.arange(3), takeoff, s.zone, drone_preset("P4RTK"))
+    s, flight, views = built_flight("P4RTK")
     m = mission_from_flight(flight, views, s.model.frame, 5.0, SHOT)
     path = tmp_path / "built.kml"
     write_kml([m], path)

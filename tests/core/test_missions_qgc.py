@@ -23,7 +23,6 @@ from ovp_planner.core.missions import (
     write_wpl,
 )
 from ovp_planner.core.trajectory import Flight
-from ovp_planner.core.viewpoints import Views
 from pymavlink import mavwp
 from pymavlink.dialects.v20 import common as mavlink
 from pyproj import CRS
@@ -324,20 +323,9 @@ def test_validate_plan_finds_problems(mission):
 # -- a planned flight ---------------------------------------------------------------------------
 @pytest.mark.parametrize("fw", FIRMWARES)
 def test_built_flight_on_small_site(tmp_path, fw):
-    from ovp_planner.core.drones import drone_preset
-    from ovp_planner.core.trajectory import build_flights
-    from ovp_planner.core.viewpoints import orientation
+    from .small_site import built_flight
 
-    from .small_site import small_site
-
-    site = small_site()
-    b = site.model.buildings[0].footprint.bounds
-    takeoff = np.array([b[0] - 20, b[1] - 20, site.model.ground.z[0, 0]])
-    pos = np.array([[b[0] + 15, b[1] + 5, 40.0], [b[0] + 45, b[1] + 30, 40.0], [b[0] - 8, b[1] + 12, 30.0]])
-    direction = np.array([[0.0, 0.6, -0.8], [-0.6, 0.0, -0.8], [0.0, 0.0, -1.0]])
-    heading, pitch = orientation(direction)
-    views = Views(pos, direction, heading, pitch, np.full(3, -1))
-    (flight,) = build_flights(pos, np.arange(3), takeoff, site.zone, drone_preset("P4RTK"))
+    site, flight, views = built_flight("P4RTK")
     mission = mission_from_flight(flight, views, site.model.frame, 5.0, SHOT)
     plan, wpl = tmp_path / "f.plan", tmp_path / "f.waypoints"
     data = write_plan(mission, plan, fw)

@@ -33,7 +33,6 @@ from ovp_planner.core.missions.wpml import (
     wpml_waypoints,
     write_kmz,
 )
-from ovp_planner.core.viewpoints import Views
 from pyproj import CRS
 
 from .small_site import sample_flight
@@ -540,20 +539,9 @@ def test_reader_rejects_bad_files(mission, tmp_path):
 
 # -- a planned flight ----------------------------------------------------------------------------------
 def test_built_flight_on_small_site(tmp_path):
-    from ovp_planner.core.drones import drone_preset
-    from ovp_planner.core.trajectory import build_flights
-    from ovp_planner.core.viewpoints import orientation
+    from .small_site import built_flight
 
-    from .small_site import small_site
-
-    site = small_site()
-    b = site.model.buildings[0].footprint.bounds
-    takeoff = np.array([b[0] - 20, b[1] - 20, site.model.ground.z[0, 0]])
-    pos = np.array([[b[0] + 15, b[1] + 5, 40.0], [b[0] + 45, b[1] + 30, 40.0], [b[0] - 8, b[1] + 12, 30.0]])
-    direction = np.array([[0.0, 0.6, -0.8], [-0.6, 0.0, -0.8], [0.0, 0.0, -1.0]])
-    heading, pitch = orientation(direction)
-    views = Views(pos, direction, heading, pitch, np.full(3, -1))
-    (flight,) = build_flights(pos, np.arange(3), takeoff, site.zone, drone_preset("M350"))
+    site, flight, views = built_flight("M350")
     mission = mission_from_flight(flight, views, site.model.frame, 5.0, SHOT, "M350")
     check_wpml(mission, "M350")
     path = tmp_path / "f.kmz"

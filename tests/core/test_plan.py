@@ -1,9 +1,6 @@
 """Zones, tours and flights end to end (`ovp plan`), and its one-line errors."""
 
 import json
-import re
-import subprocess
-import sys
 
 import fiona
 import numpy as np
@@ -16,8 +13,7 @@ from ovp_planner.core.planviews import ViewPlanOptions, plan_views
 from ovp_planner.core.trajectory import _buildings_only
 
 from .small_site import X0, Y0, small_site
-
-OVP = [sys.executable, "-c", "import sys; from ovp_planner.core.cli import main; sys.exit(main())"]
+from .test_cli import assert_cli_error, run
 
 
 @pytest.fixture(scope="module")
@@ -89,10 +85,6 @@ def small_files(tmp_path_factory):
     }
 
 
-def run(*args):
-    return subprocess.run([*OVP, *map(str, args)], capture_output=True, text=True, timeout=600)
-
-
 FAST = ["--distance", "25", "--ground-elevation", "5", "--margin", "3", "--min-agl", "5", "--drone", "P4RTK"]
 
 
@@ -141,11 +133,7 @@ def test_plan_bad_inputs(tmp_path, small_files, args, message):
     args = [a.format(**small_files) if a != "INSIDE" else _lonlat((X0 + 5, Y0 + 5)) for a in args]
     out = tmp_path / "out"
     r = run("plan", "--footprints", small_files["fp"], *FAST, *args, "--out", out, "-q")
-    assert r.returncode == 1, r.stderr
-    lines = r.stderr.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("ovp: error: "), r.stderr
-    assert re.search(message, lines[0]), lines[0]
-    assert not out.exists()
+    assert_cli_error(r, message, out)
 
 
 @pytest.mark.parametrize("firmware", ["px4", "ardupilot"])
