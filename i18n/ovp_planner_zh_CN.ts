@@ -4,17 +4,17 @@
 <context>
     <name>ExportMissionsAlgorithm</name>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="206"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="195"/>
         <source>Export missions</source>
         <translation>导出任务</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="209"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="198"/>
         <source>Missions</source>
         <translation>任务</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="219"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="208"/>
         <source>Writes the mission files of planned flights: one folder per zone (one drone), one file per flight and format, for the drone&apos;s app or ground station.
 
 WAYPOINTS: the Waypoints layer of Plan trajectories for views or Plan flights per drone (PointZ with absolute heights, or a z_m field; zone, flight, sequence, action, heading_deg and pitch_deg), in any CRS. Each flight&apos;s first waypoint is its take-off point on the ground.
@@ -39,12 +39,12 @@ DRONE（P4RTK、M300、M350、M3E、QUAD）与 CAMERA（P1、FC6310R、PSDK102S�
 输出：MISSIONS，即文件夹；FILE_COUNT，写入的文件数量。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="247"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="236"/>
         <source>Waypoints (from Plan trajectories or Plan flights)</source>
         <translation>航点（来自“规划视角航线”或“按无人机规划航线”）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="258"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="247"/>
         <source>Cancelled: no files were written.</source>
         <translation>已取消：未写入任何文件。</translation>
     </message>
@@ -62,92 +62,92 @@ DRONE（P4RTK、M300、M350、M3E、QUAD）与 CAMERA（P1、FC6310R、PSDK102S�
         <translation>无人机</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="162"/>
+        <location filename="../processing/algorithms/planflights.py" line="154"/>
         <source>Your own zones (polygons; empty: automatic)</source>
         <translation>自定义分区（多边形；留空：自动）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="172"/>
+        <location filename="../processing/algorithms/planflights.py" line="164"/>
         <source>Take-off points (one for all zones or one per zone)</source>
         <translation>起飞点（所有分区共用一个或每个分区一个）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="184"/>
+        <location filename="../processing/algorithms/planflights.py" line="176"/>
         <source>Battery endurance (min; empty: the drone&apos;s)</source>
         <translation>电池续航（分钟；留空：按无人机预设）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="188"/>
+        <location filename="../processing/algorithms/planflights.py" line="180"/>
         <source>Battery reserve at landing (min; empty: the drone&apos;s)</source>
         <translation>降落时保留电量（分钟；留空：按无人机预设）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="192"/>
+        <location filename="../processing/algorithms/planflights.py" line="184"/>
         <source>Cruise speed (m/s; empty: the drone&apos;s)</source>
         <translation>巡航速度（米/秒；留空：按无人机预设）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="196"/>
+        <location filename="../processing/algorithms/planflights.py" line="188"/>
         <source>Seconds between photos on survey legs</source>
         <translation>测量航段上的拍照间隔（秒）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="199"/>
+        <location filename="../processing/algorithms/planflights.py" line="191"/>
         <source>Hover per view for the shot (s)</source>
         <translation>每个视角拍照悬停时间（秒）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="202"/>
+        <location filename="../processing/algorithms/planflights.py" line="194"/>
         <source>Building footprint per sub-zone (m2)</source>
         <translation>每个子分区的建筑占地面积（平方米）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="215"/>
+        <location filename="../processing/algorithms/planflights.py" line="207"/>
         <source>Zones</source>
         <translation>分区</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="216"/>
+        <location filename="../processing/algorithms/planflights.py" line="208"/>
         <source>Sub-zones</source>
         <translation>子分区</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="217"/>
+        <location filename="../processing/algorithms/planflights.py" line="209"/>
         <source>Flights</source>
         <translation>航线</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="218"/>
+        <location filename="../processing/algorithms/planflights.py" line="210"/>
         <source>Waypoints</source>
         <translation>航点</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="219"/>
+        <location filename="../processing/algorithms/planflights.py" line="211"/>
         <source>Optimised views</source>
         <translation>优化视角</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="228"/>
+        <location filename="../processing/algorithms/planflights.py" line="220"/>
         <source>Report</source>
         <translation>报告</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="228"/>
+        <location filename="../processing/algorithms/planflights.py" line="220"/>
         <source>JSON files (*.json)</source>
         <translation>JSON 文件 (*.json)</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="237"/>
+        <location filename="../processing/algorithms/planflights.py" line="229"/>
         <source>Number of flights</source>
         <translation>航线数量</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="371"/>
+        <location filename="../processing/algorithms/planflights.py" line="363"/>
         <source>{0} optimised views; {1} % of the evaluation points at level I.</source>
         <translation>{0} 个优化视角；{1} % 的评估点达到 I 级。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="432"/>
+        <location filename="../processing/algorithms/planflights.py" line="424"/>
         <source>Zone {0}: {1} m2, {2} flights, {3} km, {4} min, {5} view and {6} interpolated images.</source>
         <translation>分区 {0}：{1} 平方米，{2} 条航线，{3} 公里，{4} 分钟，{5} 张视角影像和 {6} 张插值影像。</translation>
     </message>
@@ -204,42 +204,42 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
         <translation>.plan 与 .waypoints 文件的飞控</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="113"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="112"/>
         <source>Camera (the DJI WPML payload)</source>
         <translation>相机（DJI WPML 负载）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="115"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="113"/>
         <source>Heights in the mission files</source>
         <translation>任务文件中的高度</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="117"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="114"/>
         <source>Vertical datum of the site&apos;s heights</source>
         <translation>场地高度的垂直基准</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="119"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="116"/>
         <source>EGM96 geoid grid (.gtx or GeoTIFF; empty: the system&apos;s)</source>
         <translation>EGM96 大地水准面格网（.gtx 或 GeoTIFF；留空：系统自带）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="119"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="116"/>
         <source>Geoid grids (*.gtx *.tif *.tiff)</source>
         <translation>大地水准面格网 (*.gtx *.tif *.tiff)</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="130"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="127"/>
         <source>Mission folder</source>
         <translation>任务文件夹</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="133"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="130"/>
         <source>Number of mission files</source>
         <translation>任务文件数量</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="188"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="177"/>
         <source>{0} mission files ({1}) for {2} flights in {3}.</source>
         <translation>已在 {3} 中为 {2} 条航线写入 {0} 个任务文件（{1}）。</translation>
     </message>
@@ -288,17 +288,17 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
 <context>
     <name>PlanFlightsAlgorithm</name>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="456"/>
+        <location filename="../processing/algorithms/planflights.py" line="448"/>
         <source>Plan flights per drone</source>
         <translation>按无人机规划航线</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="459"/>
+        <location filename="../processing/algorithms/planflights.py" line="451"/>
         <source>Flights</source>
         <translation>航线</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="469"/>
+        <location filename="../processing/algorithms/planflights.py" line="461"/>
         <source>Plans the flights that take the optimised views of a site (OVP), per drone and per battery.
 
 Site and view inputs: the same as in Plan optimised views (the site, the safety margin and minimum height above ground, the camera, GSD or DISTANCE, OVERLAP, TH and the advanced view parameters); the views are planned first, as there.
@@ -331,7 +331,7 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
 运行时间：大部分用于视角规划（示例校园约 30 秒）。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="519"/>
+        <location filename="../processing/algorithms/planflights.py" line="511"/>
         <source>Cancelled: no outputs were written.</source>
         <translation>已取消：未写入任何输出。</translation>
     </message>
@@ -678,7 +678,7 @@ VIEWS：“规划优化视角”或“按无人机规划航线”的优化视角
 <context>
     <name>ViewParameters</name>
     <message>
-        <location filename="../processing/view_params.py" line="120"/>
+        <location filename="../processing/view_params.py" line="128"/>
         <source>Camera</source>
         <translation>相机</translation>
     </message>

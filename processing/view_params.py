@@ -64,6 +64,14 @@ def add_number(alg, name, description, default, minimum, optional=False, integer
     return alg.parameterDefinition(name)
 
 
+def add_choice(alg, name, description, options, default) -> None:
+    """Add a required single choice to ``alg`` whose value is the option string itself (so
+    qgis_process takes ``NAME=M300``)."""
+    alg.addParameter(
+        QgsProcessingParameterEnum(name, description, options=options, defaultValue=default, usesStaticStrings=True)
+    )
+
+
 def optional_double(alg, parameters, name, context) -> float | None:
     """An optional number parameter: ``None`` when it is empty."""
     if not (alg.parameterAsString(parameters, name, context) or "").strip():
@@ -117,15 +125,7 @@ class ViewParameters(ViewParameterNames):
     def declare(self) -> None:
         """Add the camera and view parameters to the algorithm (advanced ones flagged)."""
         alg = self.alg
-        alg.addParameter(
-            QgsProcessingParameterEnum(
-                self.CAMERA,
-                self.tr("Camera"),
-                options=CAMERA_CHOICES,
-                defaultValue=DEFAULT_CAMERA,
-                usesStaticStrings=True,
-            )
-        )
+        add_choice(alg, self.CAMERA, self.tr("Camera"), CAMERA_CHOICES, DEFAULT_CAMERA)
         self._number(self.GSD, self.tr("Ground sampling distance (m per pixel)"), 0.01, 0.0)
         self._number(
             self.DISTANCE, self.tr("Viewing distance (m; overrides the GSD)"), None, 0.0, optional=True

@@ -18,7 +18,7 @@ from ...core.camera import CAMERAS
 from ...core.errors import Cancelled
 from .. import qgis_io
 from ..compat import FILE_BEHAVIOR_FILE, SOURCE_VECTOR_POINT, set_advanced
-from ..view_params import DEFAULT_CAMERA
+from ..view_params import DEFAULT_CAMERA, add_choice
 from .base import OvpAlgorithm
 from .planflights import FlightParameterNames, FlightParameters
 
@@ -107,15 +107,12 @@ class MissionParameters(MissionParameterNames):
                 usesStaticStrings=True,
             )
         )
-        self._add_choice(self.FIRMWARE, self.tr("Autopilot of the .plan and .waypoints files"),
-                         FIRMWARE_CHOICES, "px4")
+        add_choice(alg, self.FIRMWARE, self.tr("Autopilot of the .plan and .waypoints files"), FIRMWARE_CHOICES, "px4")
         if camera:
-            self._add_choice(self.CAMERA, self.tr("Camera (the DJI WPML payload)"), list(CAMERAS),
-                             DEFAULT_CAMERA)
-        self._add_choice(self.HEIGHT_REF, self.tr("Heights in the mission files"), HEIGHT_REF_CHOICES,
-                         "relative")
-        self._add_choice(self.VERTICAL_DATUM, self.tr("Vertical datum of the site's heights"),
-                         VERTICAL_DATUM_CHOICES, "unknown")
+            add_choice(alg, self.CAMERA, self.tr("Camera (the DJI WPML payload)"), list(CAMERAS), DEFAULT_CAMERA)
+        add_choice(alg, self.HEIGHT_REF, self.tr("Heights in the mission files"), HEIGHT_REF_CHOICES, "relative")
+        add_choice(alg, self.VERTICAL_DATUM, self.tr("Vertical datum of the site's heights"), VERTICAL_DATUM_CHOICES,
+                   "unknown")
         alg.addParameter(
             QgsProcessingParameterFile(
                 self.GEOID,
@@ -131,14 +128,6 @@ class MissionParameters(MissionParameterNames):
             QgsProcessingParameterFolderDestination(self.MISSIONS, self.tr("Mission folder"))
         )
         alg.addOutput(QgsProcessingOutputNumber(self.FILE_COUNT, self.tr("Number of mission files")))
-
-    def _add_choice(self, name: str, description: str, options: list, default: str) -> None:
-        """Add a required single choice whose value is the option string itself."""
-        self.alg.addParameter(
-            QgsProcessingParameterEnum(
-                name, description, options=options, defaultValue=default, usesStaticStrings=True
-            )
-        )
 
     # -----------------------------------------------------------------------------------------
     def read(self, parameters, context, drone_key: str, crs=None) -> dict:

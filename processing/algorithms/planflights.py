@@ -15,7 +15,6 @@ from qgis.core import (
     QgsProcessingAlgorithm,
     QgsProcessingException,
     QgsProcessingOutputNumber,
-    QgsProcessingParameterEnum,
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFeatureSource,
     QgsProcessingParameterFileDestination,
@@ -38,6 +37,7 @@ from ..site_params import SiteParameterNames, SiteParameters
 from ..view_params import (
     ViewParameterNames,
     ViewParameters,
+    add_choice,
     add_number,
     optional_double,
     views_layer,
@@ -148,15 +148,7 @@ class FlightParameters(FlightParameterNames):
             add_number(alg, self.DRONES, self.tr("Number of drones (zones)"), 1, 0, integer=True)
 
         def drone():
-            alg.addParameter(
-                QgsProcessingParameterEnum(
-                    self.DRONE,
-                    self.tr("Drone"),
-                    options=DRONE_CHOICES,
-                    defaultValue=_DEFAULT_DRONE,
-                    usesStaticStrings=True,
-                )
-            )
+            add_choice(alg, self.DRONE, self.tr("Drone"), DRONE_CHOICES, _DEFAULT_DRONE)
 
         def zones():
             alg.addParameter(
