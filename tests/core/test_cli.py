@@ -152,14 +152,7 @@ def bad_inputs(tmp_path, campus_files):
 def test_bad_inputs_one_line_no_output(tmp_path, bad_inputs, args, message):
     out = tmp_path / "out"
     r = run("roughmodel", *[a.format(**bad_inputs) for a in args], "--out", out, "-q")
-    assert r.returncode == 1
-    lines = r.stderr.strip().splitlines()
-    assert len(lines) == 1, r.stderr
-    assert lines[0].startswith("ovp: error: ")
-
-
-    assert re.search(message, lines[0]), lines[0]
-    assert not out.exists()
+    assert_cli_error(r, message, out)
     assert not [n for n in os.listdir(tmp_path) if n.startswith(".out")]
 
 
