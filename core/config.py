@@ -70,6 +70,18 @@ class SiteOptions:
     ground_pad: float = 40.0
     #: mesh axis that points up: "z", "y", or "auto" (glTF/GLB are Y-up)
     mesh_up: str = "auto"
+    # ---- outlier pits of a DSM (core/roughmodel.py, pit rule)
+    #: a DSM cell lower by more than this (m) than the pit_percentile-th percentile of its
+    #: pit_window x pit_window neighbourhood (nodata counting as high) and than the median
+    #: of the neighbourhood's valid cells is a pit: nodata for the ground and roof estimates
+    #: from the DSM; 0 keeps every cell
+    pit_depth: float = 3.0
+    #: side (cells, odd; an even one grows by one) of the pit test's window; it catches
+    #: clusters of at most pit_window² x pit_percentile / 100 cells (9 with the defaults: 3 x 3)
+    pit_window: int = 7
+    #: a low percentile, so that ground by a tall wall, in a narrow street or in a courtyard
+    #: (a fifth of its window near its height) is not a pit
+    pit_percentile: float = 20.0
     extra: dict = field(default_factory=dict)
 
     @property

@@ -16,6 +16,24 @@ Per-feature rule
     otherwise.  Invalid rings are repaired with ``make_valid``.  Each case is counted in
     :class:`FeatureReport` with the first feature ids.  Problems of a whole input (empty, no
     CRS, no heights at all, rasters that miss the footprints) raise :class:`InputError`.
+
+Pit rule (:func:`pit_mask`)
+    Drone DSMs have outlier pits: single cells or small clusters far below their surroundings
+    (matching noise, e.g. -15 m).  A DSM cell lower by more than ``pit_depth`` (3 m) than the
+    ``pit_percentile``-th percentile (20) of its ``pit_window`` x ``pit_window`` neighbourhood
+    (7 x 7 cells) is a pit, and is nodata for the ground and roof estimates from a DSM
+    (:func:`estimate_ground`, the ground ring and the roof cells of a footprint; a height
+    field's surface keeps its cells).  Nodata and
+    cells beyond the raster count as high in the window, so that a pit by a hole or at the
+    edge is still found; a pit must also lie ``pit_depth`` below the median of the window's
+    valid cells, so that a few valid cells among nodata are not pits.  A low percentile, not
+    the median, is what keeps ground by a tall wall, in a narrow street or in a courtyard:
+    ground only needs a fifth of its window (10 cells) within ``pit_depth`` of it.  A slope
+    never makes a pit (a cell on a plane is its window's median), so sloping ground is kept.
+    With the defaults clusters of up to 9 cells (3 x 3) are found.  A street or a ditch
+    narrower than 2 cells is nodata too, and so, where the window is one-sided (the raster's
+    edge, a nodata hole), are a ground strip along a wall and ground falling towards the edge
+    by more than about ``pit_depth / 2`` per cell: both can only raise the ground estimate.
 """
 
 from __future__ import annotations
@@ -46,6 +64,8 @@ __all__ = [
     "RoughModel",
     "from_footprints",
     "from_dsm",
+    "estimate_ground",
+    "pit_mask",
     "from_mesh",
     "read_mesh_metadata",
     "similarity_matrix",
@@ -265,13 +285,89 @@ def _raster_cell_m(r: Raster, frame: LocalFrame) -> float:
     return float(max(np.hypot(*(p[1, :2] - p[0, :2])), np.hypot(*(p[2, :2] - p[0, :2]))))
 
 
-def estimate_ground(top: Grid, radius_m: float = 40.0) -> Grid:
+def pit_mask(z: np.ndarray, options: SiteOptions | None = None) -> np.ndarray:
+    """Outlier pits of a surface grid (the module's pit rule).
+
+    Parameters
+    ----------
+    z : (ny, nx) float
+        surface heights, NaN where nodata
+    options : SiteOptions, optional
+        ``pit_depth`` (<= 0 turns the rule off), ``pit_window``, ``pit_percentile``
+
+    Returns
+    -------
+    pit : (ny, nx) bool
+        cells more than ``pit_depth`` below the ``pit_percentile``-th percentile of their
+        window (nodata and cells beyond the grid counting as high) and below the median of
+        the window's valid cells; never a nodata cell
+    """
+    opts = options or SiteOptions()
+    z = np.asarray(z, dtype=float)
+    valid = np.isfinite(z)
+    if not opts.pit_depth > 0 or not valid.any():
+        return np.zeros(z.shape, dtype=bool)
+    h = max(int(opts.pit_window) // 2, 1)
+    w = 2 * h + 1
+    ny, nx = z.shape
+    # The k-th smallest value of a window exceeds z + depth exactly when at most k of its
+    # cells are <= z + depth: counting those over the w² shifts is exact, lets nodata (NaN
+    # compares false) and the grid's edge count as high without a fill value, and is several
+    # times faster than a rank filter.
+    pad = np.pad(z, h, constant_values=np.nan)
+    thr = z + float(opts.pit_depth)
+    near = np.zeros(z.shape, dtype=np.int32)
+    for dr in range(w):
+        for dc in range(w):
+            near += pad[dr : dr + ny, dc : dc + nx] <= thr
+    # Nodata counting as high keeps a 3 x 3 pit at the raster's edge or by a hole a pit; the
+    # median of the valid cells keeps a few valid cells among nodata from being pits.
+    ones = np.ones(w, dtype=np.int32)
+    count = ndimage.correlate1d(valid.astype(np.int32), ones, axis=0, mode="constant")
+    count = ndimage.correlate1d(count, ones, axis=1, mode="constant")
+    k = int(w * w * float(opts.pit_percentile) // 100.0)
+    return valid & (near <= np.minimum(k, count // 2))
+
+
+def _without_pits(z: np.ndarray, opts: SiteOptions) -> np.ndarray:
+    """``z`` with the pits of the pit rule set to NaN (a copy)."""
+    out = np.array(z, dtype=float)
+    out[pit_mask(out, opts)] = np.nan
+    return out
+
+
+def _dsm_without_pits(dsm: Raster, area, opts: SiteOptions) -> np.ndarray:
+    """``(rows, cols)`` values of ``dsm`` with the pits in ``area`` (DSM CRS) as NaN (a copy).
+
+    The rule runs on the raster's window around ``area`` only, plus half a pit window so that
+    the cells at the area's edge see their whole neighbourhood: a DSM tile may be far larger
+    than the site.
+    """
+    out = dsm.data.copy()
+    h = max(int(opts.pit_window) // 2, 1)
+    ny, nx = out.shape
+    minx, miny, maxx, maxy = area.bounds
+    x0, dx, _, y0, _, dy = dsm.geotransform
+    rows = np.sort(np.floor((np.array([miny, maxy]) - y0) / dy).astype(np.int64))
+    cols = np.sort(np.floor((np.array([minx, maxx]) - x0) / dx).astype(np.int64))
+    r0, r1 = int(np.clip(rows[0], 0, ny)), int(np.clip(rows[1] + 1, 0, ny))
+    c0, c1 = int(np.clip(cols[0], 0, nx)), int(np.clip(cols[1] + 1, 0, nx))
+    if r1 <= r0 or c1 <= c0:
+        return out
+    pr0, pr1, pc0, pc1 = max(r0 - h, 0), min(r1 + h, ny), max(c0 - h, 0), min(c1 + h, nx)
+    pits = pit_mask(dsm.data[pr0:pr1, pc0:pc1], opts)[r0 - pr0 : r1 - pr0, c0 - pc0 : c1 - pc0]
+    out[r0:r1, c0:c1][pits] = np.nan
+    return out
+
+
+def estimate_ground(top: Grid, radius_m: float = 40.0, options: SiteOptions | None = None) -> Grid:
     """Bare-earth estimate from a surface grid: a morphological opening wider than buildings.
 
-    The minimum over a disk of ``radius_m`` removes buildings narrower than the disk; the
+    Pits (the module's pit rule) are nodata first, filled from their nearest valid cell.  The
+    minimum over a disk of ``radius_m`` removes buildings narrower than the disk; the
     following maximum restores the terrain's shape; a median smooths what remains.
     """
-    z = top.filled().z
+    z = Grid(_without_pits(top.z, options or SiteOptions()), top.x0, top.y0, top.cell).filled().z
     r = max(int(round(radius_m / top.cell)), 1)
     # Work on a coarser grid: the opening of a 40 m disk needs no 1 m detail.
     step = max(1, r // 8)
@@ -501,6 +597,10 @@ def from_footprints(
     # ---- ground per footprint (absolute heights first; the origin height comes from them)
     n = len(idx)
     ground_abs = np.full(n, np.nan)
+    if dsm is not None:
+        # DSM values with the pits as nodata, for the ground rings and the roofs alike
+        near = shapely.box(*union.bounds).buffer(opts.ground_ring + 1.0, join_style="mitre")
+        dsm_z = _dsm_without_pits(dsm, frame0.geometry_to_crs(dsm.crs, near), opts)
     if dtm is not None:
         for k, poly in enumerate(polys):
             src = frame0.geometry_to_crs(dtm.crs, poly)
@@ -519,13 +619,13 @@ def from_footprints(
         others = union.buffer(1.0)
         cell = max(_raster_cell_m(dsm, frame0), opts.grid_cell)
         bounds = shapely.box(*union.bounds).buffer(opts.ground_pad).bounds
-        dsm_ground = estimate_ground(_resample(dsm, frame0, Grid.empty(bounds, cell)))
+        dsm_ground = estimate_ground(_resample(dsm, frame0, Grid.empty(bounds, cell)), options=opts)
         for k, poly in enumerate(polys):
             ring = poly.buffer(opts.ground_ring).difference(others)
             vals = np.zeros(0)
             if not ring.is_empty:
                 rr, cc = dsm.footprint_mask(frame0.geometry_to_crs(dsm.crs, ring))
-                vals = dsm.data[rr, cc]
+                vals = dsm_z[rr, cc]
                 vals = vals[np.isfinite(vals)]
             if vals.size >= opts.min_cells:
                 vals = vals[vals <= np.percentile(vals, 10) + opts.object_height]
@@ -568,7 +668,7 @@ def from_footprints(
             rr, cc = dsm.footprint_mask(inner) if not inner.is_empty else (np.zeros(0, int),) * 2
             if rr.size < opts.min_cells:
                 rr, cc = dsm.footprint_mask(src)
-            z = dsm.data[rr, cc] - frame.origin[2]
+            z = dsm_z[rr, cc] - frame.origin[2]
             okz = np.isfinite(z)
             rr, cc, z = rr[okz], cc[okz], z[okz]
             if z.size >= opts.min_cells:
@@ -690,9 +790,9 @@ def from_dsm(dsm: Raster, dtm: Raster | None = None, options: SiteOptions | None
     prog(0.3)
     if dtm is not None:
         ground = _resample(dtm, frame0, Grid(top.z.copy(), top.x0, top.y0, top.cell))
-        ground = ground.filled() if np.isfinite(ground.z).any() else estimate_ground(top)
+        ground = ground.filled() if np.isfinite(ground.z).any() else estimate_ground(top, options=opts)
     else:
-        ground = estimate_ground(top)
+        ground = estimate_ground(top, options=opts)
     origin_z = round(float(np.nanmedian(ground.z)), 1)
     frame = LocalFrame(frame0.crs, (frame0.origin[0], frame0.origin[1], origin_z))
     top = Grid(top.z - origin_z, top.x0, top.y0, top.cell)
@@ -831,7 +931,7 @@ def from_mesh(
     top = Grid.empty(bounds, cell)
     rasterize_triangles_max(local, F, top)
     prog(0.5)
-    ground = estimate_ground(top)
+    ground = estimate_ground(top, options=opts)
     origin_z = round(float(np.nanmedian(ground.z)), 1)
     frame = LocalFrame(frame0.crs, (frame0.origin[0], frame0.origin[1], frame0.origin[2] + origin_z))
     local[:, 2] -= origin_z
