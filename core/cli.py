@@ -60,6 +60,11 @@ def add_site_arguments(p: argparse.ArgumentParser) -> None:
     z.add_argument("--margin", type=float, default=5.0, metavar="M", help="horizontal dilation of the rough model (default 5)")
     z.add_argument("--margin-vertical", type=float, metavar="M", help="vertical dilation (default: --margin)")
     z.add_argument("--min-agl", type=float, default=10.0, metavar="M", help="minimum flying height above ground (default 10)")
+    z.add_argument("--extent-buffer", type=float, metavar="M",
+                   help="without a DSM or mesh, flights stay within M of the footprints (default: the viewing distance + margin + 1)")
+    z.add_argument("--flight-area", metavar="PATH",
+                   help="polygon layer of the allowed flight area (default: the area the data covers, less the margin); "
+                        "where it reaches beyond the data, flights keep --min-agl above the highest known obstacle within 50 m")
 
 
 def add_view_arguments(p: argparse.ArgumentParser) -> None:
@@ -283,6 +288,7 @@ def options_from_args(a: argparse.Namespace) -> SiteOptions:
         margin_vertical=a.margin_vertical,
         min_agl=a.min_agl,
         mesh_up=a.mesh_up,
+        extent_buffer=a.extent_buffer,
     )
 
 
@@ -315,9 +321,14 @@ def site_from_args(a: argparse.Namespace):
         raise InputError(f"mesh {a.mesh!r} does not exist")
     if a.mesh_metadata and not os.path.isfile(a.mesh_metadata):
         raise InputError(f"mesh metadata {a.mesh_metadata!r} does not exist")
+    area = None
+    if a.flight_area:
+        if not os.path.exists(a.flight_area):
+            raise InputError(f"--flight-area {a.flight_area!r} does not exist; give a polygon layer")
+        area = read_footprints(a.flight_area)
     return SiteInputs(
         footprints=fp, dsm=dsm, dtm=dtm, mesh=a.mesh, mesh_crs=a.mesh_crs,
-        mesh_origin=a.mesh_origin, mesh_metadata=a.mesh_metadata, mesh_similarity=sim,
+        mesh_origin=a.mesh_origin, mesh_metadata=a.mesh_metadata, mesh_similarity=sim, flight_area=area,
     )
 
 
@@ -381,6 +392,7 @@ def write_site(site, out: str, timings: dict) -> dict:
             "min_agl_m": site.zone.min_agl,
             "features": len(z.geometries),
         },
+        "obstacles": site.obstacles.summary() if site.obstacles is not None else None,
         "georef": {k: georef[k] for k in ("crs_epsg", "crs_name", "origin", "origin_wgs84")},
     }
 
@@ -418,6 +430,15 @@ def _run_views(a: argparse.Namespace, site, options, bar, tmp: str, timings: dic
         t = time.perf_counter()
         fplan = plan_flights(site, plan.views, fopts, Progress(bar).sub(0.95, 1.0))
         timings["flights"] = round(time.perf_counter() - t, 3)
+        t = time.perf_counter()
+        # the safety audit, before anything is written: a violation ends the run here
+        from .audit import audit_flights, check_audit, extent_effect
+
+        safety = audit_flights(site.zone, fplan.flights)
+        safety["extent"] = extent_effect(site.zone, plan)
+        fplan.report["safety"] = safety
+        timings["safety_audit"] = round(time.perf_counter() - t, 3)
+        check_audit(safety)
         if fplan.views is not None:
             t = time.perf_counter()
             plan = reevaluate(site, plan, fplan.views, options.camera)
@@ -444,7 +465,7 @@ def cmd_views(a: argparse.Namespace) -> int:
     try:
         t = time.perf_counter()
         inputs = site_from_args(a)
-        site = build_site(inputs, options_from_args(a), Progress(bar).sub(0.0, 0.1))
+        site = build_site(inputs, options_from_args(a), Progress(bar).sub(0.0, 0.1), options.resolved_distance())
         timings["rough_model"] = round(time.perf_counter() - t, 3)
         with atomic_output_dir(a.out, a.overwrite) as tmp:
             report, plan, _ = _run_views(a, site, options, bar, tmp, timings)
@@ -469,7 +490,7 @@ def cmd_plan(a: argparse.Namespace) -> int:
         t = time.perf_counter()
         inputs = site_from_args(a)
         margs = mission_args(a, inputs, options.camera.name)
-        site = build_site(inputs, options_from_args(a), Progress(bar).sub(0.0, 0.05))
+        site = build_site(inputs, options_from_args(a), Progress(bar).sub(0.0, 0.05), options.resolved_distance())
         timings["rough_model"] = round(time.perf_counter() - t, 3)
         fopts = flight_options_from_args(a, site)
         with atomic_output_dir(a.out, a.overwrite) as tmp:
@@ -485,6 +506,10 @@ def cmd_plan(a: argparse.Namespace) -> int:
 
 
 def _zone_lines(fplan) -> None:
+    from .audit import audit_line
+
+    if "safety" in fplan.report:
+        sys.stderr.write(audit_line(fplan.report["safety"]) + "\n")
     sep = fplan.report.get("separation", {})
     if sep.get("min_between_drones_m") is not None:
         line = f"drones at least {sep['min_between_drones_m']:.1f} m apart (2 x margin = {sep['required_m']:.1f} m)"
@@ -536,6 +561,7 @@ def _summary(site, out: str, plan=None) -> None:
         f"frame: {site.model.frame.crs.name}, origin {site.model.frame.origin}",
         f"safe zone: margin {site.zone.margin} m, vertical {site.zone.margin_v} m, min AGL {site.zone.min_agl} m",
         *site.model.report.lines(),
+        *(site.obstacles.notes if site.obstacles is not None else []),
     ]
     if plan is not None:
         from .evaluate import format_level_table

@@ -70,6 +70,18 @@ class SiteOptions:
     ground_pad: float = 40.0
     #: mesh axis that points up: "z", "y", or "auto" (glTF/GLB are Y-up)
     mesh_up: str = "auto"
+    # ---- the obstacle model and the data extent (core/obstacles.py)
+    #: buffer (m) of the footprints that bounds flights without a DSM or mesh; None = the
+    #: viewing distance + margin + 1 m
+    extent_buffer: float | None = None
+    #: noise rule: groups of cells of at most this area (m²) ...
+    spike_max_area: float = 1.0
+    #: ... standing more than this (m) above every cell around them are cut
+    spike_jump: float = 5.0
+    #: nodata holes inside a DSM or mesh: "highest" (as high as the highest cell around) or "nofly"
+    nodata_holes: str = "highest"
+    #: DSM/mesh cells less than this (m) above the ground are ground, not obstacles
+    obstacle_min_height: float = 1.0
     # ---- outlier pits of a DSM (core/roughmodel.py, pit rule)
     #: a DSM cell lower by more than this (m) than the pit_percentile-th percentile of its
     #: pit_window x pit_window neighbourhood (nodata counting as high) and than the median

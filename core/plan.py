@@ -78,7 +78,8 @@ class FlightPlan:
         the views as flown, in the input order (``Flight.view`` indexes them and the input
         alike; only positions differ), or None when no view was moved
     areas : dict of int to shapely geometry, or None
-        each zone's flight area (plan, local), when the zones were kept apart
+        the plan area (local) each zone's flights stay in: its flight area when the zones were
+        kept apart, else the zone; clipped to the safe zone's flyable area (the data extent)
     """
 
     zones: ZonePlan
@@ -174,6 +175,12 @@ def plan_flights(site: Site, views: Views, options: FlightPlanOptions, progress=
         areas = {z.id: a for z, a in zip(zp.zones, polys)}
         shift = 1.5 * margin if opts.max_view_shift is None else float(opts.max_view_shift)
         pos, moves = _keep_views_apart(zp, areas, views, zone, shift, work)
+    fly = zone.flyable
+    if fly is not None:
+        # every flight stays inside the area the data covers: each zone's area is clipped to it
+        if not areas:
+            areas = {z.id: z.polygon for z in zp.zones}
+        areas = {zid: _polygons_only(a.intersection(fly)) for zid, a in areas.items()}
     routers = {zid: FlightArea(a) for zid, a in areas.items() if not a.is_empty}
     prog(0.1)
     takeoffs: dict[int, np.ndarray] = {}
@@ -213,6 +220,11 @@ def plan_flights(site: Site, views: Views, options: FlightPlanOptions, progress=
     if moves["moved_views"]:
         flown = Views(pos, views.direction, views.heading_deg, views.pitch_deg, views.target, dict(views.stats))
     return FlightPlan(zp, flights, takeoffs, report, flown, areas or None)
+
+
+def _polygons_only(geom):
+    parts = [g for g in shapely.get_parts(geom) if g.geom_type == "Polygon" and g.area > 0]
+    return shapely.union_all(parts) if parts else shapely.Polygon()
 
 
 def _takeoff(zone, z, area: FlightArea | None, view_xy: np.ndarray) -> np.ndarray:

@@ -5,16 +5,19 @@ point within ``margin`` (horizontally) and ``margin_v`` (vertically) of the roug
 everything below ``min_agl`` above the ground.  :meth:`SafeZone.contains` is ``True`` for
 points inside it, i.e. for points where the drone must not be.
 
-Two exact-enough representations behind one interface:
+The zone holds everything the inputs show (:mod:`.obstacles`), in up to three parts that are
+all checked:
 
 * boxes (footprint models): each tier is a prism; its dilation by a horizontal disk and a
   vertical interval is again a prism (the footprint buffered, the heights widened), so point
   and segment queries are exact (the buffer is circumscribed, never inside the true disk);
-* height fields (DSM and mesh models): a grid of the highest surface, dilated by a disk of
-  ``margin`` plus a cell diagonal (conservative); segments are sampled at half a cell, finer
-  than the margin.
+* a height field of obstacles (every DSM cell above the ground, a mesh's surface): a grid of
+  the highest obstacle, dilated by a disk of ``margin`` plus the grid's slack (conservative);
+  segments are sampled at half a cell, finer than the margin;
+* the flyable area: everything outside it (beyond the data, or the user's flight area) is
+  inside the zone.
 
-Both scale to city sites: an STRtree over prisms, or a 2D grid (2 km² at 1 m is 2 M cells).
+All scale to city sites: an STRtree over prisms, or a 2D grid (2 km² at 1 m is 2 M cells).
 """
 
 from __future__ import annotations
@@ -51,9 +54,13 @@ class SafeZone:
         local heights of the dilated prisms
     raw_polygons, raw_bottom, raw_top : undilated prisms (for clearance)
     ceiling : Grid or None
-        dilated height field (height-field models)
+        dilated obstacle height field
     top : Grid or None
-        undilated height field
+        undilated obstacle height field (what clearance is measured to)
+    flyable : shapely geometry or None
+        plan area (local) flights must stay in; None = anywhere
+    obstacles : Obstacles or None
+        the obstacle model the zone was built from
     """
 
     margin: float
@@ -69,15 +76,36 @@ class SafeZone:
     owner: np.ndarray
     ceiling: Grid | None = None
     top: Grid | None = None
+    flyable: object | None = None
+    obstacles: object | None = None
 
     def __post_init__(self) -> None:
         self._tree = shapely.STRtree(self.polygons) if len(self.polygons) else None
         self._raw_tree = shapely.STRtree(self.raw_polygons) if len(self.raw_polygons) else None
+        self._fly = None
+        if self.flyable is not None:
+            # covers() with a hair of tolerance for points computed onto the edge
+            self._fly = self.flyable.buffer(1e-7, join_style="mitre")
+            shapely.prepare(self._fly)
 
     # ------------------------------------------------------------------------------------
     @property
     def kind(self) -> str:
+        if self.ceiling is not None and len(self.polygons):
+            return "boxes+heightfield"
         return "heightfield" if self.ceiling is not None else "boxes"
+
+    def outside_flyable(self, points) -> np.ndarray:
+        """``(n,) bool``: which points lie outside the flyable area (plan)."""
+        p = np.atleast_2d(np.asarray(points, dtype=float))
+        if self._fly is None or not len(p):
+            return np.zeros(len(p), dtype=bool)
+        return ~shapely.intersects_xy(self._fly, p[:, 0], p[:, 1])
+
+    def _ceiling_hit(self, p: np.ndarray) -> np.ndarray:
+        row, col, ok = self.ceiling.index(p[:, 0], p[:, 1])
+        ceil = np.where(ok, self.ceiling.z[row, col], -np.inf)
+        return p[:, 2] <= np.nan_to_num(ceil, nan=-np.inf)
 
     def below_min_agl(self, points) -> np.ndarray:
         p = np.atleast_2d(np.asarray(points, dtype=float))
@@ -87,12 +115,10 @@ class SafeZone:
     def contains(self, points) -> np.ndarray:
         """``(n,) bool``: which of ``points : (n, 3)`` (local) lie where a drone must not be."""
         p = np.atleast_2d(np.asarray(points, dtype=float))
-        inside = self.below_min_agl(p)
+        inside = self.below_min_agl(p) | self.outside_flyable(p)
         if self.ceiling is not None:
-            row, col, ok = self.ceiling.index(p[:, 0], p[:, 1])
-            ceil = np.where(ok, self.ceiling.z[row, col], -np.inf)
-            inside |= p[:, 2] <= np.nan_to_num(ceil, nan=-np.inf)
-        elif self._tree is not None and len(p):
+            inside |= self._ceiling_hit(p)
+        if self._tree is not None and len(p):
             pi, ti = self._tree.query(shapely.points(p[:, :2]), predicate="intersects")
             hit = (p[pi, 2] >= self.z_bottom[ti]) & (p[pi, 2] <= self.z_top[ti])
             inside[pi[hit]] = True
@@ -107,8 +133,10 @@ class SafeZone:
         blocked = self._ground_blocked(a, b)
         if self.ceiling is not None:
             blocked |= self._grid_blocked(a, b)
-        elif self._tree is not None and len(a):
+        if self._tree is not None and len(a):
             blocked |= self._prisms_blocked(a, b)
+        if self._fly is not None and len(a):
+            blocked |= ~shapely.covers(self._fly, _segments_2d(a[:, :2], b[:, :2]))
         return ~blocked
 
     def clearance(self, points, radius: float | None = None) -> np.ndarray:
@@ -117,20 +145,31 @@ class SafeZone:
         Distances beyond ``radius`` (default ``3 * margin``, at least 10 m) are reported as
         ``radius`` for the model part; the ground part is always exact height above ground.
         """
+        parts = self.clearance_parts(points, radius)
+        return np.minimum(np.minimum(parts["boxes"], parts["surface"]), parts["agl"])
+
+    def clearance_parts(self, points, radius: float | None = None) -> dict[str, np.ndarray]:
+        """``(n,) float`` distances (m) of ``points : (n, 3)`` to the boxes, to the obstacle
+        height field (``surface``) and the height above ground (``agl``, clipped at 0).
+
+        Obstacle distances beyond ``radius`` (default ``3 * margin``, at least 10 m) are
+        ``radius``.
+        """
         p = np.atleast_2d(np.asarray(points, dtype=float))
         R = float(radius) if radius is not None else max(3.0 * self.margin, 10.0)
-        d = np.full(len(p), R)
+        boxes = np.full(len(p), R)
+        surface = np.full(len(p), R)
         if self.top is not None:
-            d = np.minimum(d, self._grid_clearance(p, R))
-        elif self._raw_tree is not None and len(p):
+            surface = self._grid_clearance(p, R)
+        if self._raw_tree is not None and len(p):
             pts = shapely.points(p[:, :2])
             pi, ti = self._raw_tree.query(pts, predicate="dwithin", distance=R)
             if len(pi):
                 dh = shapely.distance(pts[pi], self.raw_polygons[ti])
                 dv = np.maximum(np.maximum(self.raw_bottom[ti] - p[pi, 2], p[pi, 2] - self.raw_top[ti]), 0.0)
-                np.minimum.at(d, pi, np.hypot(dh, dv))
-        agl = p[:, 2] - self.ground.height_at(p[:, 0], p[:, 1])
-        return np.minimum(d, np.maximum(agl, 0.0))
+                np.minimum.at(boxes, pi, np.hypot(dh, dv))
+        agl = np.maximum(p[:, 2] - self.ground.height_at(p[:, 0], p[:, 1]), 0.0)
+        return {"boxes": boxes, "surface": surface, "agl": agl}
 
     # ------------------------------------------------------------------------------------
     def _ground_blocked(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -140,12 +179,7 @@ class SafeZone:
         return blocked | self._sampled(a, b, self.ground.cell / 4.0, self.below_min_agl)
 
     def _grid_blocked(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-        def inside(p):
-            row, col, ok = self.ceiling.index(p[:, 0], p[:, 1])
-            ceil = np.where(ok, self.ceiling.z[row, col], -np.inf)
-            return p[:, 2] <= np.nan_to_num(ceil, nan=-np.inf)
-
-        return self._sampled(a, b, self.ceiling.cell / 2.0, inside)
+        return self._sampled(a, b, self.ceiling.cell / 2.0, self._ceiling_hit)
 
     @staticmethod
     def _sampled(a, b, step: float, test, chunk: int = 2_000_000) -> np.ndarray:
@@ -193,7 +227,7 @@ class SafeZone:
         blocked[si[hit]] = True
         return blocked
 
-    def _grid_clearance(self, p: np.ndarray, R: float, chunk: int = 20_000) -> np.ndarray:
+    def _grid_clearance(self, p: np.ndarray, R: float, chunk: int = 4_000) -> np.ndarray:
         top = self.top
         c = top.cell
         w = int(math.ceil(R / c)) + 1
@@ -223,21 +257,21 @@ class SafeZone:
     def plan_polygons(self, band: float = 5.0) -> list[tuple[object, float, float, int]]:
         """The zone in plan for a map layer: ``(polygon, bottom, top, owner)`` in local z.
 
-        Boxes give one feature per dilated prism (``owner`` = building index); height fields
-        give one feature per ``band`` metres of ceiling (``owner`` = -1).
+        Boxes give one feature per dilated prism (``owner`` = building index); the obstacle
+        height field gives one feature per ``band`` metres of ceiling (``owner`` = -1).
         """
+        out = [
+            (self.polygons[i], float(self.z_bottom[i]), float(self.z_top[i]), int(self.owner[i]))
+            for i in range(len(self.polygons))
+        ]
         if self.ceiling is None:
-            return [
-                (self.polygons[i], float(self.z_bottom[i]), float(self.z_top[i]), int(self.owner[i]))
-                for i in range(len(self.polygons))
-            ]
+            return out
         ceil = self.ceiling.z
         gz = self.ground.height_at(*[v.ravel() for v in np.meshgrid(*self.ceiling.centers())]).reshape(ceil.shape)
         active = np.isfinite(ceil) & (ceil > gz + self.min_agl)
         if not active.any():
-            return []
+            return out
         k = np.floor(ceil / band)
-        out = []
         for level in np.unique(k[active]):
             m = active & (k == level)
             poly = cells_to_polygons(m, self.ceiling)
@@ -256,15 +290,33 @@ def _segments_2d(pa: np.ndarray, pb: np.ndarray) -> np.ndarray:
     return geoms
 
 
-def build_safe_zone(model: RoughModel, options: SiteOptions | None = None) -> SafeZone:
-    """The safe-flying zone of a rough model (``margin``, ``margin_v``, ``min_agl`` from options)."""
+def dilate_grid(top: Grid, margin: float, margin_v: float, slack: float) -> Grid:
+    """``top`` dilated by a disk of ``margin + slack`` (m) in plan and by ``margin_v`` upwards:
+    a cell holds the highest obstacle whose cell centre lies within that radius of its own."""
+    r = (margin + slack) / top.cell
+    w = int(math.ceil(r))
+    yy, xx = np.mgrid[-w : w + 1, -w : w + 1]
+    disk = xx**2 + yy**2 <= r**2
+    z = np.where(np.isfinite(top.z), top.z, -1e9)
+    dil = ndimage.grey_dilation(z, footprint=disk, mode="constant", cval=-1e9)
+    dil = np.where(dil > -1e8, dil + margin_v, np.nan)
+    return Grid(dil, top.x0, top.y0, top.cell)
+
+
+def build_safe_zone(model: RoughModel, options: SiteOptions | None = None, obstacles=None) -> SafeZone:
+    """The safe-flying zone of a rough model (``margin``, ``margin_v``, ``min_agl`` from options).
+
+    With ``obstacles`` (:class:`~.obstacles.Obstacles`) the zone also holds its height field
+    (every DSM cell, the mesh) and everything outside its flyable area; without, a
+    height-field model's own surface is the height field and there is no plan limit.
+    """
     opts = options or SiteOptions()
     m, mv, agl = float(opts.margin), float(opts.margin_v), float(opts.min_agl)
     if not (m >= 0 and mv >= 0 and agl >= 0):
         raise InputError(f"margins and minimum height must be >= 0 m, got {m}, {mv}, {agl}")
     empty = np.zeros(0)
+    polys, zb, zt, raw, rb, rt, owner = [], [], [], [], [], [], []
     if model.top is None:
-        polys, zb, zt, raw, rb, rt, owner = [], [], [], [], [], [], []
         # A circumscribed polygon of the disk, so the zone is never smaller than the margin.
         grow = m / math.cos(math.pi / (4 * _QUAD_SEGS)) if m > 0 else 0.0
         for bi, b in enumerate(model.buildings):
@@ -276,22 +328,21 @@ def build_safe_zone(model: RoughModel, options: SiteOptions | None = None) -> Sa
                 zb.append(t.z_bottom - mv)
                 zt.append(t.z_top + mv)
                 owner.append(bi)
-        return SafeZone(
-            m, mv, agl, model.ground,
-            np.array(polys, dtype=object), np.array(zb, float), np.array(zt, float),
-            np.array(raw, dtype=object), np.array(rb, float), np.array(rt, float),
-            np.array(owner, dtype=np.int64),
-        )
-    top = model.top
-    # Any cell within margin of a surface cell, with a cell diagonal of slack for positions
-    # anywhere inside both cells.
-    r = (m + top.cell * math.sqrt(2.0)) / top.cell
-    w = int(math.ceil(r))
-    yy, xx = np.mgrid[-w : w + 1, -w : w + 1]
-    disk = xx**2 + yy**2 <= r**2
-    z = np.where(np.isfinite(top.z), top.z, -1e9)
-    dil = ndimage.grey_dilation(z, footprint=disk, mode="constant", cval=-1e9)
-    dil = np.where(dil > -1e8, dil + mv, np.nan)
-    ceiling = Grid(dil, top.x0, top.y0, top.cell)
-    e = np.zeros(0, dtype=object)
-    return SafeZone(m, mv, agl, model.ground, e, empty, empty, e, empty, empty, np.zeros(0, np.int64), ceiling, top)
+    ceiling = top = flyable = None
+    if obstacles is not None:
+        top = obstacles.top
+        src = obstacles.pseudo if obstacles.pseudo is not None else top
+        if src is not None:
+            ceiling = dilate_grid(src, m, mv, obstacles.slack)
+        flyable = obstacles.flyable
+    elif model.top is not None:
+        # Any cell within margin of a surface cell, with a cell diagonal of slack for positions
+        # anywhere inside both cells.
+        top = model.top
+        ceiling = dilate_grid(top, m, mv, top.cell * math.sqrt(2.0))
+    return SafeZone(
+        m, mv, agl, model.ground,
+        np.array(polys, dtype=object), np.array(zb, float) if zb else empty, np.array(zt, float) if zt else empty,
+        np.array(raw, dtype=object), np.array(rb, float) if rb else empty, np.array(rt, float) if rt else empty,
+        np.array(owner, dtype=np.int64), ceiling, top, flyable, obstacles,
+    )

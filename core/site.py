@@ -12,6 +12,7 @@ import numpy as np
 
 from .config import SiteOptions
 from .errors import InputError
+from .obstacles import Obstacles, build_obstacles
 from .progress import as_progress
 from .roughmodel import RoughModel, from_dsm, from_footprints, from_mesh
 from .safezone import SafeZone, build_safe_zone
@@ -32,6 +33,8 @@ class SiteInputs:
     mesh_origin: tuple[float, float, float] | None = None
     mesh_metadata: str | None = None
     mesh_similarity: np.ndarray | None = None
+    #: the user's allowed flight area: polygons (a :class:`Footprints` layer)
+    flight_area: Footprints | None = None
 
 
 @dataclass
@@ -39,12 +42,28 @@ class Site:
     model: RoughModel
     zone: SafeZone
     options: SiteOptions
+    obstacles: Obstacles | None = None
 
 
-def build_site(inputs: SiteInputs, options: SiteOptions | None = None, progress=None) -> Site:
-    """Rough model + safe-flying zone.
+def flight_area_local(layer: Footprints, frame):
+    """The union of a polygon layer's features, in the local frame."""
+    import shapely
+
+    geoms = [g for g in layer.geometries if g is not None and not g.is_empty]
+    polys = [frame.geometry_from_crs(layer.crs, shapely.force_2d(g)) for g in geoms]
+    polys = [g for g in polys if g.geom_type in ("Polygon", "MultiPolygon")]
+    if not polys:
+        raise InputError(f"flight area {layer.name!r} has no polygon; give a polygon layer (--flight-area)")
+    return shapely.union_all(polys)
+
+
+def build_site(inputs: SiteInputs, options: SiteOptions | None = None, progress=None,
+               view_distance: float | None = None) -> Site:
+    """Rough model + obstacle model + safe-flying zone.
 
     Footprints win over a mesh; a DSM without footprints gives a height-field model.
+    ``view_distance`` (m; default that of the default camera and GSD) sets the default extent
+    of a footprints-only site (:mod:`.obstacles`).
     """
     opts = options or SiteOptions()
     prog = as_progress(progress)
@@ -62,9 +81,18 @@ def build_site(inputs: SiteInputs, options: SiteOptions | None = None, progress=
         model = from_dsm(inputs.dsm, inputs.dtm, opts, sub)
     else:
         raise InputError("no site input: give footprints (--footprints), a DSM (--dsm) or a mesh (--mesh)")
-    zone = build_safe_zone(model, opts)
+    if view_distance is None:
+        from .camera import camera_preset
+        from .planviews import ViewPlanOptions
+
+        # the default camera and GSD of every front-end
+        view_distance = ViewPlanOptions(camera=camera_preset("P1")).resolved_distance()
+    area = flight_area_local(inputs.flight_area, model.frame) if inputs.flight_area is not None else None
+    dsm = inputs.dsm if model.kind in ("boxes", "heightfield") else None
+    obstacles = build_obstacles(model, opts, dsm, area, view_distance)
+    zone = build_safe_zone(model, opts, obstacles)
     prog(1.0)
-    return Site(model, zone, opts)
+    return Site(model, zone, opts, obstacles)
 
 
 @dataclass

@@ -43,6 +43,7 @@ __all__ = [
     "interpolated_images",
     "choose_takeoff",
     "validate_takeoff",
+    "flyable_area",
 ]
 
 TAKEOFF, CLIMB, TRANSIT, DETOUR, VIEW, RETURN, LAND = "takeoff", "climb", "transit", "detour", "view", "return", "land"
@@ -215,6 +216,17 @@ def _buildings_only(zone: SafeZone) -> SafeZone:
     return cached
 
 
+def flyable_area(zone: SafeZone) -> FlightArea | None:
+    """The zone's flyable area as a :class:`FlightArea` (built once, kept on the zone), or None."""
+    if getattr(zone, "flyable", None) is None:
+        return None
+    cached = getattr(zone, "_flyable_area", None)
+    if cached is None:
+        cached = FlightArea(zone.flyable)
+        zone._flyable_area = cached
+    return cached
+
+
 def safe_height_over(zone: SafeZone, a, b) -> float:
     """Lowest height (local z) above every obstacle and above min AGL along the plan line a -> b."""
     a = np.asarray(a, dtype=float)
@@ -230,7 +242,7 @@ def safe_height_over(zone: SafeZone, a, b) -> float:
         c = c[np.isfinite(c)]
         if c.size:
             z = max(z, float(c.max()))
-    elif len(zone.polygons):
+    if len(zone.polygons):
         line = shapely.LineString(xy) if length > 0 else shapely.Point(xy[0])
         hits = zone._tree.query(line, predicate="intersects")
         if len(hits):
@@ -331,11 +343,15 @@ def _out_and_back(zone: SafeZone, takeoff: np.ndarray, view: np.ndarray, opts: F
     # The vertical leg at the take-off point is checked against the buildings only (it starts
     # or ends below min AGL by nature); the rest against the whole zone.
     if not ground_zone.segments_clear(takeoff[None], above[None])[0]:
-        raise RouteError("the take-off point is inside or under a building's safe-flying zone; move it to open ground")
+        raise RouteError(
+            "the take-off point is inside or under the safe-flying zone of a building or another obstacle "
+            "(a tree, a mast); move it to open ground"
+        )
     # transit corners at the transit height, which clears everything along the route
     lifted = np.column_stack([corners, np.full(len(corners), z)])
     if back:
-        mid = _chain(zone, np.vstack([view[None], lifted[::-1], above[None]]), opts.clearance)
+        # corners run from a (the view) to b (the take-off point)
+        mid = _chain(zone, np.vstack([view[None], lifted, above[None]]), opts.clearance)
         pts = np.vstack([mid, above[None], takeoff[None]])
         return pts, [RETURN] * len(mid) + [RETURN, LAND]
     mid = _chain(zone, np.vstack([above[None], lifted, view[None]]), opts.clearance)
@@ -362,10 +378,13 @@ def build_flights(
     takeoff : (3,) float
         take-off point on the ground (local)
     area : FlightArea, optional
-        plan polygon the flights stay in (the zone's flight area): legs leaving it are routed
-        through its interior.  The take-off point and the views should lie inside it.
+        plan polygon the flights stay in (the zone's flight area; default the safe zone's
+        flyable area): legs leaving it are routed through its interior.  The take-off point
+        and the views should lie inside it.
     """
     opts = options or FlightOptions()
+    if area is None:
+        area = flyable_area(zone)
     speed = float(opts.speed if opts.speed is not None else drone.cruise_speed)
     if not (drone.min_speed <= speed <= drone.max_speed):
         raise InputError(
@@ -470,8 +489,8 @@ def _column_clear(zone: SafeZone, xy: np.ndarray, height: float) -> np.ndarray:
 def choose_takeoff(zone: SafeZone, area, view_xy: np.ndarray, spacing: float = 5.0, height: float = 300.0) -> np.ndarray:
     """An open-ground take-off point inside ``area`` (a plan polygon), nearest the views' centre.
 
-    Open ground: the column from the ground to ``height`` above it is clear of every building's
-    safe-flying zone.  Returns ``(3,)`` local coordinates on the ground.
+    Open ground: the column from the ground to ``height`` above it is clear of the safe-flying
+    zone of every building and obstacle (trees, masts), inside the flyable area.  Returns ``(3,)`` local coordinates on the ground.
     """
     minx, miny, maxx, maxy = area.bounds
     xs = np.arange(minx + spacing / 2, maxx, spacing)
@@ -493,6 +512,13 @@ def validate_takeoff(zone: SafeZone, area, xy, height: float = 300.0, what: str 
     xy = np.asarray(xy, dtype=float).reshape(1, 2)
     if not shapely.contains_xy(area, xy[:, 0], xy[:, 1])[0]:
         raise InputError(f"{what} is outside the site (or its zone); give a point inside it")
+    if zone.outside_flyable(np.column_stack([xy, [0.0]]))[0]:
+        raise InputError(
+            f"{what} is outside the area the data covers (less the margin); give a point inside it, or a --flight-area"
+        )
     if not _column_clear(zone, xy, height)[0]:
-        raise InputError(f"{what} is inside or next to a building (within the safe-flying zone); move it to open ground")
+        raise InputError(
+            f"{what} is inside, under or next to a building or another obstacle the inputs show (a tree, a mast: "
+            "within the safe-flying zone); move it to open ground"
+        )
     return np.array([xy[0, 0], xy[0, 1], float(zone.ground.height_at(xy[:, 0], xy[:, 1])[0])])

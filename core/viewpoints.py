@@ -208,4 +208,9 @@ def initial_views(
         "dropped": int(np.sum(chosen < 0)),
         "duplicates": int(dup.sum()),
     }
+    if getattr(zone, "flyable", None) is not None and n:
+        # the views the data extent moved or dropped: those whose own spot (s + d n) lies outside
+        out = zone.outside_flyable(s + distance * nrm)
+        stats["outside_extent"] = {"points": int(out.sum()), "moved": int((out & valid).sum()),
+                                   "dropped": int((out & ~valid).sum())}
     return Views(position, fwd, heading, pitch, np.nonzero(valid)[0], stats)

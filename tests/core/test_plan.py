@@ -121,7 +121,7 @@ def _lonlat(site_xy):
         (["--drones", "0"], "number of drones must be >= 1, got 0"),
         (["--zones", "{zones_overlap}"], "zones 1 and 2 overlap by"),
         (["--zones", "{zones_gap}"], "views? lie in no zone"),
-        (["--takeoff", "INSIDE"], "inside or next to a building"),
+        (["--takeoff", "INSIDE"], "inside, under or next to a building"),
         (["--takeoff", "113.0,22.0"], "outside the site"),
         (["--endurance-min", "1.5", "--reserve-min", "1.4"], "endurance too short"),
         (["--drone", "X9"], "unknown drone 'X9'"),

@@ -226,7 +226,10 @@ def test_shared_takeoff_is_reported_not_guaranteed():
     assert rep["flights_outside_area"] >= 1 and rep["guaranteed"] is False
     # without keeping apart: nothing moved, nothing guaranteed
     fp0 = plan_flights(site, views, FlightPlanOptions(drone=drone, n_drones=2, separate=False))
-    assert fp0.views is None and fp0.areas is None and fp0.report["separation"]["guaranteed"] is False
+    assert fp0.views is None and fp0.report["separation"]["guaranteed"] is False
+    # the flights still stay in the area the data covers: each zone clipped to the flyable area
+    fly = site.zone.flyable.buffer(1e-6)
+    assert all(fly.covers(a) for a in fp0.areas.values())
     one = plan_flights(site, views, FlightPlanOptions(drone=drone, n_drones=1))
     assert one.views is None and one.report["separation"]["min_between_drones_m"] is None
 

@@ -169,7 +169,7 @@ def test_takeoff_choice_and_validation(site_views):
     assert t[2] == pytest.approx(site.model.ground.height_at([t[0]], [t[1]])[0])
     b = site.model.buildings[0]
     c = np.array(b.footprint.representative_point().coords[0])
-    with pytest.raises(InputError, match="inside or next to a building"):
+    with pytest.raises(InputError, match="inside, under or next to a building"):
         validate_takeoff(site.zone, area, c)
     with pytest.raises(InputError, match="outside the site"):
         validate_takeoff(site.zone, area, c + 5000)
