@@ -73,7 +73,7 @@ def level_table(h, t_h: float, groups=None) -> dict:
     t_h : float
         the reconstructability a point needs
     groups : (n,) labels, optional
-        a label per point, such as "roof", "facade" or "ground"
+        a label per point, such as "roof", "facade", "ground" or "elevated"
 
     Returns
     -------

@@ -16,7 +16,7 @@ from .evaluate import level_table, levels
 from .optimize import OptimizeOptions, OptimizeResult, optimize_views
 from .progress import as_progress
 from .reconstructability import ReconParams, Visibility, point_h
-from .sampling import SurfacePoints, constraint_points, evaluation_points, model_points
+from .sampling import SURFACES, SurfacePoints, constraint_points, evaluation_points, model_points
 from .site import Site
 from .viewpoints import ViewOptions, Views, camera_axes, initial_views
 from .visibility import Occluder, compute_visibility
@@ -177,7 +177,7 @@ def plan_views(site: Site, options: ViewPlanOptions, progress=None) -> ViewPlan:
     timings["evaluate"] = time.perf_counter() - t
     prog(1.0)
 
-    surf = np.asarray(["roof", "facade", "ground"], dtype=object)
+    surf = np.asarray(SURFACES, dtype=object)
     report = {
         "camera": cam.name,
         "gsd_m": round(float(cam.gsd_at(d)), 5),
@@ -224,7 +224,7 @@ def reevaluate(site: Site, plan: ViewPlan, views: Views, camera: Camera) -> View
     for key, pts in (("evaluation", plan.evaluation), ("model", plan.model_points), ("constraint", plan.constraint)):
         vis = compute_visibility(views, pts, camera, params.d_max, occ, params.max_normal_angle)
         h[key] = point_h(vis, every, params)
-    surf = np.asarray(["roof", "facade", "ground"], dtype=object)
+    surf = np.asarray(SURFACES, dtype=object)
     report = dict(plan.report)
     report["planned"] = {k: plan.report[k] for k in ("levels", "levels_by_surface", "levels_constraint", "levels_constraint_by_surface")}
     report["levels"] = level_table(h["evaluation"], params.t_h)
@@ -260,7 +260,6 @@ def views_layer(model, views: Views):
 def points_layer(model, pts: SurfacePoints, h: np.ndarray, t_h: float):
     """Surface points as PointZ with ``h``, ``level`` (I..VI) and ``surface``."""
     from .evaluate import LEVELS
-    from .sampling import SURFACES
     from .site import Layer
 
     lev = levels(h, t_h)

@@ -3,7 +3,8 @@
 * footprints with heights -> 2.5D boxes (:func:`from_footprints`)
 * footprints + DSM (+ DTM) -> boxes with roofs and ground from the rasters, optionally tiered
   (:func:`from_footprints` with ``dsm=``)
-* a DSM alone -> a 2.5D height-field surface (:func:`from_dsm`)
+* a DSM alone -> a 2.5D height-field surface (:func:`from_dsm`) whose elevated objects are
+  not known to be buildings (source :data:`DSM_OBJECT`: trees count too)
 * an ingested mesh (OBJ, PLY, GLB/glTF, STL) -> the mesh (:func:`from_mesh`)
 
 Every result is a :class:`RoughModel`: a triangle mesh in the local frame with a building id
@@ -58,6 +59,7 @@ from .progress import Progress, as_progress
 from .sources import Footprints, Raster
 
 __all__ = [
+    "DSM_OBJECT",
     "Tier",
     "Building",
     "FeatureReport",
@@ -72,6 +74,9 @@ __all__ = [
 ]
 
 GROUND = -1
+#: source of the objects of a DSM-only model: elevated areas of the DSM (buildings, trees,
+#: cranes alike) that no footprint or mesh says are buildings
+DSM_OBJECT = "surface"
 
 
 @dataclass(frozen=True)
@@ -88,6 +93,9 @@ class Building:
     """One building (or elevated object) of the rough model.
 
     ``ground`` and the tiers' heights are local z; ``height`` is top above ground (m).
+    ``source`` says where the height came from: ``"dsm"``, ``"dsm-tiers"``,
+    ``"attribute:<field>"`` or ``"default"`` for a footprint, ``"mesh"`` for an object of a
+    mesh, :data:`DSM_OBJECT` for an elevated object of a DSM alone.
     """
 
     id: str
@@ -100,6 +108,11 @@ class Building:
     @property
     def top(self) -> float:
         return max(t.z_top for t in self.tiers)
+
+    @property
+    def is_building(self) -> bool:
+        """Whether footprints or a mesh say this is a building (a DSM object may be a tree)."""
+        return self.source != DSM_OBJECT
 
 
 @dataclass
@@ -744,8 +757,10 @@ def from_footprints(
 # height fields (DSM alone, meshes)
 
 
-def _objects_from_surface(top: Grid, ground: Grid, frame: LocalFrame, opts: SiteOptions, report: FeatureReport):
-    """Elevated connected objects of a surface grid as buildings, with a label grid."""
+def _objects_from_surface(
+    top: Grid, ground: Grid, frame: LocalFrame, opts: SiteOptions, report: FeatureReport, source: str
+):
+    """Elevated connected objects of a surface grid as buildings of ``source``, with a label grid."""
     ndsm = top.z - ground.z
     elevated = np.isfinite(ndsm) & (ndsm > opts.object_height)
     elevated = ndimage.binary_opening(elevated, structure=np.ones((2, 2), bool))
@@ -768,7 +783,7 @@ def _objects_from_surface(top: Grid, ground: Grid, frame: LocalFrame, opts: Site
         t = float(np.percentile(heights, 90))
         bi = len(buildings)
         label_to_b[lab] = bi
-        buildings.append(Building(f"obj{lab}", poly, g, t - g, [Tier(poly, g, t)], "surface"))
+        buildings.append(Building(f"obj{lab}", poly, g, t - g, [Tier(poly, g, t)], source))
     return buildings, label_to_b[labels]
 
 
@@ -777,7 +792,8 @@ def from_dsm(dsm: Raster, dtm: Raster | None = None, options: SiteOptions | None
 
     The DSM is resampled onto a local grid of ``max(grid_cell, DSM cell)`` and its cell
     centres are joined by triangles: the simplified surface.  Connected areas higher than
-    ``object_height`` above the ground become the buildings (elevated objects) of the model.
+    ``object_height`` above the ground become the buildings of the model, with source
+    :data:`DSM_OBJECT`: elevated objects that nothing says are buildings (trees are too).
     """
     opts = options or SiteOptions()
     prog = as_progress(progress)
@@ -799,7 +815,7 @@ def from_dsm(dsm: Raster, dtm: Raster | None = None, options: SiteOptions | None
     ground = Grid(ground.z - origin_z, ground.x0, ground.y0, ground.cell)
     prog(0.5)
     report = FeatureReport()
-    buildings, label = _objects_from_surface(top, ground, frame, opts, report)
+    buildings, label = _objects_from_surface(top, ground, frame, opts, report, DSM_OBJECT)
     prog(0.8)
     V, F, ids = _grid_mesh(top, label)
     if len(F) == 0:
@@ -938,7 +954,7 @@ def from_mesh(
     top = Grid(top.z - origin_z, top.x0, top.y0, top.cell)
     ground = Grid(ground.z - origin_z, ground.x0, ground.y0, ground.cell)
     report = FeatureReport()
-    buildings, labels = _objects_from_surface(top, ground, frame, opts, report)
+    buildings, labels = _objects_from_surface(top, ground, frame, opts, report, "mesh")
     # A face belongs to the object under its centroid unless it lies on the ground.
     cen = local[F].mean(axis=1)
     r, c, _ = top.index(cen[:, 0], cen[:, 1])

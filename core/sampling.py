@@ -10,6 +10,10 @@ Three sets, all with normals, all deterministic for a seed:
 * **evaluation points** — an independent stratified random set (default 1.5 m, another seed
   stream) on which coverage tables are measured.
 
+Every point carries its surface (:data:`SURFACES`): roof, facade or ground, or "elevated" on
+an object that nothing says is a building — the objects of a DSM alone, trees among them — so
+that roof and facade figures are given only where footprints or a mesh show a building.
+
 Surfaces that cannot be photographed are left out of every set: party walls between touching
 buildings, ground under buildings, roofs under taller parts (any sample whose outward offset
 lies inside the model), and ground farther than ``ground_margin`` from every building.
@@ -39,9 +43,11 @@ __all__ = [
     "evaluation_points",
 ]
 
-#: surface codes of :attr:`SurfacePoints.surface`
-SURFACES = ("roof", "facade", "ground")
-ROOF, FACADE, GROUND_SURFACE = 0, 1, 2
+#: surface codes of :attr:`SurfacePoints.surface`: "elevated" is the whole surface of an
+#: object that no footprint or mesh says is a building (the objects of a DSM alone, trees
+#: among them), so that roof and facade figures are only given for known buildings
+SURFACES = ("roof", "facade", "ground", "elevated")
+ROOF, FACADE, GROUND_SURFACE, ELEVATED = 0, 1, 2, 3
 
 # A roof slopes less than 60 degrees; anything steeper (or facing down) is a facade.
 _ROOF_NZ = 0.5
@@ -96,10 +102,15 @@ def _face_geometry(model: RoughModel) -> tuple[np.ndarray, np.ndarray, np.ndarra
 
 
 def face_surface(model: RoughModel) -> np.ndarray:
-    """``(m,) int8`` surface code of each face (roof, facade or ground)."""
+    """``(m,) int8`` surface code of each face: roof or facade on a building, ground, or
+    elevated on an object that is not a known building (:attr:`~.roughmodel.Building.is_building`)."""
     _, _, normals = _face_geometry(model)
     code = np.where(normals[:, 2] >= _ROOF_NZ, ROOF, FACADE).astype(np.int8)
-    code[model.face_building == GROUND] = GROUND_SURFACE
+    fb = model.face_building
+    code[fb == GROUND] = GROUND_SURFACE
+    if model.buildings:
+        unknown = np.array([not b.is_building for b in model.buildings])
+        code[(fb != GROUND) & unknown[np.maximum(fb, 0)]] = ELEVATED
     return code
 
 
