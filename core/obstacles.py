@@ -148,7 +148,8 @@ def cut_spikes(top: Grid, max_area: float, jump: float) -> tuple[Grid, int]:
     zz = np.where(np.isfinite(z), z, -np.inf)
     # An opening by a w x w square removes every group narrower than w ...
     opened = ndimage.grey_opening(zz, size=(w, w), mode="nearest")
-    high = np.isfinite(z) & (zz - opened > jump)
+    with np.errstate(invalid="ignore"):  # -inf - -inf next to nodata
+        high = np.isfinite(z) & (zz - opened > jump)
     if not high.any():
         return top, 0
     labels, n = ndimage.label(high, structure=np.ones((3, 3), bool))

@@ -68,6 +68,13 @@ class FlightOptions:
     #: most waypoints in one flight, take-off to landing, detours included (e.g. a DJI app's
     #: limit); None = no limit
     max_waypoints: int | None = None
+    #: most autopilot mission items in one flight (PX4 500, ArduPilot 700), counted as
+    #: ``items_per_view`` per view, one per other waypoint, one more per ``split_leg_m`` of a
+    #: leg (the autopilot's longest leg) and ``items_fixed`` for take-off, return and landing
+    max_items: int | None = None
+    items_per_view: int = 1
+    split_leg_m: float | None = None
+    items_fixed: int = 4
 
 
 @dataclass
@@ -402,7 +409,7 @@ def build_flights(
     for k in range(len(pts) - 1):
         extra = np.zeros((0, 3)) if ok[k] else _leg(zone, pts[k], pts[k + 1], opts.clearance, area)
         piece = np.vstack([pts[k][None], extra, pts[k + 1][None]])
-        legs.append((extra, float(_leg_times(piece, speed, drone).sum())))
+        legs.append((extra, float(_leg_times(piece, speed, drone).sum()), len(extra) + _splits(piece, opts)))
     flights: list[Flight] = []
     i = 0
     while i < len(order):
@@ -410,6 +417,8 @@ def build_flights(
         t_out = float(_leg_times(np.vstack([out_p, pts[i][None]]), speed, drone).sum())
         survey = opts.shot_time_s
         n_wp = len(out_p) + 1
+        # mission items so far: take-off, return and landing, the way out, the first view
+        n_it = opts.items_fixed + len(out_p) + _splits(np.vstack([out_p, pts[i][None]]), opts) + opts.items_per_view
         best = None
         over_wp = False
         j = i
@@ -422,15 +431,21 @@ def build_flights(
             if opts.max_waypoints is not None and n_wp + len(back_p) > opts.max_waypoints:
                 over_wp = True
                 break
+            back_items = len(back_p) + _splits(np.vstack([pts[j][None], back_p]), opts)
+            if opts.max_items is not None and n_it + back_items > opts.max_items:
+                over_wp = True
+                break
             best = (j, back_p, back_k, t)
             if j + 1 < len(order):
                 survey += legs[j][1] + opts.shot_time_s
                 n_wp += len(legs[j][0]) + 1
+                n_it += legs[j][2] + opts.items_per_view
             j += 1
         if best is None and over_wp:
             raise InputError(
-                f"a flight to view {int(order[i])} and back needs more than the {opts.max_waypoints} waypoints one "
-                "mission may hold; choose a drone/format with a larger limit or a take-off point closer to the views"
+                f"a flight to view {int(order[i])} and back needs more than the {opts.max_waypoints} waypoints "
+                f"(or {opts.max_items} autopilot items) one mission may hold; give a take-off point closer to the "
+                "views (--takeoff)"
             )
         if best is None:
             raise InputError(
@@ -456,6 +471,14 @@ def build_flights(
         flights.append(f)
         i = j + 1
     return flights
+
+
+def _splits(piece: np.ndarray, opts: FlightOptions) -> int:
+    """Extra autopilot items for the legs of ``piece (k, 3)`` longer than ``opts.split_leg_m``."""
+    if opts.split_leg_m is None or len(piece) < 2:
+        return 0
+    d = np.linalg.norm(np.diff(piece, axis=0), axis=1)
+    return int(np.sum(np.ceil(d / opts.split_leg_m - 1e-9).clip(1) - 1))
 
 
 def flight_statistics(f: Flight, speed: float, photo_interval_s: float) -> dict:

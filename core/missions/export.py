@@ -49,9 +49,17 @@ def flight_limits(drone, firmware: str = "px4") -> dict:
     """``FlightOptions`` limits that make every flight fit one mission of ``drone`` in every
     format: views per flight (the autopilot's item limit, the DJI app's waypoint limit) and
     waypoints per flight (detours included)."""
-    from .qgc import max_views
+    from .qgc import DIST_WPS_M, ITEMS_PER_VIEW, MAX_ITEMS, _firmware, max_views
 
-    return {"max_views": min(drone.max_waypoints - 10, max_views(firmware)), "max_waypoints": int(drone.max_waypoints)}
+    fw = _firmware(firmware)
+    return {
+        "max_views": min(drone.max_waypoints - 10, max_views(firmware)),
+        "max_waypoints": int(drone.max_waypoints),
+        # every item the .plan/.waypoints writers emit is counted (qgc.mission_items)
+        "max_items": int(MAX_ITEMS[fw]),
+        "items_per_view": int(ITEMS_PER_VIEW[fw]),
+        "split_leg_m": float(DIST_WPS_M),
+    }
 
 
 def parse_formats(text: str | Sequence[str], what: str = "--formats") -> list[str]:
