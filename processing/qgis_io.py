@@ -620,6 +620,8 @@ CLI_FLAG_PARAMETERS: dict[str, str] = {
     "--mesh-metadata": "MESH_METADATA",
     "--margin": "MARGIN",
     "--min-agl": "MIN_AGL",
+    "--flight-area": "FLIGHT_AREA",
+    "--extent-buffer": "EXTENT_BUFFER",
     # camera
     "--camera": "CAMERA",
     "--focal-mm": "FOCAL_MM",

@@ -1,10 +1,11 @@
 """The site parameters shared by every algorithm that builds a site (``ovp:roughmodel``,
 ``ovp:planviews``, ...): one declaration and one reader, so the algorithms cannot drift.
 
-The parameters (``INPUT`` ... ``MIN_AGL``) become a core :class:`~ovp_planner.core.site.SiteInputs`
-(footprints, DSM, DTM or a mesh, read through QGIS/GDAL by :mod:`.qgis_io`) and
-:class:`~ovp_planner.core.config.SiteOptions` (heights, tiers, safe-zone margin and minimum
-height above ground).
+The parameters (``INPUT`` ... ``EXTENT_BUFFER``) become a core
+:class:`~ovp_planner.core.site.SiteInputs` (footprints, DSM, DTM or a mesh, and the allowed
+flight area, read through QGIS/GDAL by :mod:`.qgis_io`) and
+:class:`~ovp_planner.core.config.SiteOptions` (heights, tiers, safe-zone margin, minimum
+height above ground and the extent buffer of a footprints-only site).
 """
 
 from __future__ import annotations
@@ -27,10 +28,26 @@ from ..core.errors import InputError
 from . import qgis_io
 from .compat import FILE_BEHAVIOR_FILE, NUMBER_DOUBLE, SOURCE_VECTOR_POLYGON, set_advanced
 
-__all__ = ["SiteParameterNames", "SiteParameters", "MESH_EXTENSIONS"]
+__all__ = ["SiteParameterNames", "SiteParameters", "MESH_EXTENSIONS", "site_report", "obstacles_summary"]
 
 #: mesh formats the core reads (trimesh)
 MESH_EXTENSIONS = (".obj", ".ply", ".glb", ".gltf", ".stl")
+
+
+def obstacles_summary(obstacles) -> dict | None:
+    """``Obstacles.summary()`` with the Processing parameter names in its notes (the core's
+    name the command line's flags)."""
+    if obstacles is None:
+        return None
+    summary = obstacles.summary()
+    summary["notes"] = [qgis_io.parameter_names(n) for n in summary.get("notes", [])]
+    return summary
+
+
+def site_report(site) -> dict:
+    """The site's part of a JSON report: ``{"obstacles": ...}``, the obstacle model's summary
+    (as ``report["site"]["obstacles"]`` of the ``ovp`` command line)."""
+    return {"obstacles": obstacles_summary(getattr(site, "obstacles", None))}
 
 
 class SiteParameterNames:
@@ -49,14 +66,16 @@ class SiteParameterNames:
     MESH_METADATA = "MESH_METADATA"
     MARGIN = "MARGIN"
     MIN_AGL = "MIN_AGL"
+    FLIGHT_AREA = "FLIGHT_AREA"
+    EXTENT_BUFFER = "EXTENT_BUFFER"
 
     #: every site parameter, in dialog order
     SITE_PARAMETERS = (
         INPUT, HEIGHT_FIELD, DEFAULT_HEIGHT, STOREY_HEIGHT, DSM, DTM, TIERS, MESH, MESH_CRS,
-        MESH_ORIGIN, MESH_METADATA, MARGIN, MIN_AGL,
+        MESH_ORIGIN, MESH_METADATA, MARGIN, MIN_AGL, FLIGHT_AREA, EXTENT_BUFFER,
     )
     #: those collapsed under "Advanced parameters"
-    SITE_ADVANCED = (TIERS, STOREY_HEIGHT, MESH_CRS, MESH_ORIGIN, MESH_METADATA)
+    SITE_ADVANCED = (TIERS, STOREY_HEIGHT, MESH_CRS, MESH_ORIGIN, MESH_METADATA, EXTENT_BUFFER)
 
 
 class SiteParameters(SiteParameterNames):
@@ -169,6 +188,33 @@ class SiteParameters(SiteParameterNames):
                 minValue=0.0,
             )
         )
+        alg.addParameter(
+            QgsProcessingParameterFeatureSource(
+                self.FLIGHT_AREA,
+                self.tr("Allowed flight area (optional)"),
+                [SOURCE_VECTOR_POLYGON],
+                optional=True,
+            )
+        )
+        alg.parameterDefinition(self.FLIGHT_AREA).setHelp(
+            self.tr(
+                "Polygons that flights stay inside, instead of the area the data covers less the "
+                "safety margin. Where the flight area reaches beyond the data, flights keep the "
+                "minimum height above ground above the highest known obstacle within 50 m."
+            )
+        )
+        alg.addParameter(
+            QgsProcessingParameterNumber(
+                self.EXTENT_BUFFER,
+                self.tr(
+                    "Without a DSM or mesh, flights stay within this distance of the footprints "
+                    "(m; empty: the viewing distance + margin + 1 m)"
+                ),
+                type=NUMBER_DOUBLE,
+                optional=True,
+                minValue=0.0,
+            )
+        )
         for name in self.SITE_ADVANCED:
             set_advanced(alg.parameterDefinition(name))
 
@@ -214,10 +260,24 @@ class SiteParameters(SiteParameterNames):
             )
             inputs.mesh_metadata = alg.parameterAsFile(parameters, self.MESH_METADATA, context) or None
 
+        if alg.parameterDefinition(self.FLIGHT_AREA) is not None:
+            area = alg.parameterAsSource(parameters, self.FLIGHT_AREA, context)
+            if area is None and parameters.get(self.FLIGHT_AREA) not in (None, ""):
+                raise QgsProcessingException(alg.invalidSourceError(parameters, self.FLIGHT_AREA))
+            if area is not None:
+                if area.featureCount() == 0:
+                    raise InputError(f"{self.FLIGHT_AREA}: the layer has no features; give a polygon layer")
+                inputs.flight_area = qgis_io.footprints_from_source(
+                    area, area.sourceName() or self.FLIGHT_AREA, feedback.isCanceled
+                )
+
         height_field = (alg.parameterAsString(parameters, self.HEIGHT_FIELD, context) or "").strip()
-        default_height = None
-        if (alg.parameterAsString(parameters, self.DEFAULT_HEIGHT, context) or "").strip():
-            default_height = alg.parameterAsDouble(parameters, self.DEFAULT_HEIGHT, context)
+        default_height = self._optional_double(parameters, self.DEFAULT_HEIGHT, context)
+        extent_buffer = None
+        if alg.parameterDefinition(self.EXTENT_BUFFER) is not None:
+            extent_buffer = self._optional_double(parameters, self.EXTENT_BUFFER, context)
+            if extent_buffer is not None and not extent_buffer >= 0:
+                raise InputError(f"{self.EXTENT_BUFFER} must be >= 0 m, got {extent_buffer:g}")
         options = SiteOptions(
             height_field=height_field or None,
             default_height=default_height,
@@ -225,10 +285,64 @@ class SiteParameters(SiteParameterNames):
             tiers=alg.parameterAsBoolean(parameters, self.TIERS, context),
             margin=alg.parameterAsDouble(parameters, self.MARGIN, context),
             min_agl=alg.parameterAsDouble(parameters, self.MIN_AGL, context),
+            extent_buffer=extent_buffer,
         )
         return inputs, options
 
+    def _optional_double(self, parameters, name, context) -> float | None:
+        """An optional number parameter (a number or, from qgis_process, a string): ``None``
+        when it is empty."""
+        alg = self.alg
+        if not (alg.parameterAsString(parameters, name, context) or "").strip():
+            return None
+        return alg.parameterAsDouble(parameters, name, context)
+
     # -----------------------------------------------------------------------------------------
+    def site_for_views(self, inputs, options, read_views, progress):
+        """The site of algorithms that are given views instead of a camera (``ovp:zones``,
+        ``ovp:trajectories``), and the views: ``(site, *read_views(site.model.frame))``.
+
+        The data extent of a site without a DSM or mesh is the footprints buffered by the
+        viewing distance + margin + 1 m (unless EXTENT_BUFFER is given); with no camera, the
+        viewing distance is that of the default camera and GSD, or, when a view lies farther
+        from the footprints (in plan), that view's distance, so that every view lies inside.
+        """
+        from ..core.site import build_site
+
+        site = build_site(inputs, options, progress=progress.sub(0.0, 0.5))
+        read = read_views(site.model.frame)
+        distance = self._views_distance(site, options, read[0])
+        if distance is not None:
+            site = build_site(inputs, options, progress=progress.sub(0.5, 1.0), view_distance=distance)
+        progress(1.0)
+        return (site, *read)
+
+    @staticmethod
+    def _views_distance(site, options, views) -> float | None:
+        """The farthest plan distance of ``views`` from the buildings when it exceeds the default
+        viewing distance and sets the site's extent (footprints only, no EXTENT_BUFFER); else None."""
+        import shapely
+
+        from ..core.camera import camera_preset
+        from ..core.planviews import ViewPlanOptions
+
+        obstacles = getattr(site, "obstacles", None)
+        buildings = [b.footprint for b in site.model.buildings]
+        if obstacles is None or obstacles.source or options.extent_buffer is not None or not buildings:
+            return None
+        if not len(views.position):
+            return None
+        union = shapely.union_all(buildings)
+        reach = float(shapely.distance(union, shapely.points(views.position[:, :2])).max())
+        default = ViewPlanOptions(camera=camera_preset("P1")).resolved_distance()
+        return reach if reach > default else None
+
+    def report_obstacles(self, site, feedback) -> None:
+        """The obstacle model's notes (what is unknown, where flights may go), as warnings."""
+        obstacles = getattr(site, "obstacles", None)
+        for note in obstacles.notes if obstacles is not None else ():
+            feedback.pushWarning(qgis_io.parameter_names(qgis_io.one_line(note)))
+
     def report_model(self, model, feedback) -> None:
         """The per-feature report: problems as warnings, notes and tiering as information."""
         report = model.report

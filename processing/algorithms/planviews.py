@@ -10,7 +10,7 @@ from qgis.core import (
 
 from .. import qgis_io
 from ..compat import SOURCE_VECTOR_POINT, WKB_POINTZ
-from ..site_params import SiteParameterNames, SiteParameters
+from ..site_params import SiteParameterNames, SiteParameters, site_report
 from ..view_params import (
     CAMERA_CHOICES,
     CUSTOM_CAMERA,
@@ -63,7 +63,10 @@ class PlanViewsAlgorithm(SiteParameterNames, ViewParameterNames, OvpAlgorithm):
             "Site inputs: the same as in Rough model and safe-flying zone (footprints with a "
             "height field, footprints with a DSM and DTM, a DSM alone, or a georeferenced "
             "mesh), with the same per-feature rule; the safety margin and minimum height above "
-            "ground define the safe-flying zone that no view may enter.\n\n"
+            "ground define the safe-flying zone that no view may enter, and no view lies outside "
+            "the flight area (FLIGHT_AREA, or the area the data covers less the margin; from "
+            "footprints alone, within EXTENT_BUFFER, empty: the viewing distance + margin + 1 m, "
+            "of them).\n\n"
             "Steps: model points are sampled on roofs, facades and the ground near the "
             "buildings (Poisson disk); each gets an initial view along its normal at the "
             "viewing distance, moved or tilted when it falls inside the safe-flying zone, above "
@@ -91,7 +94,8 @@ class PlanViewsAlgorithm(SiteParameterNames, ViewParameterNames, OvpAlgorithm):
             "views and Initial views (view_id, heading_deg clockwise from north, pitch_deg 0 at "
             "the horizon and -90 straight down, z_m, target: the model point aimed at); Model "
             "points and, optionally, Evaluation points (h, level, surface, building); an "
-            "optional JSON report (counts, level tables, optimiser statistics, timings). "
+            "optional JSON report (counts, level tables, optimiser statistics, timings, the "
+            "site's obstacle model). "
             "VIEW_COUNT is the number of optimised views, LEVEL_I_PERCENT the share of "
             "evaluation points at level I.\n\n"
             "Run time: about 30 s for the sample campus (18 buildings, P1 at 1 cm GSD); it grows "
@@ -153,8 +157,11 @@ class PlanViewsAlgorithm(SiteParameterNames, ViewParameterNames, OvpAlgorithm):
         site_params = SiteParameters(self)
         inputs, site_options = site_params.read(parameters, context, feedback)
         prog = qgis_io.progress_for(feedback)
-        site = build_site(inputs, site_options, progress=prog.sub(0.0, 0.1))
+        site = build_site(
+            inputs, site_options, progress=prog.sub(0.0, 0.1), view_distance=options.resolved_distance()
+        )
         site_params.report_model(site.model, feedback)
+        site_params.report_obstacles(site, feedback)
         plan = plan_views(site, options, progress=prog.sub(0.1, 1.0))
         self._report(plan, feedback)
 
@@ -180,7 +187,8 @@ class PlanViewsAlgorithm(SiteParameterNames, ViewParameterNames, OvpAlgorithm):
                 results[param] = dest
         report_path = self.parameterAsFileOutput(parameters, self.REPORT, context)
         if report_path:
-            results[self.REPORT] = qgis_io.write_json(report_path, plan.report, self.REPORT)
+            report = {**plan.report, "site": site_report(site)}
+            results[self.REPORT] = qgis_io.write_json(report_path, report, self.REPORT)
         results[self.VIEW_COUNT] = len(plan.views)
         # a Python float: a numpy one becomes an invalid QVariant (empty in qgis_process --json)
         results[self.LEVEL_I_PERCENT] = float(plan.report["levels"]["I"]["percent"])

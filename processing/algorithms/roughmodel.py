@@ -64,11 +64,21 @@ class RoughModelAlgorithm(SiteParameterNames, OvpAlgorithm):
             "invalid rings are repaired. Each case is reported as a warning with a count and "
             "the first feature ids. An empty layer, a layer without CRS, no height at all or "
             "rasters that miss the footprints stop the algorithm with an error.\n\n"
+            "Obstacles and flight area: flights keep the safety margin from more than the rough "
+            "model: every DSM cell above the ground (trees, masts, buildings missing from the "
+            "footprints) and the mesh are obstacles too. They stay inside the area the data "
+            "covers (the DSM's cells, the mesh's footprint or, from footprints alone, the "
+            "footprints buffered by EXTENT_BUFFER; empty: the viewing distance + margin + 1 m, "
+            "here that of the P1 at 1 cm GSD) less the margin, or inside FLIGHT_AREA, your "
+            "polygons in any CRS. Where FLIGHT_AREA reaches beyond the data, flights keep the "
+            "minimum height above ground above the highest known obstacle within 50 m. The log "
+            "warns of what is unknown.\n\n"
             "Outputs: Buildings (footprints with feature_id, the input feature id or an object "
             "id, height_m above ground, ground_m and top_m in the vertical datum of the inputs, "
             "tiers, source); Safe-flying zone (plan polygons with building, bottom_m, top_m, "
             "margin_m, margin_v_m: the model dilated by the margin, plus everything below the "
-            "minimum height above ground); both in the site's projected metre CRS (the input's, "
+            "minimum height above ground; the DSM or mesh obstacles in 5 m bands of height, "
+            "with an empty building); both in the site's projected metre CRS (the input's, "
             "or its UTM zone). Mesh (optional): the rough model as PLY in local coordinates; the "
             "log gives the origin to add."
         )
@@ -107,6 +117,7 @@ class RoughModelAlgorithm(SiteParameterNames, OvpAlgorithm):
         site = build_site(inputs, options, progress=qgis_io.progress_for(feedback))
         model = site.model
         SiteParameters(self).report_model(model, feedback)
+        SiteParameters(self).report_obstacles(site, feedback)
 
         feedback.setProgress(100)
         # Nothing is written before this point, so a cancelled run leaves no outputs.

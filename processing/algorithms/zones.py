@@ -125,7 +125,8 @@ class ZonesAlgorithm(SiteParameterNames, FlightParameterNames, OvpAlgorithm):
             "per drone would make; give them to Plan trajectories as its zones.\n\n"
             "Site inputs: the same as in Rough model and safe-flying zone. The site gives the "
             "extent that the zones partition and the building footprints that size the "
-            "sub-zones.\n\n"
+            "sub-zones; FLIGHT_AREA does not change the zones (the flights in them stay inside "
+            "it).\n\n"
             "VIEWS: the Optimised views layer of Plan optimised views or Plan flights per drone "
             "(points with Z, the absolute height, or a z_m field; heading_deg clockwise from "
             "north; pitch_deg, negative down), in any CRS.\n\n"
@@ -171,8 +172,6 @@ class ZonesAlgorithm(SiteParameterNames, FlightParameterNames, OvpAlgorithm):
         return self.guarded(parameters, context, feedback, self.tr("Cancelled: no outputs were written."))
 
     def _run(self, parameters, context, feedback):
-        from ...core.site import build_site
-
         flight = FlightParameters(self)
         settings = flight.settings(parameters, context)
         source = self.parameterAsSource(parameters, self.VIEWS_IN, context)
@@ -181,10 +180,14 @@ class ZonesAlgorithm(SiteParameterNames, FlightParameterNames, OvpAlgorithm):
         site_params = SiteParameters(self)
         inputs, site_options = site_params.read(parameters, context, feedback)
         prog = qgis_io.progress_for(feedback)
-        site = build_site(inputs, site_options, progress=prog.sub(0.0, 0.8))
+        site, views, view_ids = site_params.site_for_views(
+            inputs, site_options,
+            lambda frame: qgis_io.views_from_source(source, frame, self.VIEWS_IN, feedback.isCanceled),
+            prog.sub(0.0, 0.8),
+        )
         site_params.report_model(site.model, feedback)
+        site_params.report_obstacles(site, feedback)
         model = site.model
-        views, view_ids = qgis_io.views_from_source(source, model.frame, self.VIEWS_IN, feedback.isCanceled)
         drawn, _ = flight.zones_and_takeoffs(parameters, context, feedback, site, settings["n_drones"])
         zp = zone_plan(site, views, settings, drawn)
         prog(0.95)

@@ -121,6 +121,13 @@ def test_parameter_names_replace_cli_flags():
         "use a coarser --gsd or --overlap, a larger --constraint-spacing, or raise --max-memory-gb"
     ) == "use a coarser GSD or OVERLAP, a larger CONSTRAINT_SPACING, or raise MAX_MEMORY_GB"
     assert parameter_names("--dmax must be > 0 m") == "DMAX must be > 0 m"
+    # the obstacle model's notes and errors
+    assert parameter_names(
+        "flights stay within 46.0 m of the footprints (--extent-buffer) and rely on the boxes only"
+    ) == "flights stay within 46.0 m of the footprints (EXTENT_BUFFER) and rely on the boxes only"
+    assert parameter_names(
+        "--extent-buffer must be >= 0 m; give a smaller --margin or a --flight-area"
+    ) == "EXTENT_BUFFER must be >= 0 m; give a smaller MARGIN or a FLIGHT_AREA"
     # flags without a parameter, parts of words and placeholders of unknown flags stay
     assert parameter_names("no --ground-elevation, --layer NAME") == "no --ground-elevation, --layer NAME"
     assert parameter_names("x--gsd --gsdx --margins") == "x--gsd --gsdx --margins"

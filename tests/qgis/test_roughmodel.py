@@ -121,7 +121,12 @@ def test_footprints_with_dsm_and_dtm(ovp_plugin, campus_layers):
     assert tower["source"] == "dsm"
     # ground from the DTM: the sample ground is 8 m - 0.01 x + 0.006 y around the centre
     assert 6.0 < tower["ground_m"] < 10.0
-    assert res["SAFE_ZONE"].featureCount() == 18
+    # one feature per building, plus the DSM's obstacle bands (building empty): the DSM cells
+    # above the ground that the boxes do not hold
+    zone = features(res["SAFE_ZONE"])
+    owned = [r for r in zone if r["building"]]
+    assert len(owned) == 18 and {r["building"] for r in owned} == set(rows)
+    assert all(r["building"] in ("", None) for r in zone if r not in owned)
     assert max(fb.progress) == 100
     assert "MESH_OUTPUT" not in res
 
