@@ -52,102 +52,102 @@ DRONE（P4RTK、M300、M350、M3E、QUAD）与 CAMERA（P1、FC6310R、PSDK102S�
 <context>
     <name>FlightParameters</name>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="148"/>
+        <location filename="../processing/algorithms/planflights.py" line="150"/>
         <source>Number of drones (zones)</source>
         <translation>无人机数量（分区数）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="151"/>
+        <location filename="../processing/algorithms/planflights.py" line="153"/>
         <source>Drone</source>
         <translation>无人机</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="154"/>
+        <location filename="../processing/algorithms/planflights.py" line="156"/>
         <source>Your own zones (polygons; empty: automatic)</source>
         <translation>自定义分区（多边形；留空：自动）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="164"/>
+        <location filename="../processing/algorithms/planflights.py" line="166"/>
         <source>Take-off points (one for all zones or one per zone)</source>
         <translation>起飞点（所有分区共用一个或每个分区一个）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="176"/>
+        <location filename="../processing/algorithms/planflights.py" line="178"/>
         <source>Battery endurance (min; empty: the drone&apos;s)</source>
         <translation>电池续航（分钟；留空：按无人机预设）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="180"/>
+        <location filename="../processing/algorithms/planflights.py" line="182"/>
         <source>Battery reserve at landing (min; empty: the drone&apos;s)</source>
         <translation>降落时保留电量（分钟；留空：按无人机预设）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="184"/>
+        <location filename="../processing/algorithms/planflights.py" line="186"/>
         <source>Cruise speed (m/s; empty: the drone&apos;s)</source>
         <translation>巡航速度（米/秒；留空：按无人机预设）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="188"/>
+        <location filename="../processing/algorithms/planflights.py" line="190"/>
         <source>Seconds between photos on survey legs</source>
         <translation>测量航段上的拍照间隔（秒）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="191"/>
+        <location filename="../processing/algorithms/planflights.py" line="193"/>
         <source>Hover per view for the shot (s)</source>
         <translation>每个视角拍照悬停时间（秒）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="194"/>
+        <location filename="../processing/algorithms/planflights.py" line="196"/>
         <source>Building footprint per sub-zone (m2)</source>
         <translation>每个子分区的建筑占地面积（平方米）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="207"/>
+        <location filename="../processing/algorithms/planflights.py" line="209"/>
         <source>Zones</source>
         <translation>分区</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="208"/>
+        <location filename="../processing/algorithms/planflights.py" line="210"/>
         <source>Sub-zones</source>
         <translation>子分区</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="209"/>
+        <location filename="../processing/algorithms/planflights.py" line="211"/>
         <source>Flights</source>
         <translation>航线</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="210"/>
+        <location filename="../processing/algorithms/planflights.py" line="212"/>
         <source>Waypoints</source>
         <translation>航点</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="211"/>
+        <location filename="../processing/algorithms/planflights.py" line="213"/>
         <source>Optimised views</source>
         <translation>优化视角</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="220"/>
+        <location filename="../processing/algorithms/planflights.py" line="222"/>
         <source>Report</source>
         <translation>报告</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="220"/>
+        <location filename="../processing/algorithms/planflights.py" line="222"/>
         <source>JSON files (*.json)</source>
         <translation>JSON 文件 (*.json)</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="229"/>
+        <location filename="../processing/algorithms/planflights.py" line="231"/>
         <source>Number of flights</source>
         <translation>航线数量</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="363"/>
+        <location filename="../processing/algorithms/planflights.py" line="368"/>
         <source>{0} optimised views; {1} % of the evaluation points at level I.</source>
         <translation>{0} 个优化视角；{1} % 的评估点达到 I 级。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="424"/>
+        <location filename="../processing/algorithms/planflights.py" line="453"/>
         <source>Zone {0}: {1} m2, {2} flights, {3} km, {4} min, {5} view and {6} interpolated images.</source>
         <translation>分区 {0}：{1} 平方米，{2} 条航线，{3} 公里，{4} 分钟，{5} 张视角影像和 {6} 张插值影像。</translation>
     </message>
@@ -168,7 +168,7 @@ DRONE（P4RTK、M300、M350、M3E、QUAD）与 CAMERA（P1、FC6310R、PSDK102S�
         <location filename="../processing/algorithms/fullpipeline.py" line="42"/>
         <source>Runs the whole OVP pipeline: plans the optimised views of a site, the zones, sub-zones and flights per drone and battery, as Plan flights per drone does, then writes the mission files of the flights, as Export missions does with its Waypoints.
 
-Site, camera, view, zone and flight parameters: the same as in Plan flights per drone (the site, MARGIN and MIN_AGL; CAMERA, GSD or DISTANCE, OVERLAP, TH and the advanced view parameters; DRONES or your ZONES, DRONE, TAKEOFF, ENDURANCE_MIN, RESERVE_MIN, SPEED, PHOTO_INTERVAL, SHOT_TIME, SUBZONE_AREA).
+Site, camera, view, zone and flight parameters: the same as in Plan flights per drone (the site, MARGIN, MIN_AGL and the flight area FLIGHT_AREA and EXTENT_BUFFER; CAMERA, GSD or DISTANCE, OVERLAP, TH and the advanced view parameters; DRONES or your ZONES, DRONE, TAKEOFF, ENDURANCE_MIN, RESERVE_MIN, SPEED, PHOTO_INTERVAL, SHOT_TIME, SUBZONE_AREA), and so is its safety audit: a flight closer than the margin to an obstacle, below the minimum height above ground or outside the flight area stops the run with an error before anything is written.
 
 Mission parameters: the same as in Export missions. FORMATS (kml, wpml, plan, wpl; empty: every one the DRONE and CAMERA can fly; the CAMERA of the views is the DJI WPML payload, so Custom gives no wpml), FIRMWARE (px4 or ardupilot), HEIGHT_REF (relative, egm96 or wgs84), VERTICAL_DATUM of the site&apos;s heights (unknown, egm96 or wgs84) and GEOID (an EGM96 grid; empty: the system&apos;s), which absolute heights need; they are checked before anything is planned.
 
@@ -177,7 +177,7 @@ Outputs: the layers and report of Plan flights per drone (Zones, Sub-zones, Flig
 Run time: the view planning takes most of it (about 30 s for the sample campus).</source>
         <translation>运行完整的 OVP 流程：规划场地的优化视角，按无人机与电池规划分区、子分区和航线（与“按无人机规划航线”相同），然后写出航线的任务文件（与“导出任务”处理其航点相同）。
 
-场地、相机、视角、分区与航线参数：与“按无人机规划航线”相同（场地、MARGIN 和 MIN_AGL；CAMERA、GSD 或 DISTANCE、OVERLAP、TH 以及高级视角参数；DRONES 或自定义 ZONES、DRONE、TAKEOFF、ENDURANCE_MIN、RESERVE_MIN、SPEED、PHOTO_INTERVAL、SHOT_TIME、SUBZONE_AREA）。
+场地、相机、视角、分区与航线参数：与“按无人机规划航线”相同（场地、MARGIN、MIN_AGL 以及飞行区域 FLIGHT_AREA 和 EXTENT_BUFFER；CAMERA、GSD 或 DISTANCE、OVERLAP、TH 以及高级视角参数；DRONES 或自定义 ZONES、DRONE、TAKEOFF、ENDURANCE_MIN、RESERVE_MIN、SPEED、PHOTO_INTERVAL、SHOT_TIME、SUBZONE_AREA），其安全审核也相同：若某条航线距障碍物小于安全距离、低于最低离地高度或超出飞行区域，运行会在写入任何内容之前以错误终止。
 
 任务参数：与“导出任务”相同。FORMATS（kml、wpml、plan、wpl；留空：DRONE 与 CAMERA 可飞行的所有格式；视角的 CAMERA 即 DJI WPML 负载，因此 Custom 不生成 wpml）、FIRMWARE（px4 或 ardupilot）、HEIGHT_REF（relative、egm96 或 wgs84）、场地高度的 VERTICAL_DATUM（unknown、egm96 或 wgs84）以及 GEOID（EGM96 格网；留空：系统自带），绝对高度需要它们；它们在任何规划之前检查。
 
@@ -186,7 +186,7 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
 运行时间：大部分用于视角规划（示例校园约 30 秒）。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/fullpipeline.py" line="77"/>
+        <location filename="../processing/algorithms/fullpipeline.py" line="80"/>
         <source>Cancelled: no outputs were written.</source>
         <translation>已取消：未写入任何输出。</translation>
     </message>
@@ -288,20 +288,25 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
 <context>
     <name>PlanFlightsAlgorithm</name>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="448"/>
+        <location filename="../processing/algorithms/planflights.py" line="477"/>
         <source>Plan flights per drone</source>
         <translation>按无人机规划航线</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="451"/>
+        <location filename="../processing/algorithms/planflights.py" line="480"/>
         <source>Flights</source>
         <translation>航线</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="461"/>
+        <location filename="../processing/algorithms/planflights.py" line="548"/>
+        <source>Cancelled: no outputs were written.</source>
+        <translation>已取消：未写入任何输出。</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/planflights.py" line="490"/>
         <source>Plans the flights that take the optimised views of a site (OVP), per drone and per battery.
 
-Site and view inputs: the same as in Plan optimised views (the site, the safety margin and minimum height above ground, the camera, GSD or DISTANCE, OVERLAP, TH and the advanced view parameters); the views are planned first, as there.
+Site and view inputs: the same as in Plan optimised views (the site, the safety margin and minimum height above ground, the flight area FLIGHT_AREA and EXTENT_BUFFER, the camera, GSD or DISTANCE, OVERLAP, TH and the advanced view parameters); the views are planned first, as there. Flights stay inside the flight area.
 
 Zones: DRONES zones balanced by flight time (each view costs its shot plus the leg to its nearest neighbour), one per drone; or your own zone polygons (ZONES), which must not overlap and must cover every view (DRONES is then not used). Each zone is split into sub-zones of at most SUBZONE_AREA m2 of building footprint.
 
@@ -309,14 +314,16 @@ Flights: in each sub-zone the views are grouped into consistent sweeps and order
 
 Take-off: TAKEOFF is a point layer with one point for all zones or one per zone (in zone order); a point must lie on the site, on open ground outside the safe-flying zone. Empty: one is chosen per zone.
 
+Safety audit: before anything is written, every flight is sampled every 0.5 m and measured against the obstacles (the boxes, every DSM cell above the ground, the mesh); a sample closer than the margin, below the minimum height above ground or outside the flight area stops the run with an error. The log gives the audit in one line, the report its figures (safety).
+
 Drones: P4RTK (Phantom 4 RTK), M300 (Matrice 300 RTK), M350 (Matrice 350 RTK), M3E (Mavic 3 Enterprise), QUAD (a PX4/ArduPilot quadcopter).
 
-Outputs, in the site&apos;s projected metre CRS: Zones (zone, area_m2, drone, subzones, flights) and Sub-zones (zone, subzone, label, area_m2, building_area_m2), polygons; Flights, LineStringZ with absolute heights (zone, subzone, flight, drone, length_m, time_min, views); Waypoints, PointZ (zone, flight, sequence, action: takeoff, climb, transit, detour, photo, return or land, heading_deg, pitch_deg, view_id, z_m); the optimised views, PointZ as in Plan optimised views; an optional JSON report (the view report plus zones[] with take-off point, length, time, images and flights per zone). FLIGHT_COUNT is the number of flights.
+Outputs, in the site&apos;s projected metre CRS: Zones (zone, area_m2, drone, subzones, flights) and Sub-zones (zone, subzone, label, area_m2, building_area_m2), polygons; Flights, LineStringZ with absolute heights (zone, subzone, flight, drone, length_m, time_min, views); Waypoints, PointZ (zone, flight, sequence, action: takeoff, climb, transit, detour, photo, return or land, heading_deg, pitch_deg, view_id, z_m); the optimised views, PointZ as in Plan optimised views; an optional JSON report (the view report plus zones[] with take-off point, length, time, images and flights per zone, safety: the audit, and site: the obstacle model). FLIGHT_COUNT is the number of flights.
 
 Run time: the view planning takes most of it (about 30 s for the sample campus).</source>
         <translation>按无人机、按电池规划拍摄场地优化视角（OVP）的航线。
 
-场地与视角输入：与“规划优化视角”相同（场地、安全距离与最低离地高度、相机、GSD 或 DISTANCE、OVERLAP、TH 以及高级视角参数）；先按同样方式规划视角。
+场地与视角输入：与“规划优化视角”相同（场地、安全距离与最低离地高度、飞行区域 FLIGHT_AREA 与 EXTENT_BUFFER、相机、GSD 或 DISTANCE、OVERLAP、TH 以及高级视角参数）；先按同样方式规划视角。航线保持在飞行区域之内。
 
 分区：按飞行时间均衡划分 DRONES 个分区（每个视角的耗时为拍照时间加到最近邻视角的航段），每架无人机一个；或使用自定义分区多边形（ZONES），它们不得重叠且必须覆盖所有视角（此时不使用 DRONES）。每个分区再划分为建筑占地面积不超过 SUBZONE_AREA 平方米的子分区。
 
@@ -324,16 +331,13 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
 
 起飞：TAKEOFF 为点图层，所有分区共用一个点或每个分区一个点（按分区顺序）；点必须位于场地内、安全飞行区之外的空地上。留空：为每个分区自动选择。
 
+安全审核：在写入任何内容之前，每条航线每隔 0.5 米采样一次，并与障碍物（盒体、DSM 中每个高于地面的像元、网格）比较；若有采样点距障碍物小于安全距离、低于最低离地高度或位于飞行区域之外，运行以错误终止。日志以一行给出审核结果，报告给出其各项数据（safety）。
+
 无人机：P4RTK（Phantom 4 RTK）、M300（Matrice 300 RTK）、M350（Matrice 350 RTK）、M3E（Mavic 3 Enterprise）、QUAD（PX4/ArduPilot 四旋翼）。
 
-输出，位于场地的投影米制坐标系：分区（zone、area_m2、drone、subzones、flights）与子分区（zone、subzone、label、area_m2、building_area_m2），多边形；航线，带绝对高度的 LineStringZ（zone、subzone、flight、drone、length_m、time_min、views）；航点，PointZ（zone、flight、sequence、action：takeoff、climb、transit、detour、photo、return 或 land，heading_deg、pitch_deg、view_id、z_m）；优化视角，PointZ，与“规划优化视角”相同；可选的 JSON 报告（视角报告加上 zones[]，含每个分区的起飞点、长度、时间、影像与航线）。FLIGHT_COUNT 为航线数量。
+输出，位于场地的投影米制坐标系：分区（zone、area_m2、drone、subzones、flights）与子分区（zone、subzone、label、area_m2、building_area_m2），多边形；航线，带绝对高度的 LineStringZ（zone、subzone、flight、drone、length_m、time_min、views）；航点，PointZ（zone、flight、sequence、action：takeoff、climb、transit、detour、photo、return 或 land，heading_deg、pitch_deg、view_id、z_m）；优化视角，PointZ，与“规划优化视角”相同；可选的 JSON 报告（视角报告加上 zones[]，含每个分区的起飞点、长度、时间、影像与航线；safety：安全审核；site：障碍物模型）。FLIGHT_COUNT 为航线数量。
 
 运行时间：大部分用于视角规划（示例校园约 30 秒）。</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/planflights.py" line="511"/>
-        <source>Cancelled: no outputs were written.</source>
-        <translation>已取消：未写入任何输出。</translation>
     </message>
 </context>
 <context>
@@ -352,7 +356,7 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
         <location filename="../processing/algorithms/planviews.py" line="60"/>
         <source>Plans optimised views for photographing a site (OVP): the fewest camera stations that keep every part of the rough model reconstructable.
 
-Site inputs: the same as in Rough model and safe-flying zone (footprints with a height field, footprints with a DSM and DTM, a DSM alone, or a georeferenced mesh), with the same per-feature rule; the safety margin and minimum height above ground define the safe-flying zone that no view may enter.
+Site inputs: the same as in Rough model and safe-flying zone (footprints with a height field, footprints with a DSM and DTM, a DSM alone, or a georeferenced mesh), with the same per-feature rule; the safety margin and minimum height above ground define the safe-flying zone that no view may enter, and no view lies outside the flight area (FLIGHT_AREA, or the area the data covers less the margin; from footprints alone, within EXTENT_BUFFER, empty: the viewing distance + margin + 1 m, of them).
 
 Steps: model points are sampled on roofs, facades and the ground near the buildings (Poisson disk); each gets an initial view along its normal at the viewing distance, moved or tilted when it falls inside the safe-flying zone, above the maximum height, outside the gimbal range or behind an obstacle; the visibility of dense constraint points is ray-cast against the rough model; a two-step optimisation removes redundant views while every constraint point keeps a reconstructability h above TH (where the initial views reach it), then substitutes better neighbouring views.
 
@@ -362,12 +366,12 @@ GSD (m per pixel) sets the viewing distance; DISTANCE (m) overrides it. It must 
 
 Coverage levels I-VI are measured on independent evaluation points, a separate random sample that the optimiser never saw: I is h &gt;= TH, II &gt;= 0.75 TH, III &gt;= 0.5 TH, IV &gt;= 0.25 TH, V h &gt; 0, VI no pair of views sees the point. The log gives the level tables overall and per surface (roof, facade, ground), on the evaluation points and on the optimiser&apos;s constraint points.
 
-Outputs, PointZ with absolute heights in the site&apos;s projected metre CRS: Optimised views and Initial views (view_id, heading_deg clockwise from north, pitch_deg 0 at the horizon and -90 straight down, z_m, target: the model point aimed at); Model points and, optionally, Evaluation points (h, level, surface, building); an optional JSON report (counts, level tables, optimiser statistics, timings). VIEW_COUNT is the number of optimised views, LEVEL_I_PERCENT the share of evaluation points at level I.
+Outputs, PointZ with absolute heights in the site&apos;s projected metre CRS: Optimised views and Initial views (view_id, heading_deg clockwise from north, pitch_deg 0 at the horizon and -90 straight down, z_m, target: the model point aimed at); Model points and, optionally, Evaluation points (h, level, surface, building); an optional JSON report (counts, level tables, optimiser statistics, timings, the site&apos;s obstacle model). VIEW_COUNT is the number of optimised views, LEVEL_I_PERCENT the share of evaluation points at level I.
 
 Run time: about 30 s for the sample campus (18 buildings, P1 at 1 cm GSD); it grows with the photographed surface and with a finer GSD or a higher overlap.</source>
         <translation>为拍摄场地规划优化视角（OVP）：用最少的相机站点使粗略模型的每个部分都可重建。
 
-场地输入：与“粗略模型与安全飞行区”相同（带高度字段的建筑轮廓、建筑轮廓加 DSM 和 DTM、单独的 DSM，或经过地理配准的网格），逐要素规则也相同；安全距离和最低离地高度定义了任何视角都不得进入的安全飞行区。
+场地输入：与“粗略模型与安全飞行区”相同（带高度字段的建筑轮廓、建筑轮廓加 DSM 和 DTM、单独的 DSM，或经过地理配准的网格），逐要素规则也相同；安全距离和最低离地高度定义了任何视角都不得进入的安全飞行区，且任何视角都不会位于飞行区域之外（FLIGHT_AREA，或数据覆盖范围减去安全距离；仅有建筑轮廓时，为距轮廓 EXTENT_BUFFER 以内，留空：观测距离 + 安全距离 + 1 米）。
 
 步骤：在屋顶、立面和建筑附近的地面上采样模型点（泊松圆盘）；每个模型点沿其法线在观测距离处得到一个初始视角，若该视角位于安全飞行区内、高于最大高度、超出云台范围或被遮挡，则移动或倾斜视角；对粗略模型进行光线投射，计算密集约束点的可见性；两步优化先删除冗余视角，同时保证每个约束点的可重建性 h 高于 TH（在初始视角能达到的范围内），再替换为更好的相邻视角。
 
@@ -377,77 +381,77 @@ GSD（米/像素）决定观测距离；DISTANCE（米）会覆盖它。观测�
 
 覆盖等级 I-VI 在独立的评估点上测量，这些点是优化器从未使用过的另一组随机样本：I 为 h &gt;= TH，II 为 &gt;= 0.75 TH，III 为 &gt;= 0.5 TH，IV 为 &gt;= 0.25 TH，V 为 h &gt; 0，VI 为没有任何一对视角看到该点。日志给出评估点和优化器约束点上的等级表，包括总体和按表面（屋顶、立面、地面）的统计。
 
-输出均为 PointZ，采用场地的米制投影坐标参考系和绝对高程：优化视角和初始视角（view_id、自北顺时针的 heading_deg、pitch_deg（水平为 0，垂直向下为 -90）、z_m、target：所对准的模型点）；模型点以及可选的评估点（h、level、surface、building）；可选的 JSON 报告（数量、等级表、优化器统计、耗时）。VIEW_COUNT 为优化视角数量，LEVEL_I_PERCENT 为评估点中 I 级所占百分比。
+输出均为 PointZ，采用场地的米制投影坐标参考系和绝对高程：优化视角和初始视角（view_id、自北顺时针的 heading_deg、pitch_deg（水平为 0，垂直向下为 -90）、z_m、target：所对准的模型点）；模型点以及可选的评估点（h、level、surface、building）；可选的 JSON 报告（数量、等级表、优化器统计、耗时、场地的障碍物模型）。VIEW_COUNT 为优化视角数量，LEVEL_I_PERCENT 为评估点中 I 级所占百分比。
 
 运行时间：示例校园（18 栋建筑，P1，1 厘米 GSD）约 30 秒；随拍摄表面增大、GSD 变细或重叠度提高而增加。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="137"/>
+        <location filename="../processing/algorithms/planviews.py" line="141"/>
         <source>Number of optimised views</source>
         <translation>优化视角数量</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="106"/>
+        <location filename="../processing/algorithms/planviews.py" line="110"/>
         <source>Optimised views</source>
         <translation>优化视角</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="109"/>
+        <location filename="../processing/algorithms/planviews.py" line="113"/>
         <source>Initial views</source>
         <translation>初始视角</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="114"/>
+        <location filename="../processing/algorithms/planviews.py" line="118"/>
         <source>Model points</source>
         <translation>模型点</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="119"/>
+        <location filename="../processing/algorithms/planviews.py" line="123"/>
         <source>Evaluation points</source>
         <translation>评估点</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="128"/>
+        <location filename="../processing/algorithms/planviews.py" line="132"/>
         <source>Report</source>
         <translation>报告</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="128"/>
+        <location filename="../processing/algorithms/planviews.py" line="132"/>
         <source>JSON files (*.json)</source>
         <translation>JSON 文件 (*.json)</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="138"/>
+        <location filename="../processing/algorithms/planviews.py" line="142"/>
         <source>Evaluation points at level I (%)</source>
         <translation>I 级评估点比例（%）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="146"/>
+        <location filename="../processing/algorithms/planviews.py" line="150"/>
         <source>Cancelled: no outputs were written.</source>
         <translation>已取消：未写入任何输出。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="195"/>
+        <location filename="../processing/algorithms/planviews.py" line="203"/>
         <source>{0} optimised views of {1} initial views ({2}, GSD {3} cm at {4} m).</source>
         <translation>{1} 个初始视角中保留 {0} 个优化视角（{2}，{4} 米处 GSD 为 {3} 厘米）。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="202"/>
+        <location filename="../processing/algorithms/planviews.py" line="210"/>
         <source>{0} of {1} constraint points cannot be reconstructed even by all initial views; the optimiser ignored them.</source>
         <translation>{1} 个约束点中有 {0} 个即使使用全部初始视角也无法重建；优化器已忽略这些点。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="208"/>
+        <location filename="../processing/algorithms/planviews.py" line="216"/>
         <source>Coverage levels on {0} independent evaluation points (level I: h &gt;= {1}):</source>
         <translation>{0} 个独立评估点上的覆盖等级（I 级：h &gt;= {1}）：</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="216"/>
+        <location filename="../processing/algorithms/planviews.py" line="224"/>
         <source>Levels on the optimiser&apos;s {0} constraint points:</source>
         <translation>优化器 {0} 个约束点上的等级：</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="222"/>
+        <location filename="../processing/algorithms/planviews.py" line="230"/>
         <source>Timings (s): {0}.</source>
         <translation>耗时（秒）：{0}。</translation>
     </message>
@@ -465,6 +469,41 @@ GSD（米/像素）决定观测距离；DISTANCE（米）会覆盖它。观测�
         <translation>场地</translation>
     </message>
     <message>
+        <location filename="../processing/algorithms/roughmodel.py" line="107"/>
+        <source>Number of buildings</source>
+        <translation>建筑物数量</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/roughmodel.py" line="88"/>
+        <source>Buildings</source>
+        <translation>建筑物</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/roughmodel.py" line="93"/>
+        <source>Safe-flying zone</source>
+        <translation>安全飞行区</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/roughmodel.py" line="98"/>
+        <source>Rough model mesh</source>
+        <translation>粗略模型网格</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/roughmodel.py" line="98"/>
+        <source>PLY files (*.ply)</source>
+        <translation>PLY 文件 (*.ply)</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/roughmodel.py" line="111"/>
+        <source>Cancelled: no outputs were written.</source>
+        <translation>已取消：未写入任何输出。</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/roughmodel.py" line="144"/>
+        <source>Mesh written in local coordinates: add the origin {0}, {1}, {2} of {3}.</source>
+        <translation>网格以局部坐标写出：请加上 {3} 中的原点 {0}, {1}, {2}。</translation>
+    </message>
+    <message>
         <location filename="../processing/algorithms/roughmodel.py" line="50"/>
         <source>Builds the rough model of a site (paper section 3.1) and its safe-flying zone (section 3.2), the volume a flight must stay out of.
 
@@ -474,7 +513,9 @@ Height field: empty detects a common name (height, building:height, ...); a stor
 
 Per-feature rule: a footprint without a usable polygon is skipped; a footprint whose height cannot be found (missing or non-positive attribute, or too few valid DSM cells) gets the default height when one is given and is skipped otherwise; invalid rings are repaired. Each case is reported as a warning with a count and the first feature ids. An empty layer, a layer without CRS, no height at all or rasters that miss the footprints stop the algorithm with an error.
 
-Outputs: Buildings (footprints with feature_id, the input feature id or an object id, height_m above ground, ground_m and top_m in the vertical datum of the inputs, tiers, source); Safe-flying zone (plan polygons with building, bottom_m, top_m, margin_m, margin_v_m: the model dilated by the margin, plus everything below the minimum height above ground); both in the site&apos;s projected metre CRS (the input&apos;s, or its UTM zone). Mesh (optional): the rough model as PLY in local coordinates; the log gives the origin to add.</source>
+Obstacles and flight area: flights keep the safety margin from more than the rough model: every DSM cell above the ground (trees, masts, buildings missing from the footprints) and the mesh are obstacles too. They stay inside the area the data covers (the DSM&apos;s cells, the mesh&apos;s footprint or, from footprints alone, the footprints buffered by EXTENT_BUFFER; empty: the viewing distance + margin + 1 m, here that of the P1 at 1 cm GSD) less the margin, or inside FLIGHT_AREA, your polygons in any CRS. Where FLIGHT_AREA reaches beyond the data, flights keep the minimum height above ground above the highest known obstacle within 50 m. The log warns of what is unknown.
+
+Outputs: Buildings (footprints with feature_id, the input feature id or an object id, height_m above ground, ground_m and top_m in the vertical datum of the inputs, tiers, source); Safe-flying zone (plan polygons with building, bottom_m, top_m, margin_m, margin_v_m: the model dilated by the margin, plus everything below the minimum height above ground; the DSM or mesh obstacles in 5 m bands of height, with an empty building); both in the site&apos;s projected metre CRS (the input&apos;s, or its UTM zone). Mesh (optional): the rough model as PLY in local coordinates; the log gives the origin to add.</source>
         <translation>构建场地的粗略模型（论文第 3.1 节）及其安全飞行区（第 3.2 节），即航线必须避开的空间。
 
 输入（任选其一）：带高度字段的建筑轮廓多边形（盒体）；建筑轮廓加 DSM 及可选的 DTM（屋顶高度与地面取自栅格；启用“分层”时，屋顶有多个明显高度层的轮廓会生成叠置的盒体）；单独的 DSM（高度场表面，高出地面的区域成为对象）；或网格（OBJ、PLY、GLB/glTF、STL），通过坐标参考系和原点 X,Y,Z 或 ContextCapture 的 metadata.xml 进行地理配准。建筑轮廓与网格不能同时使用。
@@ -483,130 +524,112 @@ Outputs: Buildings (footprints with feature_id, the input feature id or an objec
 
 逐要素规则：没有可用多边形的轮廓会被跳过；找不到高度的轮廓（属性缺失或非正值，或有效 DSM 像元过少）在给定默认高度时使用默认高度，否则跳过；无效的环会被修复。每种情况都以警告形式报告数量及前几个要素 ID。图层为空、图层没有坐标参考系、完全没有高度或栅格未覆盖建筑轮廓时，算法以错误终止。
 
-输出：建筑物（轮廓，含 feature_id（输入要素 ID 或对象 ID）、离地高度 height_m、输入高程基准下的 ground_m 和 top_m、tiers、source）；安全飞行区（平面多边形，含 building、bottom_m、top_m、margin_m、margin_v_m：按安全距离膨胀后的模型，加上低于最低离地飞行高度的全部空间）；两者均采用场地的米制投影坐标参考系（输入本身的，或其 UTM 分带）。网格（可选）：以局部坐标写出的 PLY 粗略模型；日志给出需加上的原点。</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/roughmodel.py" line="97"/>
-        <source>Number of buildings</source>
-        <translation>建筑物数量</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/roughmodel.py" line="78"/>
-        <source>Buildings</source>
-        <translation>建筑物</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/roughmodel.py" line="83"/>
-        <source>Safe-flying zone</source>
-        <translation>安全飞行区</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/roughmodel.py" line="88"/>
-        <source>Rough model mesh</source>
-        <translation>粗略模型网格</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/roughmodel.py" line="88"/>
-        <source>PLY files (*.ply)</source>
-        <translation>PLY 文件 (*.ply)</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/roughmodel.py" line="101"/>
-        <source>Cancelled: no outputs were written.</source>
-        <translation>已取消：未写入任何输出。</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/roughmodel.py" line="133"/>
-        <source>Mesh written in local coordinates: add the origin {0}, {1}, {2} of {3}.</source>
-        <translation>网格以局部坐标写出：请加上 {3} 中的原点 {0}, {1}, {2}。</translation>
+障碍物与飞行区域：航线与之保持安全距离的不只是粗略模型：DSM 中每个高于地面的像元（树木、桅杆、建筑轮廓中缺失的建筑）以及网格同样是障碍物。航线保持在数据覆盖范围（DSM 的像元、网格的平面范围，或仅有建筑轮廓时，按 EXTENT_BUFFER 缓冲后的建筑轮廓；留空：观测距离 + 安全距离 + 1 米，此处为 P1 在 1 厘米 GSD 下的观测距离）减去安全距离之内，或保持在 FLIGHT_AREA（任意坐标系下的自定义多边形）之内。FLIGHT_AREA 超出数据范围之处，航线在 50 米内已知最高障碍物之上保持最低离地高度。日志会警告哪些信息未知。
+
+输出：建筑物（轮廓，含 feature_id（输入要素 ID 或对象 ID）、离地高度 height_m、输入高程基准下的 ground_m 和 top_m、tiers、source）；安全飞行区（平面多边形，含 building、bottom_m、top_m、margin_m、margin_v_m：按安全距离膨胀后的模型，加上低于最低离地飞行高度的全部空间；DSM 或网格障碍物按 5 米高度分段，building 为空）；两者均采用场地的米制投影坐标参考系（输入本身的，或其 UTM 分带）。网格（可选）：以局部坐标写出的 PLY 粗略模型；日志给出需加上的原点。</translation>
     </message>
 </context>
 <context>
     <name>SiteParameters</name>
     <message>
-        <location filename="../processing/site_params.py" line="82"/>
+        <location filename="../processing/site_params.py" line="101"/>
         <source>Building footprints</source>
         <translation>建筑轮廓</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="87"/>
+        <location filename="../processing/site_params.py" line="106"/>
         <source>Height field (empty: detect)</source>
         <translation>高度字段（留空：自动识别）</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="95"/>
+        <location filename="../processing/site_params.py" line="114"/>
         <source>Default height for footprints without one (m; empty: skip them)</source>
         <translation>无高度轮廓的默认高度（米；留空：跳过这些轮廓）</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="104"/>
+        <location filename="../processing/site_params.py" line="123"/>
         <source>Storey height for storey fields (m)</source>
         <translation>楼层字段的层高（米）</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="113"/>
+        <location filename="../processing/site_params.py" line="132"/>
         <source>Digital surface model (DSM)</source>
         <translation>数字表面模型（DSM）</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="118"/>
+        <location filename="../processing/site_params.py" line="137"/>
         <source>Digital terrain model (DTM)</source>
         <translation>数字地形模型（DTM）</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="123"/>
+        <location filename="../processing/site_params.py" line="142"/>
         <source>Tiers: split multi-level roofs (needs a DSM)</source>
         <translation>分层：拆分多级屋顶（需要 DSM）</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="128"/>
+        <location filename="../processing/site_params.py" line="147"/>
         <source>Mesh (OBJ, PLY, GLB, glTF, STL)</source>
         <translation>网格（OBJ、PLY、GLB、glTF、STL）</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="128"/>
+        <location filename="../processing/site_params.py" line="147"/>
         <source>Meshes (*.obj *.ply *.glb *.gltf *.stl)</source>
         <translation>网格文件 (*.obj *.ply *.glb *.gltf *.stl)</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="137"/>
+        <location filename="../processing/site_params.py" line="156"/>
         <source>Mesh CRS</source>
         <translation>网格坐标参考系</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="140"/>
+        <location filename="../processing/site_params.py" line="159"/>
         <source>Mesh origin X,Y,Z (in the mesh CRS)</source>
         <translation>网格原点 X,Y,Z（网格坐标参考系中）</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="145"/>
+        <location filename="../processing/site_params.py" line="164"/>
         <source>Mesh metadata.xml (ContextCapture SRS and origin)</source>
         <translation>网格 metadata.xml（ContextCapture 的 SRS 与原点）</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="145"/>
+        <location filename="../processing/site_params.py" line="164"/>
         <source>Metadata (*.xml)</source>
         <translation>元数据 (*.xml)</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="154"/>
+        <location filename="../processing/site_params.py" line="173"/>
         <source>Safety margin around the model (m)</source>
         <translation>模型周围的安全距离（米）</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="163"/>
+        <location filename="../processing/site_params.py" line="182"/>
         <source>Minimum flying height above ground (m)</source>
         <translation>最低离地飞行高度（米）</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="245"/>
+        <location filename="../processing/site_params.py" line="359"/>
         <source>{0} model with {1} buildings, heights {2}-{3} m (median {4} m).</source>
         <translation>{0} 模型，含 {1} 栋建筑，高度 {2}-{3} 米（中位数 {4} 米）。</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="251"/>
+        <location filename="../processing/site_params.py" line="365"/>
         <source>{0} model without buildings.</source>
         <translation>{0} 模型，无建筑。</translation>
+    </message>
+    <message>
+        <location filename="../processing/site_params.py" line="191"/>
+        <source>Allowed flight area (optional)</source>
+        <translation>允许飞行区域（可选）</translation>
+    </message>
+    <message>
+        <location filename="../processing/site_params.py" line="199"/>
+        <source>Polygons that flights stay inside, instead of the area the data covers less the safety margin. Where the flight area reaches beyond the data, flights keep the minimum height above ground above the highest known obstacle within 50 m.</source>
+        <translation>航线保持在其内的多边形，取代数据覆盖范围减去安全距离的区域。飞行区域超出数据范围之处，航线在 50 米内已知最高障碍物之上保持最低离地高度。</translation>
+    </message>
+    <message>
+        <location filename="../processing/site_params.py" line="206"/>
+        <source>Without a DSM or mesh, flights stay within this distance of the footprints (m; empty: the viewing distance + margin + 1 m)</source>
+        <translation>无 DSM 或网格时，航线与建筑轮廓保持在此距离以内（米；留空：观测距离 + 安全距离 + 1 米）</translation>
     </message>
 </context>
 <context>
@@ -622,10 +645,30 @@ Outputs: Buildings (footprints with feature_id, the input feature id or an objec
         <translation>航线</translation>
     </message>
     <message>
+        <location filename="../processing/algorithms/trajectories.py" line="99"/>
+        <source>Views (points with heading_deg and pitch_deg)</source>
+        <translation>视角（带 heading_deg 和 pitch_deg 的点）</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/trajectories.py" line="106"/>
+        <source>Zones (polygons, e.g. from Zones and sub-zones; empty: automatic)</source>
+        <translation>分区（多边形，例如来自“无人机分区与子分区”；留空：自动）</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/trajectories.py" line="114"/>
+        <source>Cancelled: no outputs were written.</source>
+        <translation>已取消：未写入任何输出。</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/trajectories.py" line="138"/>
+        <source>{0} views to fly.</source>
+        <translation>需飞行 {0} 个视角。</translation>
+    </message>
+    <message>
         <location filename="../processing/algorithms/trajectories.py" line="47"/>
         <source>Plans the flights that take given views (OVP), per zone and per battery, without planning views: the views are flown as they are.
 
-Site inputs: the same as in Rough model and safe-flying zone; the flights avoid its safe-flying zone (the safety margin and minimum height above ground).
+Site inputs: the same as in Rough model and safe-flying zone; the flights avoid its safe-flying zone (the safety margin and minimum height above ground) and stay inside the flight area (FLIGHT_AREA, or the area the data covers less the margin; from footprints alone, within EXTENT_BUFFER of them, empty: the viewing distance + margin + 1 m, where the viewing distance is that of the P1 at 1 cm GSD or, when a view lies farther from the footprints, that view&apos;s).
 
 VIEWS: the Optimised views layer of Plan optimised views or Plan flights per drone (points with Z, the absolute height, or a z_m field; heading_deg clockwise from north; pitch_deg, negative down; view_id, kept in the waypoints), in any CRS.
 
@@ -635,12 +678,14 @@ Flights: in each sub-zone the views are grouped into consistent sweeps and order
 
 Take-off: TAKEOFF is a point layer with one point for all zones or one per zone (in zone order); a point must lie on the site, on open ground outside the safe-flying zone. Empty: one is chosen per zone.
 
+Safety audit: before anything is written, every flight is sampled every 0.5 m and measured against the obstacles (the boxes, every DSM cell above the ground, the mesh); a sample closer than the margin, below the minimum height above ground or outside the flight area stops the run with an error. The log gives the audit in one line, the report its figures (safety).
+
 Drones: P4RTK (Phantom 4 RTK), M300 (Matrice 300 RTK), M350 (Matrice 350 RTK), M3E (Mavic 3 Enterprise), QUAD (a PX4/ArduPilot quadcopter).
 
-Outputs, in the site&apos;s projected metre CRS: Flights, LineStringZ with absolute heights (zone, subzone, flight, drone, length_m, time_min, views); Waypoints, PointZ (zone, flight, sequence, action: takeoff, climb, transit, detour, photo, return or land, heading_deg, pitch_deg, view_id: the view&apos;s view_id or -1, z_m), the input of Export missions; an optional JSON report (zones[] with take-off point, length, time, images and flights per zone, the separation between drones, timings). FLIGHT_COUNT is the number of flights.</source>
+Outputs, in the site&apos;s projected metre CRS: Flights, LineStringZ with absolute heights (zone, subzone, flight, drone, length_m, time_min, views); Waypoints, PointZ (zone, flight, sequence, action: takeoff, climb, transit, detour, photo, return or land, heading_deg, pitch_deg, view_id: the view&apos;s view_id or -1, z_m), the input of Export missions; an optional JSON report (zones[] with take-off point, length, time, images and flights per zone, the separation between drones, safety: the audit, site: the obstacle model, timings). FLIGHT_COUNT is the number of flights.</source>
         <translation>按分区、按电池规划拍摄给定视角（OVP）的航线，不规划视角：视角按原样飞行。
 
-场地输入：与“粗略模型与安全飞行区”相同；航线避开其安全飞行区（安全距离与最低离地高度）。
+场地输入：与“粗略模型与安全飞行区”相同；航线避开其安全飞行区（安全距离与最低离地高度），并保持在飞行区域之内（FLIGHT_AREA，或数据覆盖范围减去安全距离；仅有建筑轮廓时，为距轮廓 EXTENT_BUFFER 以内，留空：观测距离 + 安全距离 + 1 米，其中观测距离为 P1 在 1 厘米 GSD 下的观测距离，若有视角离建筑轮廓更远，则为该视角的距离）。
 
 VIEWS：“规划优化视角”或“按无人机规划航线”的优化视角图层（带 Z 的点，Z 为绝对高度，或带 z_m 字段；heading_deg 自正北顺时针；pitch_deg，向下为负；view_id，保留在航点中），可为任意坐标系。
 
@@ -650,29 +695,11 @@ VIEWS：“规划优化视角”或“按无人机规划航线”的优化视角
 
 起飞：TAKEOFF 为点图层，所有分区共用一个点或每个分区一个点（按分区顺序）；点必须位于场地内、安全飞行区之外的空地上。留空：为每个分区自动选择。
 
+安全审核：在写入任何内容之前，每条航线每隔 0.5 米采样一次，并与障碍物（盒体、DSM 中每个高于地面的像元、网格）比较；若有采样点距障碍物小于安全距离、低于最低离地高度或位于飞行区域之外，运行以错误终止。日志以一行给出审核结果，报告给出其各项数据（safety）。
+
 无人机：P4RTK（Phantom 4 RTK）、M300（Matrice 300 RTK）、M350（Matrice 350 RTK）、M3E（Mavic 3 Enterprise）、QUAD（PX4/ArduPilot 四旋翼）。
 
-输出，位于场地的投影米制坐标系：航线，带绝对高度的 LineStringZ（zone、subzone、flight、drone、length_m、time_min、views）；航点，PointZ（zone、flight、sequence、action：takeoff、climb、transit、detour、photo、return 或 land，heading_deg、pitch_deg、view_id：视角的 view_id 或 -1，z_m），即“导出任务”的输入；可选的 JSON 报告（zones[]，含每个分区的起飞点、长度、时间、影像与航线，无人机之间的间距，耗时）。FLIGHT_COUNT 为航线数量。</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/trajectories.py" line="89"/>
-        <source>Views (points with heading_deg and pitch_deg)</source>
-        <translation>视角（带 heading_deg 和 pitch_deg 的点）</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/trajectories.py" line="96"/>
-        <source>Zones (polygons, e.g. from Zones and sub-zones; empty: automatic)</source>
-        <translation>分区（多边形，例如来自“无人机分区与子分区”；留空：自动）</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/trajectories.py" line="104"/>
-        <source>Cancelled: no outputs were written.</source>
-        <translation>已取消：未写入任何输出。</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/trajectories.py" line="124"/>
-        <source>{0} views to fly.</source>
-        <translation>需飞行 {0} 个视角。</translation>
+输出，位于场地的投影米制坐标系：航线，带绝对高度的 LineStringZ（zone、subzone、flight、drone、length_m、time_min、views）；航点，PointZ（zone、flight、sequence、action：takeoff、climb、transit、detour、photo、return 或 land，heading_deg、pitch_deg、view_id：视角的 view_id 或 -1，z_m），即“导出任务”的输入；可选的 JSON 报告（zones[]，含每个分区的起飞点、长度、时间、影像与航线，无人机之间的间距，safety：安全审核，site：障碍物模型，耗时）。FLIGHT_COUNT 为航线数量。</translation>
     </message>
 </context>
 <context>
@@ -789,7 +816,7 @@ VIEWS：“规划优化视角”或“按无人机规划航线”的优化视角
         <location filename="../processing/algorithms/zones.py" line="122"/>
         <source>Splits a site into one zone per drone and each zone into sub-zones, for the optimised views of Plan optimised views (OVP). The zones are the ones Plan flights per drone would make; give them to Plan trajectories as its zones.
 
-Site inputs: the same as in Rough model and safe-flying zone. The site gives the extent that the zones partition and the building footprints that size the sub-zones.
+Site inputs: the same as in Rough model and safe-flying zone. The site gives the extent that the zones partition and the building footprints that size the sub-zones; FLIGHT_AREA does not change the zones (the flights in them stay inside it).
 
 VIEWS: the Optimised views layer of Plan optimised views or Plan flights per drone (points with Z, the absolute height, or a z_m field; heading_deg clockwise from north; pitch_deg, negative down), in any CRS.
 
@@ -800,7 +827,7 @@ Drones: P4RTK (Phantom 4 RTK), M300 (Matrice 300 RTK), M350 (Matrice 350 RTK), M
 Outputs, in the site&apos;s projected metre CRS: Zones (zone, area_m2, drone, subzones, flights: 0 as no flights are planned here, views, work_min, building_area_m2) and Sub-zones (zone, subzone, label, area_m2, building_area_m2, views, work_min), polygons that do not overlap; Views with zones, PointZ: the views with view_id, heading_deg, pitch_deg, z_m and target as read, plus zone and subzone. ZONE_COUNT is the number of zones.</source>
         <translation>为“规划优化视角”（OVP）得到的优化视角，将场地划分为每架无人机一个分区，并把每个分区划分为子分区。这些分区与“按无人机规划航线”所生成的相同；可将其作为分区交给“规划视角航线”。
 
-场地输入：与“粗略模型与安全飞行区”相同。场地给出分区所划分的范围，以及决定子分区大小的建筑占地。
+场地输入：与“粗略模型与安全飞行区”相同。场地给出分区所划分的范围，以及决定子分区大小的建筑占地；FLIGHT_AREA 不改变分区（分区内的航线保持在其内）。
 
 VIEWS：“规划优化视角”或“按无人机规划航线”的优化视角图层（带 Z 的点，Z 为绝对高度，或带 z_m 字段；heading_deg 自正北顺时针；pitch_deg，向下为负），可为任意坐标系。
 
@@ -811,27 +838,27 @@ VIEWS：“规划优化视角”或“按无人机规划航线”的优化视角
 输出，位于场地的投影米制坐标系：分区（zone、area_m2、drone、subzones、flights：0，此处未规划航线、views、work_min、building_area_m2）与子分区（zone、subzone、label、area_m2、building_area_m2、views、work_min），互不重叠的多边形；带分区的视角，PointZ：读入的视角及其 view_id、heading_deg、pitch_deg、z_m 和 target，另加 zone 与 subzone。ZONE_COUNT 为分区数量。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/zones.py" line="153"/>
+        <location filename="../processing/algorithms/zones.py" line="154"/>
         <source>Views (points with heading_deg and pitch_deg)</source>
         <translation>视角（带 heading_deg 和 pitch_deg 的点）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/zones.py" line="162"/>
+        <location filename="../processing/algorithms/zones.py" line="163"/>
         <source>Views with zones</source>
         <translation>带分区的视角</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/zones.py" line="167"/>
+        <location filename="../processing/algorithms/zones.py" line="168"/>
         <source>Number of zones</source>
         <translation>分区数量</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/zones.py" line="171"/>
+        <location filename="../processing/algorithms/zones.py" line="172"/>
         <source>Cancelled: no outputs were written.</source>
         <translation>已取消：未写入任何输出。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/zones.py" line="192"/>
+        <location filename="../processing/algorithms/zones.py" line="195"/>
         <source>Zone {0}: {1} m2, {2} views, {3} min of flight for the views, {4} sub-zones.</source>
         <translation>分区 {0}：{1} 平方米，{2} 个视角，视角飞行 {3} 分钟，{4} 个子分区。</translation>
     </message>

@@ -33,7 +33,7 @@ from ..compat import (
     WKB_POINTZ,
     set_advanced,
 )
-from ..site_params import SiteParameterNames, SiteParameters
+from ..site_params import SiteParameterNames, SiteParameters, obstacles_summary, site_report
 from ..view_params import (
     ViewParameterNames,
     ViewParameters,
@@ -104,9 +104,11 @@ class PlannedSite:
     timings: dict
 
     def report(self) -> dict:
-        """The JSON report: the view report plus ``zones[]``, timings of both."""
+        """The JSON report: the view report plus ``zones[]``, ``safety`` (the audit) and
+        ``site`` (its obstacle model), timings of both."""
         report = dict(self.view_plan.report)
         report.update(self.fplan.report)
+        report["site"] = site_report(self.site)
         report["timings_s"] = {**self.view_plan.report["timings_s"], **self.timings}
         return report
 
@@ -352,9 +354,12 @@ class FlightParameters(FlightParameterNames):
         prog = qgis_io.progress_for(feedback).sub(0.0, end)
         timings = {}
         t = time.perf_counter()
-        site = build_site(inputs, site_options, progress=prog.sub(0.0, 0.05))
+        site = build_site(
+            inputs, site_options, progress=prog.sub(0.0, 0.05), view_distance=view_options.resolved_distance()
+        )
         timings["rough_model"] = round(time.perf_counter() - t, 3)
         site_params.report_model(site.model, feedback)
+        site_params.report_obstacles(site, feedback)
         zones, takeoffs = self.zones_and_takeoffs(parameters, context, feedback, site, settings["n_drones"])
         options = FlightPlanOptions(
             **settings, user_zones=zones, takeoffs=takeoffs, seed=view_options.seed
@@ -368,6 +373,10 @@ class FlightParameters(FlightParameterNames):
         t = time.perf_counter()
         fplan = plan_flights(site, plan.views, options, progress=prog.sub(0.95, 1.0))
         timings["flights"] = round(time.perf_counter() - t, 3)
+        t = time.perf_counter()
+        # the safety audit, before anything is written: a violation ends the run here
+        self.audit(site, fplan, feedback, plan)
+        timings["safety_audit"] = round(time.perf_counter() - t, 3)
         if fplan.views is not None:
             # views moved to keep the drones apart: the layers and levels are of the flown views
             from ...core.planviews import reevaluate
@@ -377,6 +386,26 @@ class FlightParameters(FlightParameterNames):
         if feedback.isCanceled():
             raise Cancelled()
         return PlannedSite(site, plan, options, fplan, timings)
+
+    def audit(self, site, fplan, feedback, view_plan=None) -> dict:
+        """The safety audit of the flights, as the ``ovp`` command line runs it: into
+        ``fplan.report["safety"]`` (with ``extent``, what the data extent cost the views of
+        ``view_plan``, when given), its line to the log; raises ``SafetyError`` when it fails."""
+        from ...core.audit import audit_flights, audit_line, check_audit, extent_effect
+
+        safety = audit_flights(site.zone, fplan.flights)
+        if view_plan is not None:
+            safety["extent"] = extent_effect(site.zone, view_plan)
+        if safety.get("obstacles") is not None:
+            safety["obstacles"] = obstacles_summary(site.obstacles)
+        fplan.report["safety"] = safety
+        line = audit_line(safety)
+        if safety["ok"]:
+            feedback.pushInfo(line)
+        else:
+            feedback.pushWarning(line)
+        check_audit(safety)
+        return safety
 
     def layers(self, site, views, fplan, drone_name: str, names, view_ids=None) -> dict:
         """The core layers of ``names`` (of :attr:`FLIGHT_SINKS`): ``{name: (Layer, wkb type)}``.
@@ -462,8 +491,10 @@ class PlanFlightsAlgorithm(SiteParameterNames, ViewParameterNames, FlightParamet
             "Plans the flights that take the optimised views of a site (OVP), per drone and per "
             "battery.\n\n"
             "Site and view inputs: the same as in Plan optimised views (the site, the safety "
-            "margin and minimum height above ground, the camera, GSD or DISTANCE, OVERLAP, TH "
-            "and the advanced view parameters); the views are planned first, as there.\n\n"
+            "margin and minimum height above ground, the flight area FLIGHT_AREA and "
+            "EXTENT_BUFFER, the camera, GSD or DISTANCE, OVERLAP, TH and the advanced view "
+            "parameters); the views are planned first, as there. Flights stay inside the flight "
+            "area.\n\n"
             "Zones: DRONES zones balanced by flight time (each view costs its shot plus the leg "
             "to its nearest neighbour), one per drone; or your own zone polygons (ZONES), which "
             "must not overlap and must cover every view (DRONES is then not used). Each zone is "
@@ -484,6 +515,11 @@ class PlanFlightsAlgorithm(SiteParameterNames, ViewParameterNames, FlightParamet
             "Take-off: TAKEOFF is a point layer with one point for all zones or one per zone (in "
             "zone order); a point must lie on the site, on open ground outside the safe-flying "
             "zone. Empty: one is chosen per zone.\n\n"
+            "Safety audit: before anything is written, every flight is sampled every 0.5 m and "
+            "measured against the obstacles (the boxes, every DSM cell above the ground, the "
+            "mesh); a sample closer than the margin, below the minimum height above ground or "
+            "outside the flight area stops the run with an error. The log gives the audit in "
+            "one line, the report its figures (safety).\n\n"
             "Drones: P4RTK (Phantom 4 RTK), M300 (Matrice 300 RTK), M350 (Matrice 350 RTK), M3E "
             "(Mavic 3 Enterprise), QUAD (a PX4/ArduPilot quadcopter).\n\n"
             "Outputs, in the site's projected metre CRS: Zones (zone, area_m2, drone, subzones, "
@@ -493,7 +529,8 @@ class PlanFlightsAlgorithm(SiteParameterNames, ViewParameterNames, FlightParamet
             "takeoff, climb, transit, detour, photo, return or land, heading_deg, pitch_deg, "
             "view_id, z_m); the optimised views, PointZ as in Plan optimised views; an optional "
             "JSON report (the view report plus zones[] with take-off point, length, time, "
-            "images and flights per zone). FLIGHT_COUNT is the number of flights.\n\n"
+            "images and flights per zone, safety: the audit, and site: the obstacle model). "
+            "FLIGHT_COUNT is the number of flights.\n\n"
             "Run time: the view planning takes most of it (about 30 s for the sample campus)."
         )
 

@@ -7,10 +7,10 @@ import time
 
 from qgis.core import QgsProcessingException, QgsProcessingParameterFeatureSource
 
-from ...core.errors import Cancelled
+from ...core.errors import Cancelled, InputError
 from .. import qgis_io
 from ..compat import SOURCE_VECTOR_POINT
-from ..site_params import SiteParameterNames, SiteParameters
+from ..site_params import SiteParameterNames, SiteParameters, site_report
 from .base import OvpAlgorithm
 from .planflights import FlightParameterNames, FlightParameters
 
@@ -48,7 +48,11 @@ class TrajectoriesAlgorithm(SiteParameterNames, FlightParameterNames, OvpAlgorit
             "Plans the flights that take given views (OVP), per zone and per battery, without "
             "planning views: the views are flown as they are.\n\n"
             "Site inputs: the same as in Rough model and safe-flying zone; the flights avoid its "
-            "safe-flying zone (the safety margin and minimum height above ground).\n\n"
+            "safe-flying zone (the safety margin and minimum height above ground) and stay "
+            "inside the flight area (FLIGHT_AREA, or the area the data covers less the margin; "
+            "from footprints alone, within EXTENT_BUFFER of them, empty: the viewing distance + "
+            "margin + 1 m, where the viewing distance is that of the P1 at 1 cm GSD or, when a "
+            "view lies farther from the footprints, that view's).\n\n"
             "VIEWS: the Optimised views layer of Plan optimised views or Plan flights per drone "
             "(points with Z, the absolute height, or a z_m field; heading_deg clockwise from "
             "north; pitch_deg, negative down; view_id, kept in the waypoints), in any CRS.\n\n"
@@ -72,6 +76,11 @@ class TrajectoriesAlgorithm(SiteParameterNames, FlightParameterNames, OvpAlgorit
             "Take-off: TAKEOFF is a point layer with one point for all zones or one per zone (in "
             "zone order); a point must lie on the site, on open ground outside the safe-flying "
             "zone. Empty: one is chosen per zone.\n\n"
+            "Safety audit: before anything is written, every flight is sampled every 0.5 m and "
+            "measured against the obstacles (the boxes, every DSM cell above the ground, the "
+            "mesh); a sample closer than the margin, below the minimum height above ground or "
+            "outside the flight area stops the run with an error. The log gives the audit in "
+            "one line, the report its figures (safety).\n\n"
             "Drones: P4RTK (Phantom 4 RTK), M300 (Matrice 300 RTK), M350 (Matrice 350 RTK), M3E "
             "(Mavic 3 Enterprise), QUAD (a PX4/ArduPilot quadcopter).\n\n"
             "Outputs, in the site's projected metre CRS: Flights, LineStringZ with absolute "
@@ -80,7 +89,8 @@ class TrajectoriesAlgorithm(SiteParameterNames, FlightParameterNames, OvpAlgorit
             "return or land, heading_deg, pitch_deg, view_id: the view's view_id or -1, z_m), "
             "the input of Export missions; an optional JSON report (zones[] with take-off "
             "point, length, time, images and flights per zone, the separation between drones, "
-            "timings). FLIGHT_COUNT is the number of flights."
+            "safety: the audit, site: the obstacle model, timings). FLIGHT_COUNT is the number "
+            "of flights."
         )
 
     # -----------------------------------------------------------------------------------------
@@ -105,7 +115,6 @@ class TrajectoriesAlgorithm(SiteParameterNames, FlightParameterNames, OvpAlgorit
 
     def _run(self, parameters, context, feedback):
         from ...core.plan import FlightPlanOptions, plan_flights
-        from ...core.site import build_site
 
         flight = FlightParameters(self)
         settings = flight.settings(parameters, context)
@@ -117,16 +126,25 @@ class TrajectoriesAlgorithm(SiteParameterNames, FlightParameterNames, OvpAlgorit
         prog = qgis_io.progress_for(feedback)
         timings = {}
         t = time.perf_counter()
-        site = build_site(inputs, site_options, progress=prog.sub(0.0, 0.3))
+        site, views, view_ids = site_params.site_for_views(
+            inputs, site_options,
+            lambda frame: qgis_io.views_from_source(source, frame, self.VIEWS, feedback.isCanceled),
+            prog.sub(0.0, 0.3),
+        )
         timings["rough_model"] = round(time.perf_counter() - t, 3)
         site_params.report_model(site.model, feedback)
-        views, view_ids = qgis_io.views_from_source(source, site.model.frame, self.VIEWS, feedback.isCanceled)
+        site_params.report_obstacles(site, feedback)
+        self._check_inside(site, views, view_ids)
         feedback.pushInfo(self.tr("{0} views to fly.").format(len(views)))
         zones, takeoffs = flight.zones_and_takeoffs(parameters, context, feedback, site, settings["n_drones"])
         options = FlightPlanOptions(**settings, user_zones=zones, takeoffs=takeoffs)
         t = time.perf_counter()
         fplan = plan_flights(site, views, options, progress=prog.sub(0.3, 1.0))
         timings["flights"] = round(time.perf_counter() - t, 3)
+        t = time.perf_counter()
+        # the safety audit, before anything is written: a violation ends the run here
+        flight.audit(site, fplan, feedback)
+        timings["safety_audit"] = round(time.perf_counter() - t, 3)
         flight.report_zones(fplan, feedback)
         if feedback.isCanceled():
             raise Cancelled()
@@ -134,5 +152,19 @@ class TrajectoriesAlgorithm(SiteParameterNames, FlightParameterNames, OvpAlgorit
         feedback.setProgress(100)
         # Nothing is written before this point, so a cancelled run leaves no outputs.
         layers = flight.layers(site, views, fplan, options.drone.name, self.SINKS, view_ids=view_ids)
-        report = {"views": len(views), **fplan.report, "timings_s": timings}
+        report = {"views": len(views), **fplan.report, "site": site_report(site), "timings_s": timings}
         return flight.write(parameters, context, layers, report, fplan)
+
+    def _check_inside(self, site, views, view_ids) -> None:
+        """Views outside the flight area cannot be flown: one line that says so, before the
+        flights are planned (the router would only find no clear route to them)."""
+        import numpy as np
+
+        outside = site.zone.outside_flyable(views.position)
+        if outside.any():
+            k = int(np.flatnonzero(outside)[0])
+            raise InputError(
+                f"{self.VIEWS}: {int(outside.sum())} of {len(views)} views lie outside the flight area "
+                f"(FLIGHT_AREA, else the area the data covers less {self.MARGIN}), the first with view_id "
+                f"{int(view_ids[k])}; give a larger {self.FLIGHT_AREA} or {self.EXTENT_BUFFER}, or leave them out"
+            )

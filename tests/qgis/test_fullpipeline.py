@@ -63,6 +63,8 @@ def test_parameters(plugin):
 
 
 def test_layers_and_missions(site, tmp_path):
+    from ovp_planner.core.audit import audit_line
+
     fb = Recorder()
     out = tmp_path / "missions"
     report = tmp_path / "report.json"
@@ -76,6 +78,21 @@ def test_layers_and_missions(site, tmp_path):
     assert photos == res["VIEWS"].featureCount() > 0
     data = json.loads(report.read_text(encoding="utf-8"))
     assert len(data["zones"]) == 2 and "levels" in data
+    # the safety audit of the command line, run before anything was written
+    safety = data["safety"]
+    assert safety["ok"] is True and safety["flights"] == res["FLIGHT_COUNT"]
+    assert safety["samples_closer_than_margin"] == 0 and safety["samples_below_min_agl"] == 0
+    assert safety["share_outside_extent"] == 0.0 and safety["samples_outside_extent"] == 0
+    assert "initial_views" in safety["extent"]
+    assert "safety_audit" in data["timings_s"]
+    assert [m for m in fb.infos if m.startswith("safety: ")] == [audit_line(safety)]
+    assert audit_line(safety).endswith(" - ok")
+    # footprints alone: the extent is the footprints buffered by DISTANCE + MARGIN + 1 m, and
+    # the log says so with the parameter names
+    obstacles = data["site"]["obstacles"]
+    assert obstacles["source"] == "boxes" and obstacles["extent_buffer_m"] == FAST["DISTANCE"] + 5 + 1
+    note = [m for m in fb.warnings if m.startswith("no DSM or mesh")]
+    assert note == obstacles["notes"][:1] and "EXTENT_BUFFER" in note[0] and "--" not in note[0]
     flights = {(f["zone"], f["flight"]) for f in res["FLIGHTS"].getFeatures()}
     # P1 on the M300: every format, WPML included
     expected = {f"zone_{z}/flight_{j}.{e}" for z, j in flights for e in ("kml", "kmz", "plan", "waypoints")}

@@ -8,6 +8,7 @@ import os
 
 import pytest
 
+from .helpers import FAST as CAMPUS_FAST
 from .helpers import (
     X0,
     Y0,
@@ -18,13 +19,14 @@ from .helpers import (
     polygons,
     pre_cancelled,
     runner,
+    square,
     temporary,
     tiny_site,
 )
 
 # .helpers first: without qgis it skips this module (an error with OVP_REQUIRE_QGIS=1)
 # isort: split
-from qgis.core import QgsWkbTypes
+from qgis.core import QgsGeometry, QgsWkbTypes
 
 pytestmark = pytest.mark.qgis
 
@@ -128,6 +130,84 @@ def test_user_zones_and_one_takeoff_for_all(tiny):
     assert res["FLIGHT_COUNT"] >= 2
 
 
+def _campus_box(campus, pad: float):
+    """The campus footprints' bounding box in UTM 49N (the site's CRS), ``pad`` m larger."""
+    from osgeo import ogr, osr
+
+    ds = ogr.Open(campus["footprints"])
+    try:
+        layer = ds.GetLayer(0)
+        utm = osr.SpatialReference()
+        utm.ImportFromEPSG(32649)
+        utm.SetAxisMappingStrategy(osr.OAMS_TRADITIONAL_GIS_ORDER)
+        src = layer.GetSpatialRef()
+        src.SetAxisMappingStrategy(osr.OAMS_TRADITIONAL_GIS_ORDER)
+        to_utm = osr.CoordinateTransformation(src, utm)
+        xs, ys = [], []
+        for f in layer:
+            g = f.GetGeometryRef().Clone()
+            g.Transform(to_utm)
+            x0, x1, y0, y1 = g.GetEnvelope()
+            xs += [x0, x1]
+            ys += [y0, y1]
+    finally:
+        ds = None  # noqa: F841
+    return min(xs) - pad, min(ys) - pad, max(xs) + pad, max(ys) + pad
+
+
+def _geojson(path, crs: str, ring) -> str:
+    """A one-polygon GeoJSON file (``crs`` named as in RFC 7946's predecessor)."""
+    doc = {"type": "FeatureCollection", "crs": {"type": "name", "properties": {"name": crs}},
+           "features": [{"type": "Feature", "properties": {},
+                         "geometry": {"type": "Polygon", "coordinates": [[list(p) for p in ring]]}}]}
+    path.write_text(json.dumps(doc), encoding="utf-8")
+    return str(path)
+
+
+def test_flight_area_keeps_every_waypoint_inside(site, campus, tmp_path):
+    """FLIGHT_AREA, the campus' bounding box + 10 m (a file in UTM 49N): smaller than the default
+    area (the footprints + 41 m) around the outer facades, larger between the buildings, where
+    it reaches beyond the data. Every waypoint lies inside it; the audit passes."""
+    from qgis.core import QgsGeometry, QgsPointXY
+
+    x0, y0, x1, y1 = _campus_box(campus, 10.0)
+    ring = [(x0, y0), (x1, y0), (x1, y1), (x0, y1), (x0, y0)]
+    area = _geojson(tmp_path / "area.geojson", "urn:ogc:def:crs:EPSG::32649", ring)
+    fb = Recorder()
+    report = tmp_path / "report.json"
+    res = run({**site, **CAMPUS_FAST, "FLIGHT_AREA": area, "DRONES": 2, **temporary(SINKS),
+               "REPORT": str(report)}, fb)
+    wps = res["WAYPOINTS"]
+    assert wps.crs().authid() == "EPSG:32649" and wps.featureCount() > 0
+    box = QgsGeometry.fromPolygonXY([[QgsPointXY(x, y) for x, y in ring]])
+    far = [(f["zone"], f["flight"], f["sequence"], box.distance(f.geometry()))
+           for f in wps.getFeatures() if not box.contains(f.geometry())]
+    assert all(d <= 1e-6 for *_, d in far), far[:5]
+    data = json.loads(report.read_text(encoding="utf-8"))
+    safety = data["safety"]
+    assert safety["ok"] and safety["samples_closer_than_margin"] == 0
+    assert safety["share_outside_extent"] == 0.0
+    obstacles = data["site"]["obstacles"]
+    assert obstacles["flight_area_m2"] == pytest.approx((x1 - x0) * (y1 - y0), rel=1e-6)
+    assert obstacles["unknown_m2"] > 0  # between the buildings, more than 41 m from any
+    assert any(m.startswith("the flight area reaches") and "MIN_AGL" in m for m in fb.warnings)
+    # views the flight area left out were moved or dropped, as the report says
+    assert safety["extent"]["initial_views"]["points"] > 0
+
+
+def test_extent_buffer_as_a_string(tiny, tmp_path):
+    """EXTENT_BUFFER as qgis_process passes it: flights stay within it of the footprints."""
+    report = tmp_path / "report.json"
+    res = run({"INPUT": tiny, **FAST, "EXTENT_BUFFER": "32", **temporary(SINKS), "REPORT": str(report)})
+    data = json.loads(report.read_text(encoding="utf-8"))
+    assert data["site"]["obstacles"]["extent_buffer_m"] == 32.0
+    assert data["safety"]["ok"]
+    boxes = [QgsGeometry.fromWkt(square(x, y)) for x, y in ((X0, Y0), (X0 + 40, Y0), (X0, Y0 + 40))]
+    union = QgsGeometry.unaryUnion(boxes)
+    for f in res["WAYPOINTS"].getFeatures():
+        assert union.distance(f.geometry()) <= 32.0 - 5.0 + 1e-6  # less the margin
+
+
 def _error(params: dict) -> str:
     return one_line_error(run, {**temporary(SINKS), **params})
 
@@ -135,6 +215,17 @@ def _error(params: dict) -> str:
 def test_error_no_drones(tiny):
     msg = _error({"INPUT": tiny, **FAST, "DRONES": 0})
     assert "DRONES" in msg and ">= 1" in msg
+
+
+def test_error_flight_area(tiny, tmp_path):
+    from qgis.core import QgsProcessingException
+
+    # QGIS itself refuses a missing file (its own two-line message)
+    with pytest.raises(QgsProcessingException, match="FLIGHT_AREA"):
+        run({"INPUT": tiny, **FAST, "FLIGHT_AREA": str(tmp_path / "missing.geojson"), **temporary(SINKS)})
+    empty = polygons("EPSG:32649")
+    msg = _error({"INPUT": tiny, **FAST, "FLIGHT_AREA": empty})
+    assert msg == "FLIGHT_AREA: the layer has no features; give a polygon layer"
 
 
 def test_error_takeoff_inside_a_building(tiny):

@@ -257,12 +257,37 @@ def test_run_planviews_tiny_site(qp, tmp_path):
     assert "Traceback" not in res.stderr
 
 
+def _wgs84_area(path: Path, pad: float) -> list[tuple[float, float]]:
+    """The tiny site's bounding box ``pad`` m larger, as a WGS84 GeoJSON polygon at ``path``;
+    returns its ring in UTM 49N, the vertices as the site's frame reprojects them."""
+    from pyproj import Transformer
+
+    x0, y0 = 800900.0 - pad, 2494650.0 - pad
+    x1, y1 = 800960.0 + pad, 2494710.0 + pad
+    to_wgs84 = Transformer.from_crs("EPSG:32649", "EPSG:4326", always_xy=True)
+    ring = [to_wgs84.transform(x, y) for x, y in ((x0, y0), (x1, y0), (x1, y1), (x0, y1), (x0, y0))]
+    fc = {"type": "FeatureCollection", "features": [
+        {"type": "Feature", "properties": {}, "geometry": {"type": "Polygon", "coordinates": [[list(p) for p in ring]]}}
+    ]}
+    path.write_text(json.dumps(fc), encoding="utf-8")
+    to_utm = Transformer.from_crs("EPSG:4326", "EPSG:32649", always_xy=True)
+    return [to_utm.transform(*p) for p in json.loads(path.read_text(encoding="utf-8"))["features"][0]
+            ["geometry"]["coordinates"][0]]
+
+
 def test_run_planflights_tiny_site(qp, tmp_path):
+    """With FLIGHT_AREA a WGS84 file given as a path (smaller than the default area, the
+    footprints + 21 m): every waypoint lies inside it, and the report has the safety audit."""
+    import shapely
+
     src = _tiny_site_gpkg(tmp_path / "tiny_site.gpkg")
+    ring = _wgs84_area(tmp_path / "flight_area.geojson", 15.0)
     out = {k: tmp_path / f"{k.lower()}.gpkg" for k in ("ZONES_OUT", "SUBZONES", "FLIGHTS", "WAYPOINTS", "VIEWS")}
+    report = tmp_path / "report.json"
     res = qp(
         "--json", "run", "ovp:planflights", "--", f"INPUT={src}", "HEIGHT_FIELD=height", "CAMERA=P1",
         "DRONES=2", "DRONE=P4RTK", *FAST_VIEWS, *(f"{k}={v}" for k, v in out.items()),
+        f"FLIGHT_AREA={tmp_path / 'flight_area.geojson'}", f"REPORT={report}",
     )
     assert res.returncode == 0, res.stderr
     results = json.loads(res.stdout)["results"]
@@ -276,7 +301,28 @@ def test_run_planflights_tiny_site(qp, tmp_path):
         assert ds.GetLayer(0).GetGeomType() == ogr.wkbLineString25D
     finally:
         ds = None  # noqa: F841
+    area = shapely.Polygon(ring)
+    ds = ogr.Open(str(out["WAYPOINTS"]))
+    try:
+        layer = ds.GetLayer(0)
+        assert layer.GetSpatialRef().GetAuthorityCode(None) == "32649"
+        pts = [shapely.Point(f.GetGeometryRef().GetX(), f.GetGeometryRef().GetY()) for f in layer]
+    finally:
+        ds = None  # noqa: F841
+    assert pts and max(area.distance(p) for p in pts) <= 1e-6
+    doc = json.loads(report.read_text(encoding="utf-8"))
+    assert doc["safety"]["ok"] and doc["safety"]["share_outside_extent"] == 0.0
+    assert doc["site"]["obstacles"]["flight_area_m2"] == pytest.approx(area.area, rel=1e-6)
     assert "Traceback" not in res.stderr
+
+
+def test_help_lists_fullpipeline_site_parameters(qp):
+    res = qp("help", "ovp:fullpipeline")
+    assert res.returncode == 0, res.stderr
+    for name in ("INPUT", "MARGIN", "MIN_AGL", "FLIGHT_AREA", "EXTENT_BUFFER", "CAMERA", "DRONES",
+                 "FORMATS", "MISSIONS", "REPORT"):
+        assert name in res.stdout, name
+    assert "safety audit" in res.stdout
 
 
 def test_run_planviews_error_names_the_parameter(qp, tmp_path):

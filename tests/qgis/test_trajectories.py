@@ -5,6 +5,7 @@ flights as ovp:planflights, take-off points, errors and cancel."""
 from __future__ import annotations
 
 import json
+import math
 import os
 
 import pytest
@@ -119,6 +120,40 @@ def test_flies_the_views_with_two_drones(site, views, tmp_path):
         assert f["views"] == sum(1 for w in pts if w["action"] == "photo")
     assert max(fb.progress) == 100 and fb.progress == sorted(fb.progress)
     assert any(m.startswith("Zone 2:") for m in fb.infos)
+    # the safety audit, as in ovp:planflights; the extent of footprints alone: the default
+    # viewing distance (P1 at 1 cm, farther than these views) + margin + 1 m
+    assert data["safety"]["ok"] and data["safety"]["samples_closer_than_margin"] == 0
+    assert data["safety"]["share_outside_extent"] == 0.0
+    assert [m for m in fb.infos if m.startswith("safety: ")]
+    assert data["site"]["obstacles"]["extent_buffer_m"] == pytest.approx(79.6 + 5 + 1, abs=0.1)
+
+
+def test_views_farther_than_the_default_distance(plugin, tmp_path):
+    """Views 100 m off the footprints (farther than the default 79.6 m): the extent of a
+    site of footprints alone grows to the farthest view's distance + margin + 1 m, so that
+    every view is flown."""
+    from .helpers import X0, Y0, memory_layer, tiny_site
+
+    tiny = tiny_site()
+    # four views of the tiny site (60 x 60 m) from 100 m off each side, 15 m up, level
+    cx, cy = X0 + 30, Y0 + 30
+    far = memory_layer(
+        "PointZ?crs=EPSG:32649&field=heading_deg:double&field=pitch_deg:double&field=view_id:integer", "far",
+        [(f"POINT Z({cx - 130} {cy} 15)", 90.0, 0.0, 1), (f"POINT Z({cx + 130} {cy} 15)", 270.0, 0.0, 2),
+         (f"POINT Z({cx} {cy - 130} 15)", 0.0, 0.0, 3), (f"POINT Z({cx} {cy + 130} 15)", 180.0, 0.0, 4)],
+    )
+    report = tmp_path / "report.json"
+    res = run({"INPUT": tiny, "VIEWS": far, **temporary(SINKS), "REPORT": str(report)})
+    data = json.loads(report.read_text(encoding="utf-8"))
+    assert data["safety"]["ok"]
+    buffer = data["site"]["obstacles"]["extent_buffer_m"]
+    # each view is hypot(100, 10) m from the nearest corner of a box
+    assert buffer == pytest.approx(math.hypot(100, 10) + 5 + 1, abs=1e-3)
+    check_flies_the_views(res["WAYPOINTS"], far, data)
+    # EXTENT_BUFFER given: it is the extent, and views outside it cannot be flown (one line,
+    # before any flight is planned)
+    msg = one_line_error(run, {"INPUT": tiny, "VIEWS": far, "EXTENT_BUFFER": 50, **temporary(SINKS)})
+    assert msg.startswith("VIEWS: 4 of 4 views lie outside the flight area") and "view_id 1;" in msg
 
 
 def test_same_flights_as_planflights(site, views):
