@@ -26,7 +26,7 @@ from .helpers import (
 
 # .helpers first: without qgis it skips this module (an error with OVP_REQUIRE_QGIS=1)
 # isort: split
-from qgis.core import QgsGeometry, QgsWkbTypes
+from qgis.core import QgsGeometry, QgsProcessingException, QgsWkbTypes
 
 pytestmark = pytest.mark.qgis
 
@@ -218,14 +218,38 @@ def test_error_no_drones(tiny):
 
 
 def test_error_flight_area(tiny, tmp_path):
-    from qgis.core import QgsProcessingException
-
     # QGIS itself refuses a missing file (its own two-line message)
     with pytest.raises(QgsProcessingException, match="FLIGHT_AREA"):
         run({"INPUT": tiny, **FAST, "FLIGHT_AREA": str(tmp_path / "missing.geojson"), **temporary(SINKS)})
     empty = polygons("EPSG:32649")
     msg = _error({"INPUT": tiny, **FAST, "FLIGHT_AREA": empty})
     assert msg == "FLIGHT_AREA: the layer has no features; give a polygon layer"
+
+
+def test_failed_audit_writes_nothing(tiny, tmp_path, monkeypatch):
+    """A flight the audit finds too close to an obstacle (here: one sample made so) stops the
+    run with the audit's one-line error; no layer or report is written."""
+    from ovp_planner.core import audit
+
+    real = audit.audit_flights
+
+    def failing(zone, flights, step=0.5):
+        a = real(zone, flights, step)
+        a["ok"] = False
+        a["samples_closer_than_margin"] = a["per_flight"][0]["samples_closer_than_margin"] = 1
+        return a
+
+    monkeypatch.setattr(audit, "audit_flights", failing)
+    fb = Recorder()
+    out = {k: str(tmp_path / f"{k}.gpkg") for k in SINKS}
+    report = tmp_path / "report.json"
+    with pytest.raises(QgsProcessingException) as info:
+        run({"INPUT": tiny, **FAST, **out, "REPORT": str(report)}, fb)
+    msg = str(info.value)
+    assert msg.startswith("safety audit failed: zone 1 flight 1 has 1 samples closer than 5 m") and "\n" not in msg
+    assert "nothing was written" in msg
+    assert any(m.startswith("safety: ") and m.endswith(" - FAILED") for m in fb.warnings)
+    assert not any(os.path.exists(p) for p in out.values()) and not report.exists()
 
 
 def test_error_takeoff_inside_a_building(tiny):
