@@ -76,7 +76,7 @@ def audit_flights(zone, flights, step: float = 0.5) -> dict:
 
     bare = _buildings_only(zone)
     per = []
-    tot = {"samples": 0, "close": 0, "low": 0, "in_zone": 0, "outside": 0, "unknown": 0, "length": 0.0,
+    tot = {"samples": 0, "close": 0, "low": 0, "in_zone": 0, "outside": 0, "unknown": 0, "low_unknown": 0, "length": 0.0,
            "outside_len": 0.0}
     mins = {"boxes": np.inf, "surface": np.inf, "agl": np.inf}
     for f in flights:
@@ -89,6 +89,8 @@ def audit_flights(zone, flights, step: float = 0.5) -> dict:
         in_zone = np.where(vert, bare.contains(pts), zone.contains(pts))
         outside = zone.outside_flyable(pts)
         over = shapely.intersects_xy(unknown, pts[:, 0], pts[:, 1]) if unknown is not None else np.zeros(len(pts), bool)
+        # where the data ends, the zone's raised floor is the only measure
+        low_unknown = over & in_zone
         seg_len = np.linalg.norm(np.diff(f.path, axis=0), axis=1)
         # the share of the path outside: each sample stands for its part of its leg
         w = seg_len[leg] / np.bincount(leg, minlength=len(seg_len))[leg]
@@ -105,12 +107,14 @@ def audit_flights(zone, flights, step: float = 0.5) -> dict:
             "samples_below_min_agl": int(low.sum()),
             "samples_in_safe_zone": int(in_zone.sum()),
             "samples_outside_extent": int(outside.sum()),
+            "samples_low_over_unknown": int(low_unknown.sum()),
         })
         tot["samples"] += len(pts)
         tot["close"] += int(close.sum())
         tot["low"] += int(low.sum())
         tot["in_zone"] += int(in_zone.sum())
         tot["outside"] += int(outside.sum())
+        tot["low_unknown"] += int(low_unknown.sum())
         tot["unknown"] += float((w * over).sum())
         tot["length"] += float(seg_len.sum())
         tot["outside_len"] += float((w * outside).sum())
@@ -119,7 +123,9 @@ def audit_flights(zone, flights, step: float = 0.5) -> dict:
         return None if not np.isfinite(v) else round(float(v), 3)
 
     L = max(tot["length"], 1e-12)
-    ok = tot["close"] == 0 and tot["low"] == 0 and tot["in_zone"] == 0 and tot["outside"] == 0
+    # the safe zone's height field is dilated with some slack, so a sample inside it may still
+    # keep the margin: it is counted, but the rule is the measured clearance
+    ok = tot["close"] == 0 and tot["low"] == 0 and tot["outside"] == 0 and tot["low_unknown"] == 0
     return {
         "ok": bool(ok),
         "step_m": step,
@@ -139,6 +145,7 @@ def audit_flights(zone, flights, step: float = 0.5) -> dict:
         "samples_below_min_agl": tot["low"],
         "samples_in_safe_zone": tot["in_zone"],
         "samples_outside_extent": tot["outside"],
+        "samples_low_over_unknown": tot["low_unknown"],
         "share_outside_extent": round(tot["outside_len"] / L, 6),
         "share_over_unknown": round(tot["unknown"] / L, 6),
         "obstacles": obs.summary() if obs is not None else None,
@@ -148,11 +155,12 @@ def audit_flights(zone, flights, step: float = 0.5) -> dict:
 
 def audit_line(a: dict) -> str:
     """The audit in one line, for the CLI."""
-    mc = ", ".join(f"{v:.2f} m to the {k}" for k, v in a["min_clearance_m"].items() if v is not None) or "no obstacle"
     cap = a["clearance_radius_m"]
+    mc = ", ".join(("over " if v >= cap else "") + f"{v:.2f} m to the {k}"
+                   for k, v in a["min_clearance_m"].items() if v is not None) or "no obstacle"
     line = (
         f"safety: {a['flights']} flights, {a['samples']} samples every {a['step_m']:g} m: min clearance {mc} "
-        f"(needs {a['required_clearance_m']:g}; {cap:g} = at least {cap:g}), {a['samples_closer_than_margin']} closer, "
+        f"(needs {a['required_clearance_m']:g}), {a['samples_closer_than_margin']} closer, "
         f"{a['samples_below_min_agl']} below min AGL, {100 * (1 - a['share_outside_extent']):.1f} % inside the data extent"
     )
     if a["share_over_unknown"] > 0:
@@ -166,14 +174,14 @@ def check_audit(a: dict) -> None:
         return
     worst = min(a["per_flight"], key=lambda p: p["min_clearance_m"])
     bad = [p for p in a["per_flight"] if p["samples_closer_than_margin"] or p["samples_below_min_agl"]
-           or p["samples_in_safe_zone"] or p["samples_outside_extent"]]
+           or p["samples_low_over_unknown"] or p["samples_outside_extent"]]
     first = bad[0] if bad else worst
     raise SafetyError(
         f"safety audit failed: zone {first['zone']} flight {first['flight']} has {first['samples_closer_than_margin']} "
         f"samples closer than {a['required_clearance_m']:g} m to an obstacle (min {first['min_clearance_m']:.2f} m), "
-        f"{first['samples_below_min_agl']} below min AGL, {first['samples_in_safe_zone']} inside the safe-flying zone and "
-        f"{first['samples_outside_extent']} outside the data extent; nothing was written. This is a planner fault: "
-        "report it with the inputs"
+        f"{first['samples_below_min_agl']} below min AGL, {first['samples_low_over_unknown']} too low where the data "
+        f"ends and {first['samples_outside_extent']} outside the data extent; nothing was written. This is a planner "
+        "fault: report it with the inputs"
     )
 
 

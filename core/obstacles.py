@@ -21,8 +21,8 @@ the margin from everything the inputs show, which is more:
 * **Meshes**: the mesh's highest surface per cell (a conservative rasterisation).
 
 The **data extent** is the area the data covers: the DSM's valid cells (holes filled), a
-mesh's footprint, or — for footprints alone, with or without a DTM — the footprints buffered
-by ``extent_buffer`` (default: the viewing distance plus the margin, plus 1 m so that a view
+mesh's footprint, or — for footprints alone, with or without a DTM — the footprints' convex
+hull buffered by ``extent_buffer`` (default: the viewing distance plus the margin, plus 1 m so that a view
 at exactly the viewing distance from a facade lies inside).  Obstacles other than buildings
 are then unknown, and :attr:`Obstacles.notes` says so.  Flights stay inside the extent shrunk
 by the margin (:attr:`Obstacles.flyable`).
@@ -120,8 +120,9 @@ def dsm_obstacle_grid(dsm, frame, cell: float) -> tuple[Grid, float]:
     x, y = dsm.cell_centers(rows, cols)
     p = frame.from_crs(dsm.crs, x, y)
     z = dsm.data[rows, cols] - frame.origin[2]
-    lo = p[:, :2].min(axis=0) - cell
-    hi = p[:, :2].max(axis=0) + cell
+    # cells centred on the source centres where the grids align (no centre on a cell edge)
+    lo = p[:, :2].min(axis=0) - 1.5 * cell
+    hi = p[:, :2].max(axis=0) + 1.5 * cell
     g = Grid.empty((lo[0], lo[1], hi[0], hi[1]), cell)
     r, c, _ = g.index(p[:, 0], p[:, 1])
     flat = r * g.z.shape[1] + c
@@ -298,7 +299,9 @@ def build_obstacles(model, opts: SiteOptions, dsm=None, flight_area=None, view_d
     elif model.top is not None:
         # mesh (or a height field without its DSM): the conservative rasterisation of the model
         covered = np.isfinite(model.top.z)
-        extent = cells_to_polygons(ndimage.binary_fill_holes(covered), model.top)
+        # the rasterisation reaches up to 0.71 cell beyond the mesh: one cell in is the mesh's
+        filled = ndimage.binary_erosion(ndimage.binary_fill_holes(covered), structure=np.ones((3, 3), bool))
+        extent = cells_to_polygons(filled, model.top)
         grid, n_holes = fill_nodata_holes(model.top, covered, opts.nodata_holes)
         top = _above_ground(grid, model.ground, opts.obstacle_min_height)
         slack = model.top.cell * math.sqrt(2.0)
@@ -306,8 +309,10 @@ def build_obstacles(model, opts: SiteOptions, dsm=None, flight_area=None, view_d
         stats.update({"cell_m": round(grid.cell, 3), "nodata_cells_filled": n_holes})
     else:
         buf = _default_buffer(opts, view_distance)
-        union = shapely.union_all([b.footprint for b in model.buildings])
-        extent = union.buffer(buf * _ARC, quad_segs=_QUAD_SEGS) if buf > 0 else union
+        # the footprints' convex hull, buffered: one connected area, so that one drone can
+        # fly between any two of its views without leaving it
+        hull = shapely.union_all([b.footprint for b in model.buildings]).convex_hull
+        extent = hull.buffer(buf * _ARC, quad_segs=_QUAD_SEGS) if buf > 0 else hull
         stats["extent_buffer_m"] = round(buf, 3)
         notes.append(
             f"no DSM or mesh: obstacles other than the footprints' buildings are unknown; flights stay within "

@@ -7,7 +7,8 @@ generated here, deterministically, so the demo and the tests need no external da
 
 * footprints with heights (GeoJSON, WGS84) — the wings touch, so there are party walls;
 * a 1 m DSM and DTM (GeoTIFF, UTM 49N) with trees in the DSM only;
-* a mesh (OBJ, local coordinates) with a ContextCapture-style ``metadata.xml``.
+* a mesh (OBJ, local coordinates) of the buildings and the trees, with a ContextCapture-style
+  ``metadata.xml``.
 """
 
 from __future__ import annotations
@@ -175,6 +176,18 @@ def write_campus(out_dir: str) -> dict[str, str]:
     import trimesh
 
     mesh = trimesh.Trimesh(model.vertices, model.faces, process=False)
+    # A reality mesh shows the trees too: the DSM's crowns as half-ellipsoids on the ground
+    # (their lower halves under the ground mesh), so mesh sites know the same obstacles.
+    rng = np.random.default_rng(7)
+    blds = shapely.union_all([b["polygon"] for b in campus_buildings()])
+    crowns = []
+    for tx, ty, r, h in _trees(rng, blds):
+        x, y = tx + cx - ox, ty + cy - oy
+        s = trimesh.creation.icosphere(subdivisions=2)
+        s.apply_scale((r, r, h))
+        s.apply_translation((x, y, float(campus_ground(tx, ty)) - oz))
+        crowns.append(s)
+    mesh = trimesh.util.concatenate([mesh, *crowns])
     mesh.export(paths["mesh"], file_type="obj", include_normals=False)
     with open(paths["mesh_metadata"], "w", encoding="utf-8") as f:
         f.write(

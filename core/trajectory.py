@@ -44,6 +44,7 @@ __all__ = [
     "choose_takeoff",
     "validate_takeoff",
     "flyable_area",
+    "respace",
 ]
 
 TAKEOFF, CLIMB, TRANSIT, DETOUR, VIEW, RETURN, LAND = "takeoff", "climb", "transit", "detour", "view", "return", "land"
@@ -71,6 +72,9 @@ class FlightOptions:
     #: most autopilot mission items in one flight (PX4 500, ArduPilot 700), counted as
     #: ``items_per_view`` per view, one per other waypoint, one more per ``split_leg_m`` of a
     #: leg (the autopilot's longest leg) and ``items_fixed`` for take-off, return and landing
+    #: consecutive waypoints closer than this (m) are merged or moved apart (DJI refuses
+    #: waypoints closer than 0.5 m; views closer than that are one station, see the writers)
+    min_spacing: float = 0.6
     max_items: int | None = None
     items_per_view: int = 1
     split_leg_m: float | None = None
@@ -239,7 +243,9 @@ def safe_height_over(zone: SafeZone, a, b) -> float:
     a = np.asarray(a, dtype=float)
     b = np.asarray(b, dtype=float)
     length = float(np.hypot(*(b[:2] - a[:2])))
-    n = max(int(math.ceil(length / 2.0)), 1) + 1
+    # as fine as the zone's own segment test, so no ceiling cell between samples is missed
+    step = min(2.0, zone.ceiling.cell / 2.0) if zone.ceiling is not None else 2.0
+    n = max(int(math.ceil(length / step)), 1) + 1
     t = np.linspace(0.0, 1.0, n)[:, None]
     xy = a[:2] + t * (b[:2] - a[:2])
     z = float(np.max(zone.ground.height_at(xy[:, 0], xy[:, 1]) + zone.min_agl))
@@ -465,12 +471,59 @@ def build_flights(
         path.append(back_p)
         kind += back_k
         view += [-1] * len(back_p)
-        f = Flight(zone_id, subzone_id, first_flight_id + len(flights), np.vstack(path),
-                   np.array(kind, dtype=object), np.array(view, dtype=np.int64), t)
+        fpath, fkind, fview = respace(zone, np.vstack(path), np.array(kind, dtype=object),
+                                      np.array(view, dtype=np.int64), opts.min_spacing, area)
+        f = Flight(zone_id, subzone_id, first_flight_id + len(flights), fpath, fkind, fview, t)
         f.stats = flight_statistics(f, speed, opts.photo_interval_s)
         flights.append(f)
         i = j + 1
     return flights
+
+
+def respace(zone: SafeZone, path: np.ndarray, kind: np.ndarray, view: np.ndarray, gap: float = 0.6,
+            area: FlightArea | None = None):
+    """``path (m, 3)``, ``kind``, ``view`` with no two consecutive waypoints closer than ``gap``
+    (m), but for pairs of views (one station for the mission writers).
+
+    A close pair's non-view waypoint (a detour, transit or return point; never the take-off,
+    the landing or a view) is dropped when the leg that replaces it is clear, else lifted
+    until it is ``gap`` away when both its legs stay clear (and inside ``area``); identical
+    points always go.
+    """
+    path, kind, view = path.copy(), kind.copy(), view.copy()
+
+    def clear(a, b):
+        ok = zone.segments_clear(a, b)
+        return ok & area.segments_inside(a, b) if area is not None else ok
+
+    fixed = (TAKEOFF, LAND, VIEW)
+    i = 1
+    while i < len(path):
+        d = float(np.linalg.norm(path[i] - path[i - 1]))
+        both_views = kind[i] == VIEW and kind[i - 1] == VIEW
+        if d >= gap or both_views:
+            i += 1
+            continue
+        cands = [j for j in (i, i - 1) if kind[j] not in fixed and 0 < j < len(path) - 1]
+        done = False
+        for j in cands:
+            if d < 1e-9 or clear(path[j - 1][None], path[j + 1][None])[0]:
+                path, kind, view = (np.delete(a, j, axis=0) for a in (path, kind, view))
+                done = True
+                break
+        if not done:
+            for j in cands:
+                other = path[i - 1] if j == i else path[i]
+                dh = float(np.hypot(*(path[j, :2] - other[:2])))
+                q = path[j].copy()
+                q[2] = other[2] + math.sqrt(max(gap * gap - dh * dh, 0.0)) + 1e-3
+                if clear(np.array([path[j - 1], q]), np.array([q, path[j + 1]])).all():
+                    path[j] = q
+                    done = True
+                    break
+        i += 1 if not done or i >= len(path) else 0
+        i = max(i, 1)
+    return path, kind, view
 
 
 def _splits(piece: np.ndarray, opts: FlightOptions) -> int:
