@@ -62,6 +62,9 @@ def add_site_arguments(p: argparse.ArgumentParser) -> None:
     z.add_argument("--min-agl", type=float, default=10.0, metavar="M", help="minimum flying height above ground (default 10)")
     z.add_argument("--extent-buffer", type=float, metavar="M",
                    help="without a DSM or mesh, flights stay within M of the footprints (default: the viewing distance + margin + 1)")
+    z.add_argument("--nodata-holes", choices=("highest", "nofly"), default="highest",
+                   help="nodata holes inside a DSM or mesh: obstacles as high as the highest cell around them "
+                        "(default), or no-fly columns")
     z.add_argument("--flight-area", metavar="PATH",
                    help="polygon layer of the allowed flight area (default: the area the data covers, less the margin); "
                         "where it reaches beyond the data, flights keep --min-agl above the highest known obstacle within 50 m")
@@ -289,6 +292,7 @@ def options_from_args(a: argparse.Namespace) -> SiteOptions:
         min_agl=a.min_agl,
         mesh_up=a.mesh_up,
         extent_buffer=a.extent_buffer,
+        nodata_holes=a.nodata_holes,
     )
 
 

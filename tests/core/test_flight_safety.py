@@ -266,3 +266,67 @@ def test_takeoff_under_a_tree_is_refused(campus_files, tmp_path, capsys):
     assert rc == 1 and len(err.splitlines()) == 1
     assert "tree" in err and "move it to open ground" in err
     assert not (tmp_path / "p").exists()
+
+
+def test_noise_rule_and_nodata_holes():
+    from ovp_planner.core.grid import Grid
+    from ovp_planner.core.obstacles import cut_spikes, fill_nodata_holes
+
+    z = np.zeros((40, 40))
+    z[5, 5] = 40.0  # a single-cell spike
+    z[10:12, 10:12] = 15.0  # a 2 x 2 m mast
+    z[20, 3:15] = 8.0  # a one-cell-wide wall line
+    z[30, 30] = 4.0  # a small object, less than 5 m up
+    g, n = cut_spikes(Grid(z, 0, 0, 1.0), 1.0, 5.0)
+    assert n == 1 and g.z[5, 5] == 0.0
+    assert (g.z[10:12, 10:12] == 15.0).all() and (g.z[20, 3:15] == 8.0).all() and g.z[30, 30] == 4.0
+    # at 0.5 m a 2 x 2 m mast is 4 x 4 cells: kept; a 1 m² group of 2 x 2 cells is cut
+    z2 = np.zeros((40, 40))
+    z2[10:14, 10:14] = 15.0
+    z2[30:32, 30:32] = 20.0
+    g2, n2 = cut_spikes(Grid(z2, 0, 0, 0.5), 1.0, 5.0)
+    assert n2 == 4 and (g2.z[10:14, 10:14] == 15.0).all() and (g2.z[30:32, 30:32] == 0.0).all()
+    # a nodata hole between a 12 m roof and the ground is an obstacle as high as the roof
+    z3 = np.zeros((30, 30))
+    z3[:, 15:] = 12.0
+    z3[10:14, 13:17] = np.nan
+    z3[:2, :] = np.nan  # nodata along the edge is outside the data, not a hole
+    covered = np.isfinite(z3)
+    from scipy import ndimage
+
+    g3, n3 = fill_nodata_holes(Grid(z3, 0, 0, 1.0), ndimage.binary_fill_holes(covered))
+    assert n3 == 16 and (g3.z[10:14, 13:17] == 12.0).all() and np.isnan(g3.z[0, 0])
+    g4, _ = fill_nodata_holes(Grid(z3, 0, 0, 1.0), ndimage.binary_fill_holes(covered), "nofly")
+    assert (g4.z[10:14, 13:17] > 1e5).all()
+
+
+def test_flight_area_beyond_the_data(campus_files, tmp_path):
+    """A DSM cropped to the campus's west half and a flight area over the whole campus: over the
+    part without data the zone reaches min AGL above the highest known obstacle within 50 m."""
+    from ovp_planner.core.config import SiteOptions
+    from ovp_planner.core.site import SiteInputs, build_site
+    from ovp_planner.core.sources import Footprints
+
+    src = read_raster(campus_files["dsm"], "DSM")
+    cols = src.data.shape[1] // 2
+    west = type(src)(src.data[:, :cols].copy(), src.geotransform, src.crs, "west DSM")
+    cx, cy = CAMPUS_CENTER
+    area = shapely.box(cx - 190, cy - 150, cx + 190, cy + 150)
+    fa = Footprints(np.array([area], dtype=object), ["1"], {}, "EPSG:32649", "area")
+    site = build_site(SiteInputs(dsm=west, flight_area=fa), SiteOptions(margin=MARGIN, min_agl=10.0))
+    obs = site.obstacles
+    assert obs.unknown.area > 0.4 * area.area and any("beyond the data" in n for n in obs.notes)
+    ox, oy, _ = site.model.frame.origin
+    # 30 m east of the DSM's edge: the highest known cell within 50 m is on the spine (35 m)
+    x = 30.0 + cx - ox
+    y = 0.0 + cy - oy
+    g = float(site.model.ground.height_at([x], [y])[0])
+    known = obs.top.z[np.isfinite(obs.top.z)].max() if obs.top is not None else g
+    assert site.zone.contains([[x, y, g + 15.0]])[0]  # below the raised floor
+    xs, ys = obs.top.centers()
+    X, Y = np.meshgrid(xs, ys)
+    near = (np.abs(X - x) <= 50) & (np.abs(Y - y) <= 50) & np.isfinite(obs.top.z)
+    h = max(float(obs.top.z[near].max()), g) if near.any() else g
+    assert known >= h
+    assert site.zone.contains([[x, y, h + 10.0 - 0.5]])[0]
+    assert not site.zone.contains([[x, y, h + 10.0 + 0.5]])[0]
