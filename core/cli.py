@@ -367,7 +367,7 @@ def write_site(site, out: str, timings: dict) -> dict:
     import numpy as np
 
     from .io import write_json, write_layers
-    from .site import buildings_layer, safe_zone_layer
+    from .site import buildings_layer, extent_layer, safe_zone_layer
 
     t = time.perf_counter()
     model = site.model
@@ -380,10 +380,11 @@ def write_site(site, out: str, timings: dict) -> dict:
     write_json(os.path.join(out, "model", "georef.json"), georef)
     b = buildings_layer(model)
     z = safe_zone_layer(site)
-    write_layers(
-        os.path.join(out, "site.gpkg"),
-        {"buildings": (b.geometries, b.columns, b.crs_wkt), "safe_zone": (z.geometries, z.columns, z.crs_wkt)},
-    )
+    layers = {"buildings": (b.geometries, b.columns, b.crs_wkt), "safe_zone": (z.geometries, z.columns, z.crs_wkt)}
+    e = extent_layer(site)
+    if e is not None:
+        layers["flight_extent"] = (e.geometries, e.columns, e.crs_wkt)
+    write_layers(os.path.join(out, "site.gpkg"), layers)
     timings["write"] = round(time.perf_counter() - t, 3)
     return {
         "model": model.summary(),

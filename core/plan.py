@@ -64,7 +64,8 @@ class FlightPlanOptions:
     #: keep the paths of different zones ``2 x margin`` apart (module docstring)
     separate: bool = True
     #: farthest plan move (m) of a view off a zone border; None = 1.5 x margin (a view on a
-    #: border needs margin, one in the corner of two borders up to 1.41 x margin)
+    #: border needs margin, one in the corner of two borders up to 1.41 x margin); a view that
+    #: no zone's area takes within it gets a second search of its own zone's within twice that
     max_view_shift: float | None = None
 
 
@@ -317,6 +318,11 @@ def _keep_views_apart(zp: ZonePlan, areas: dict, views: Views, zone, max_shift: 
                     if got is not None:
                         to = zid
                         break
+            if got is None and max_shift > 0:
+                # a view in a sliver of its zone (all of it within the border band): a second,
+                # wider search of its own zone's area, so that the drones stay apart
+                got = _nudge(p, views.direction[v], targets[z.id], zone, 2.0 * max_shift)
+                to = z.id
             if got is None:
                 stats["unresolved_views"] += 1
                 continue

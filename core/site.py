@@ -18,7 +18,7 @@ from .roughmodel import RoughModel, from_dsm, from_footprints, from_mesh
 from .safezone import SafeZone, build_safe_zone
 from .sources import Footprints, Raster
 
-__all__ = ["SiteInputs", "Site", "build_site", "buildings_layer", "safe_zone_layer", "Layer"]
+__all__ = ["SiteInputs", "Site", "build_site", "buildings_layer", "safe_zone_layer", "extent_layer", "Layer"]
 
 
 @dataclass
@@ -141,3 +141,20 @@ def safe_zone_layer(site: Site) -> Layer:
         cols["margin_m"].append(zone.margin)
         cols["margin_v_m"].append(zone.margin_v)
     return Layer(geoms, cols, model.frame.crs.to_wkt())
+
+
+def extent_layer(site: Site) -> Layer | None:
+    """The data extent, the flyable area and the flight area's part without data (``kind``:
+    ``data_extent``, ``flyable``, ``no_data``) with their areas, or None without an obstacle model."""
+    obs = site.obstacles
+    if obs is None:
+        return None
+    geoms, cols = [], {"kind": [], "area_m2": [], "source": []}
+    for kind, g in (("data_extent", obs.extent), ("flyable", obs.flyable), ("no_data", obs.unknown)):
+        if g is None or g.is_empty:
+            continue
+        geoms.append(_absolute(site.model, g))
+        cols["kind"].append(kind)
+        cols["area_m2"].append(round(float(g.area), 1))
+        cols["source"].append(obs.source or "footprints")
+    return Layer(geoms, cols, site.model.frame.crs.to_wkt())

@@ -79,7 +79,8 @@ def _check_separated(site, views, fp, margin, budget):
     assert not zone.contains(flown.position).any()
     plan_move = np.hypot(*(flown.position[:, :2] - views.position[:, :2]).T)
     assert plan_move.max() == pytest.approx(rep["max_plan_move_m"], abs=1e-3)
-    assert plan_move.max() <= 1.5 * margin + 1e-9
+    # 1.5 x margin, or twice that for a view in a sliver of its zone (a second search)
+    assert plan_move.max() <= 3.0 * margin + 1e-9
     for f in flights:  # the flight's view waypoints are the flown positions
         k = f.view >= 0
         np.testing.assert_allclose(f.path[k], flown.position[f.view[k]])
