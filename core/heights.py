@@ -59,8 +59,10 @@ _NUMBER = re.compile(r"^\s*([-+]?\d+(?:[.,]\d+)?)\s*([a-zA-Z']*)\s*$")
 def parse_length(value) -> float:
     """A length in metres from a number or a numeric string with a unit; NaN when missing.
 
-    >>> parse_length("12 m"), parse_length("12,5"), parse_length("40 ft"), parse_length(None)
-    (12.0, 12.5, 12.192, nan)
+    OSM's multiple values (``"3;4"``) give the largest, the safe one for flying.
+
+    >>> parse_length("12 m"), parse_length("12,5"), parse_length("40 ft"), parse_length("3;4"), parse_length(None)
+    (12.0, 12.5, 12.192, 4.0, nan)
     """
     if value is None:
         return math.nan
@@ -69,6 +71,10 @@ def parse_length(value) -> float:
     if isinstance(value, (int, float, np.integer, np.floating)):
         v = float(value)
         return v if math.isfinite(v) else math.nan
+    if ";" in str(value):
+        vals = [parse_length(v) for v in str(value).split(";")]
+        vals = [v for v in vals if math.isfinite(v)]
+        return max(vals) if vals else math.nan
     m = _NUMBER.match(str(value))
     if not m:
         return math.nan
@@ -117,12 +123,29 @@ class AttributeHeights:
     min_height : (n,) float
         bottom above ground (m) of a part that does not reach the ground; 0 otherwise
     field : str or None
-        the field used
+        the first field that gave any feature a height (None: no field did, or none exists)
+    source : (n,) object
+        the field each feature's height came from (``""`` where none did)
+    fields : list of str
+        the fields looked at, in order
     """
 
     height: np.ndarray
     min_height: np.ndarray
     field: str | None
+    source: np.ndarray | None = None
+    fields: list | None = None
+
+
+def _first_usable(columns: list[tuple[str, np.ndarray]], n: int) -> tuple[np.ndarray, np.ndarray]:
+    """Per feature, the first positive value of ``columns`` (name, values) and its column name."""
+    out = np.full(n, np.nan)
+    src = np.full(n, "", dtype=object)
+    for name, vals in columns:
+        take = ~np.isfinite(out) & (vals > 0)
+        out[take] = vals[take]
+        src[take] = name
+    return out, src
 
 
 def attribute_heights(
@@ -132,41 +155,46 @@ def attribute_heights(
     storey_height: float = 3.0,
     what: str = "footprints",
 ) -> AttributeHeights:
-    """Heights of ``n`` features from ``attributes``.
+    """Heights of ``n`` features from ``attributes``, feature by feature.
 
-    ``height_field`` names the field (case-insensitive); ``None`` detects one of
-    :data:`HEIGHT_FIELDS` / :data:`LEVEL_FIELDS`.  A field named in :data:`LEVEL_FIELDS` counts
-    storeys of ``storey_height`` metres.
+    Each feature takes the first usable (positive) value of: the field ``height_field``
+    (case-insensitive), the direct height fields (:data:`HEIGHT_FIELDS`, in that order), the
+    storey fields (:data:`LEVEL_FIELDS`) times ``storey_height``; features with none are NaN
+    (the caller gives them the default height or skips them).  ``min_height`` /
+    ``building:min_level`` follow the same order for parts that do not reach the ground.
     """
     if storey_height <= 0:
         raise InputError(f"storey height must be > 0 m, got {storey_height}")
     fields = list(attributes)
+    lower = {f.lower(): f for f in fields}
+    order: list[tuple[str, bool]] = []
     if height_field:
         name = height_field if height_field in attributes else _lookup(fields, [height_field.lower()])
         if name is None:
             raise InputError(
                 f"{what}: no field {height_field!r}; fields are {', '.join(fields) or '(none)'}"
             )
-        is_levels = name.lower() in LEVEL_FIELDS
-    else:
-        found = detect_height_field(attributes)
-        if found is None:
-            return AttributeHeights(np.full(n, np.nan), np.zeros(n), None)
-        name, is_levels = found
-    h = np.array([parse_length(v) for v in attributes[name]], dtype=float)
-    if is_levels:
-        h = h * storey_height
-    h[~(h > 0)] = np.nan
+        order.append((name, name.lower() in LEVEL_FIELDS))
+    for names, is_levels in ((HEIGHT_FIELDS, False), (LEVEL_FIELDS, True)):
+        for nm in names:
+            if nm in lower and all(lower[nm] != o for o, _ in order):
+                order.append((lower[nm], is_levels))
+    if not order:
+        return AttributeHeights(np.full(n, np.nan), np.zeros(n), None, np.full(n, "", dtype=object), [])
 
-    mn = np.zeros(n)
-    mh = _lookup(fields, MIN_HEIGHT_FIELDS)
-    ml = _lookup(fields, MIN_LEVEL_FIELDS)
-    if mh is not None:
-        mn = np.array([parse_length(v) for v in attributes[mh]], dtype=float)
-    if ml is not None:
-        lv = np.array([parse_length(v) for v in attributes[ml]], dtype=float) * storey_height
-        mn = np.where(np.isfinite(mn) & (mn > 0), mn, lv)
+    def column(name: str, is_levels: bool) -> np.ndarray:
+        v = np.array([parse_length(x) for x in attributes[name]], dtype=float)
+        return v * storey_height if is_levels else v
+
+    h, source = _first_usable([(nm, column(nm, lv)) for nm, lv in order], n)
+    used = [nm for nm, _ in order if (source == nm).any()]
+    # the field to name in messages: the first that gave a height, else the first present
+    field = used[0] if used else order[0][0]
+
+    mins = [(lower[nm], column(lower[nm], False)) for nm in MIN_HEIGHT_FIELDS if nm in lower]
+    mins += [(lower[nm], column(lower[nm], True)) for nm in MIN_LEVEL_FIELDS if nm in lower]
+    mn = _first_usable(mins, n)[0] if mins else np.zeros(n)
     mn = np.where(np.isfinite(mn) & (mn > 0), mn, 0.0)
     # A part whose bottom is at or above its top is a data error: treat it as reaching the ground.
     mn = np.where(np.isfinite(h) & (mn >= h), 0.0, mn)
-    return AttributeHeights(h, mn, name)
+    return AttributeHeights(h, mn, field, source, [nm for nm, _ in order])

@@ -121,6 +121,8 @@ class FeatureReport:
 
     issues: dict[str, list[str]] = field(default_factory=dict)
     notes: list[str] = field(default_factory=list)
+    #: where each building's height came from (``attribute:<field>``, ``dsm``, ``default``, ...)
+    sources: dict[str, list[str]] = field(default_factory=dict)
 
     def add(self, rule: str, fid) -> None:
         self.issues.setdefault(rule, []).append(str(fid))
@@ -133,11 +135,14 @@ class FeatureReport:
         for rule, ids in self.issues.items():
             more = f", ... ({len(ids) - first} more)" if len(ids) > first else ""
             out.append(f"{len(ids)} feature(s) {rule}: ids {', '.join(ids[:first])}{more}")
+        if len(self.sources) > 1:
+            out.append("heights: " + ", ".join(f"{len(v)} from {k}" for k, v in self.sources.items()))
         return out + list(self.notes)
 
     def to_dict(self, first: int = 20) -> dict:
         return {
             "issues": {k: {"count": len(v), "first_ids": v[:first]} for k, v in self.issues.items()},
+            "height_sources": {k: {"count": len(v), "first_ids": v[:first]} for k, v in self.sources.items()},
             "notes": list(self.notes),
         }
 
@@ -603,7 +608,8 @@ def from_footprints(
     _check_overlap(dtm, frame0, union, fp.name, "DTM")
     if dsm is None and not np.isfinite(attr.height[idx]).any() and opts.default_height is None:
         raise InputError(
-            f"{fp.name}: every height in field {attr.field!r} is missing or not positive; fix the "
+            f"{fp.name}: every height in field{'s' if len(attr.fields) > 1 else ''} "
+            f"{', '.join(repr(f) for f in attr.fields)} is missing or not positive; fix the "
             "field, name another with --height-field, or give --dsm"
         )
 
@@ -698,7 +704,7 @@ def from_footprints(
                 top = math.nan
         if not np.isfinite(top) and np.isfinite(attr.height[i]):
             top = g + float(attr.height[i])
-            source = f"attribute:{attr.field}"
+            source = f"attribute:{attr.source[i]}"
         if not np.isfinite(top):
             if opts.default_height is not None:
                 top = g + float(opts.default_height)
@@ -713,6 +719,7 @@ def from_footprints(
         if tiers is None:
             tiers = [Tier(poly, bottom, top)]
         buildings.append(Building(str(fid), poly, g, top - g, tiers, source))
+        report.sources.setdefault(source, []).append(str(fid))
     if not buildings:
         raise InputError(f"{fp.name}: no footprint got a height; see the per-feature report")
     prog(0.8)

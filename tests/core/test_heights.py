@@ -47,3 +47,47 @@ def test_named_field_must_exist():
     with pytest.raises(InputError, match="no field 'hoehe'.*fields are height"):
         attribute_heights({"height": [1]}, 1, height_field="hoehe")
     assert attribute_heights({"Height": [7]}, 1, height_field="height").field == "Height"
+
+
+def test_each_feature_gets_its_own_value_in_a_mixed_osm_layer():
+    """OSM tagging: most features carry only building:levels, a few a height; parts have
+    building:min_level.  Every feature takes its own first usable value."""
+    attrs = {
+        "height": ["12 m", None, None, "", "40 ft", None],
+        "building:levels": [None, "4", "3;4", "2", None, "6"],
+        "building:min_level": [None, None, None, None, None, "2"],
+    }
+    h = attribute_heights(attrs, 6, storey_height=3.0)
+    np.testing.assert_allclose(h.height, [12.0, 12.0, 12.0, 6.0, 12.192, 18.0])
+    assert list(h.source) == ["height", "building:levels", "building:levels", "building:levels", "height",
+                              "building:levels"]
+    np.testing.assert_allclose(h.min_height, [0, 0, 0, 0, 0, 6.0])
+    # a named field comes first, and the others still fill its gaps
+    g = attribute_heights({"h_roof": [None, 9.0, None, None, None, None], **attrs}, 6, height_field="h_roof")
+    assert g.height[1] == 9.0 and g.source[1] == "h_roof" and g.source[0] == "height"
+
+
+def test_mixed_layer_through_the_rough_model():
+    import shapely
+    from ovp_planner.core.config import SiteOptions
+    from ovp_planner.core.roughmodel import from_footprints
+    from ovp_planner.core.sources import Footprints
+
+    polys = [shapely.box(500000 + 30 * i, 5000000, 500000 + 30 * i + 20, 5000020) for i in range(6)]
+    attrs = {
+        "height": ["12 m", None, None, "", None, None],
+        "building:levels": [None, "4", "3;4", "2", None, "6"],
+        "building:min_level": [None, None, None, None, None, "2"],
+    }
+    fp = Footprints(np.array(polys, dtype=object), [f"w{i}" for i in range(6)], attrs, "EPSG:32633", "osm")
+    m = from_footprints(fp, options=SiteOptions(ground_elevation=0.0, default_height=7.0))
+    tops = {b.id: (b.height, b.source, b.tiers[0].z_bottom - b.ground) for b in m.buildings}
+    assert tops["w0"] == (12.0, "attribute:height", 0.0)
+    assert tops["w1"][:2] == (12.0, "attribute:building:levels")
+    assert tops["w2"][0] == 12.0 and tops["w3"][0] == 6.0
+    assert tops["w4"][:2] == (7.0, "default")
+    assert tops["w5"][0] == 18.0 and tops["w5"][2] == pytest.approx(6.0)
+    src = m.report.to_dict()["height_sources"]
+    assert src["attribute:building:levels"]["count"] == 4 and src["attribute:height"]["first_ids"] == ["w0"]
+    assert src["default"]["first_ids"] == ["w4"]
+    assert any(line.startswith("heights: ") for line in m.report.lines())
