@@ -36,7 +36,7 @@ def _floats(n_allowed: tuple[int, ...], what: str):
 
 def add_site_arguments(p: argparse.ArgumentParser) -> None:
     """The site input flags shared by ``roughmodel``, ``views`` and ``plan``."""
-    g = p.add_argument_group("site inputs (footprints [+ DSM/DTM], a DSM alone, or a mesh)")
+    g = p.add_argument_group("site inputs (footprints [+ DSM/DTM], a DSM alone, a mesh, or CityJSON [+ DTM])")
     g.add_argument("--footprints", metavar="PATH", help="building footprints (any OGR vector: GPKG, GeoJSON, Shapefile)")
     g.add_argument("--layer", metavar="NAME", help="layer of a multi-layer footprint file")
     g.add_argument("--height-field", metavar="NAME", help="height attribute (default: detect height, HEIGHT, building:height, building:levels, ...)")
@@ -56,6 +56,15 @@ def add_site_arguments(p: argparse.ArgumentParser) -> None:
         "or 7 numbers S,RX,RY,RZ,TX,TY,TZ",
     )
     g.add_argument("--mesh-up", choices=("auto", "z", "y"), default="auto", help="mesh up axis (auto: Y for glTF/GLB)")
+    g.add_argument("--cityjson", metavar="PATH",
+                   help="CityJSON 1.0/1.1/2.0 file: its Building objects (and their BuildingParts) are the rough model")
+    g.add_argument("--cityjson-crs", metavar="CRS",
+                   help="CRS of the CityJSON vertices when metadata.referenceSystem is missing (e.g. EPSG:7415); wins over the file's")
+    g.add_argument("--lod", type=float, metavar="L",
+                   help="CityJSON: per building the highest LoD <= L (e.g. 1.2, 2.2; default: the highest it has)")
+    g.add_argument("--cityjson-as", choices=("mesh", "boxes"),
+                   help="CityJSON model: mesh (default; the surfaces as they are) or boxes (one per building part, "
+                        "up to its highest vertex)")
     z = p.add_argument_group("safe-flying zone")
     z.add_argument("--margin", type=float, default=5.0, metavar="M", help="horizontal dilation of the rough model (default 5)")
     z.add_argument("--margin-vertical", type=float, metavar="M", help="vertical dilation (default: --margin)")
@@ -303,10 +312,20 @@ def site_from_args(a: argparse.Namespace):
     from .roughmodel import similarity_matrix
     from .site import SiteInputs
 
-    if not (a.footprints or a.dsm or a.mesh):
-        raise InputError("no site input: give --footprints PATH, --dsm PATH or --mesh PATH")
+    cityjson = getattr(a, "cityjson", None)
+    if not (a.footprints or a.dsm or a.mesh or cityjson):
+        raise InputError("no site input: give --footprints PATH, --dsm PATH, --mesh PATH or --cityjson PATH")
     if a.footprints and a.mesh:
         raise InputError("give --footprints or --mesh, not both")
+    if cityjson and (a.footprints or a.mesh):
+        raise InputError(f"give --cityjson or {'--footprints' if a.footprints else '--mesh'}, not both")
+    for flag in ("cityjson_crs", "lod", "cityjson_as"):
+        if getattr(a, flag, None) is not None and not cityjson:
+            raise InputError(f"--{flag.replace('_', '-')} needs --cityjson PATH")
+    if cityjson and a.dsm and getattr(a, "cityjson_as", None) != "boxes":
+        raise InputError("a DSM with CityJSON adds obstacles to boxes only: give --cityjson-as boxes, or leave out --dsm")
+    if cityjson and not os.path.isfile(cityjson):
+        raise InputError(f"CityJSON {cityjson!r} does not exist; give the path of a .json or .city.json file (--cityjson)")
     if a.mesh and not (a.mesh_metadata or a.mesh_crs):
         raise InputError(f"mesh {a.mesh!r} has no CRS: give --mesh-crs CRS with --mesh-origin X,Y,Z, or --mesh-metadata XML")
     if a.mesh_metadata and a.mesh_origin:
@@ -333,6 +352,8 @@ def site_from_args(a: argparse.Namespace):
     return SiteInputs(
         footprints=fp, dsm=dsm, dtm=dtm, mesh=a.mesh, mesh_crs=a.mesh_crs,
         mesh_origin=a.mesh_origin, mesh_metadata=a.mesh_metadata, mesh_similarity=sim, flight_area=area,
+        cityjson=cityjson, cityjson_crs=getattr(a, "cityjson_crs", None), lod=getattr(a, "lod", None),
+        cityjson_as=getattr(a, "cityjson_as", None),
     )
 
 
@@ -711,11 +732,28 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+class _Terminated(BaseException):
+    """SIGTERM, raised where the process is, so that open output folders are cleaned up."""
+
+
+def _on_sigterm(signum, frame):
+    raise _Terminated()
+
+
 def main(argv: list[str] | None = None) -> int:
+    import signal
+    import threading
+
     parser = build_parser()
     args = parser.parse_args(argv)
+    previous = None
+    if threading.current_thread() is threading.main_thread():
+        previous = signal.signal(signal.SIGTERM, _on_sigterm)
     try:
         return int(args.func(args) or 0)
+    except _Terminated:
+        sys.stderr.write(f"{PROG}: terminated; nothing was written\n")
+        return 143
     except Cancelled:
         sys.stderr.write(f"{PROG}: cancelled\n")
         return 130
@@ -726,6 +764,9 @@ def main(argv: list[str] | None = None) -> int:
         msg = " ".join(str(exc).split())
         sys.stderr.write(f"{PROG}: error: {msg}\n")
         return 1
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -108,35 +108,65 @@ def write_json(path: str, data) -> None:
         f.write("\n")
 
 
+def _first_missing(path: str) -> str:
+    """The topmost folder of ``path`` that does not exist yet."""
+    top = path
+    while not os.path.exists(os.path.dirname(top)):
+        top = os.path.dirname(top)
+    return top
+
+
+def _first_existing(path: str) -> str:
+    while not os.path.exists(path):
+        up = os.path.dirname(path)
+        if up == path:
+            break
+        path = up
+    return path
+
+
 def check_output_dir(out: str, overwrite: bool) -> None:
-    """Refuse an existing output folder without ``overwrite``, or an unwritable parent."""
+    """Refuse an existing output folder without ``overwrite``, a file in the way, or a place
+    that cannot be written; missing parent folders are fine (they are created)."""
     out = os.path.abspath(out)
     if os.path.exists(out) and not overwrite:
         raise OutputError(f"output folder {out!r} exists; give --overwrite or another --out")
     if os.path.exists(out) and not os.path.isdir(out):
         raise OutputError(f"output {out!r} is a file, not a folder; give another --out")
-    parent = os.path.dirname(out) or "."
-    if not os.path.isdir(parent):
-        raise OutputError(f"output folder's parent {parent!r} does not exist; create it first")
-    if not os.access(parent, os.W_OK):
-        raise OutputError(f"output folder's parent {parent!r} is not writable; give another --out")
+    base = _first_existing(os.path.dirname(out) or ".")
+    if not os.path.isdir(base):
+        raise OutputError(f"output {out!r}: {base!r} is a file, not a folder; give another --out")
+    if not os.access(base, os.W_OK):
+        raise OutputError(f"output {out!r}: {base!r} is not writable; give another --out")
 
 
 @contextlib.contextmanager
 def atomic_output_dir(out: str, overwrite: bool = False) -> Iterator[str]:
     """Write into a temporary sibling folder and move it to ``out`` only on success.
 
-    On any error the temporary folder is removed and ``out`` is left as it was, so a failed
-    run never leaves partial output.
+    Missing parent folders are created.  On any error (Ctrl-C and SIGTERM included: the CLI
+    turns SIGTERM into an exception) the temporary folder and the parents made for it are
+    removed and ``out`` is left as it was, so a failed run never leaves partial output.
     """
     check_output_dir(out, overwrite)
     out = os.path.abspath(out)
     parent = os.path.dirname(out)
-    tmp = tempfile.mkdtemp(prefix=f".{os.path.basename(out)}.tmp-", dir=parent)
+    made = None
+    try:
+        if not os.path.isdir(parent):
+            made = _first_missing(parent)
+            os.makedirs(parent)
+        tmp = tempfile.mkdtemp(prefix=f".{os.path.basename(out)}.tmp-", dir=parent)
+    except OSError as exc:
+        if made:
+            shutil.rmtree(made, ignore_errors=True)
+        raise OutputError(f"output {out!r} cannot be created ({exc.strerror or exc}); give another --out") from None
     try:
         yield tmp
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
+        if made:
+            shutil.rmtree(made, ignore_errors=True)
         raise
     old = None
     if os.path.exists(out):

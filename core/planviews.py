@@ -104,6 +104,14 @@ def estimate_pairs(views: Views, pts: SurfacePoints, camera: Camera, d_max: floa
     return int(total * len(views) / len(pick))
 
 
+#: a plan that leaves more of the evaluation points unseen than this is refused
+MAX_UNSEEN = 0.5
+
+
+def _gsd_text(cam, d: float, opts) -> str:
+    return f"--gsd {opts.gsd:g}" if opts.distance is None and opts.gsd is not None else f"--distance {d:g}"
+
+
 def plan_views(site: Site, options: ViewPlanOptions, progress=None) -> ViewPlan:
     """Optimised views for a site; see :class:`ViewPlanOptions`."""
     opts = options
@@ -116,6 +124,13 @@ def plan_views(site: Site, options: ViewPlanOptions, progress=None) -> ViewPlan:
         raise InputError(
             f"GSD {cam.gsd_at(d) * 100:.2f} cm needs a viewing distance of {d:.1f} m, inside the "
             f"safe-flying zone's {zone.margin:.1f} m margin; give a coarser --gsd or a smaller --margin"
+        )
+    max_agl = opts.views.max_agl if opts.views is not None else None
+    if max_agl is not None and d > 4.0 * max_agl + zone.margin:
+        # nadir views far above the ceiling, and the facade views farther out than any site reaches
+        raise InputError(
+            f"at {_gsd_text(cam, d, opts)} the camera is {d:,.0f} m away, above --max-agl {max_agl:g}; give a finer "
+            "--gsd (or --distance), or raise --max-agl"
         )
     d_max = float(opts.d_max) if opts.d_max is not None else 2.0 * d
     if not d_max > 0:
@@ -167,6 +182,11 @@ def plan_views(site: Site, options: ViewPlanOptions, progress=None) -> ViewPlan:
     res = optimize_views(vis, params, init.position, init.direction, opts.optimize, prog.sub(0.4, 0.9))
     timings["optimize"] = time.perf_counter() - t
     final = init.subset(np.nonzero(res.active)[0])
+    if len(final) == 0:
+        raise InputError(
+            f"no view is left after the optimisation at {_gsd_text(cam, d, opts)} ({d:.1f} m): no constraint point can "
+            f"reach --th {params.t_h:g}; give a finer --gsd, a lower --th or a larger --dmax"
+        )
 
     t = time.perf_counter()
     all_final = np.ones(len(final), dtype=bool)
@@ -175,6 +195,14 @@ def plan_views(site: Site, options: ViewPlanOptions, progress=None) -> ViewPlan:
     vis_m = compute_visibility(final, mp, cam, d_max, occ, params.max_normal_angle)
     h_model = point_h(vis_m, all_final, params)
     timings["evaluate"] = time.perf_counter() - t
+    unseen = float(np.mean(h_eval <= 0.0)) if len(h_eval) else 1.0
+    if unseen > MAX_UNSEEN:
+        raise InputError(
+            f"{100 * unseen:.1f} % of the evaluation points are unseen (more than {100 * MAX_UNSEEN:g} %) with "
+            f"{len(final)} views at {_gsd_text(cam, d, opts)} ({d:.1f} m away, --max-agl "
+            f"{f'{max_agl:g}' if max_agl is not None else 'none'}, --margin {zone.margin:g}); give a finer --gsd, a "
+            "smaller --margin or a higher --max-agl"
+        )
     prog(1.0)
 
     surf = np.asarray(SURFACES, dtype=object)

@@ -879,6 +879,27 @@ def similarity_matrix(scale: float = 1.0, rotation_deg=(0.0, 0.0, 0.0), translat
     return M
 
 
+def _check_in_area(crs, V: np.ndarray, label: str) -> None:
+    """A one-line error when the mesh's plan bounds fall outside the CRS's area of use."""
+    aou = getattr(crs, "area_of_use", None)
+    if aou is None:
+        return
+    from .geo import WGS84, transform_xy
+
+    lo, hi = V[:, :2].min(axis=0), V[:, :2].max(axis=0)
+    with np.errstate(all="ignore"):
+        lon, lat = transform_xy(crs, WGS84, np.array([lo[0], hi[0]]), np.array([lo[1], hi[1]]))
+    pad = 0.5  # degrees: projected CRSs are used a little beyond their nominal area
+    ok = np.all(np.isfinite(lon)) and np.all(np.isfinite(lat))
+    ok = ok and aou.west - pad <= lon.min() and lon.max() <= aou.east + pad
+    ok = ok and aou.south - pad <= lat.min() and lat.max() <= aou.north + pad
+    if not ok:
+        raise InputError(
+            f"mesh {label!r}: its coordinates ({lo[0]:.0f}, {lo[1]:.0f}) .. ({hi[0]:.0f}, {hi[1]:.0f}) lie outside "
+            f"the area of {crs.name}; a mesh in local coordinates needs --mesh-origin X,Y,Z or --mesh-metadata XML"
+        )
+
+
 def from_mesh(
     mesh,
     crs=None,
@@ -912,13 +933,12 @@ def from_mesh(
     crs = parse_crs(crs, f"mesh {label!r}")
     if crs.is_geographic:
         raise InputError(f"mesh {label!r}: CRS {crs.name} is geographic; mesh coordinates must be metric")
+    # Without an origin the mesh is taken to be in CRS coordinates already (an OBJ exported
+    # in UTM); a mesh in local metres then lands far outside the CRS's area, which is checked
+    # below once the vertices are known.
+    implicit_origin = origin is None and similarity is None
     if origin is None:
         origin = (0.0, 0.0, 0.0)
-        if similarity is None:
-            raise InputError(
-                f"mesh {label!r} has no origin offset: give --mesh-origin X,Y,Z (0,0,0 if its "
-                "coordinates are already in the CRS), --mesh-metadata XML, or a similarity transform"
-            )
     up = opts.mesh_up
     if isinstance(mesh, str):
         if not os.path.isfile(mesh):
@@ -945,6 +965,8 @@ def from_mesh(
         M = np.asarray(similarity, dtype=float)
         V = V @ M[:3, :3].T + M[:3, 3]
     V = V + np.asarray(origin, dtype=float)
+    if implicit_origin:
+        _check_in_area(crs, V, label)
     prog(0.2)
 
     frame0 = choose_frame(crs, (V[:, 0].min(), V[:, 1].min(), V[:, 0].max(), V[:, 1].max()))

@@ -35,7 +35,7 @@ def test_roughmodel_from_footprints_writes_everything(tmp_path, campus_files):
     assert (out / "model" / "rough_model.ply").is_file()
     georef = json.loads((out / "model" / "georef.json").read_text())
     assert georef["crs_epsg"] == 32649 and "PROJCRS" in georef["crs_wkt"] and len(georef["origin"]) == 3
-    assert set(fiona.listlayers(out / "site.gpkg")) == {"buildings", "safe_zone"}
+    assert set(fiona.listlayers(out / "site.gpkg")) == {"buildings", "safe_zone", "flight_extent"}
     with fiona.open(out / "site.gpkg", layer="buildings") as src:
         feats = list(src)
         assert {"height_m", "ground_m", "source"} <= set(src.schema["properties"])
@@ -140,7 +140,7 @@ def bad_inputs(tmp_path, campus_files):
         (["--footprints", "{nocrs}"], "nocrs.shp: the layer has no CRS"),
         (["--footprints", "{campus}", "--dsm", "{far_dsm}"], "DSM .*far_dsm.tif.* does not overlap the footprints"),
         (["--mesh", "{mesh}"], "mesh .*campus.obj.* has no CRS"),
-        (["--mesh", "{mesh}", "--mesh-crs", "EPSG:32649"], "campus.obj.* has no origin offset"),
+        (["--mesh", "{mesh}", "--mesh-crs", "EPSG:32649"], "campus.obj.* lie outside the area of .* needs --mesh-origin"),
         (["--footprints", "{junk}"], "junk.gpkg.* cannot be read"),
         (["--footprints", "/nonexistent/x.gpkg"], "x.gpkg' do not exist"),
         (["--dsm", "{junk}"], "DSM .*junk.gpkg.* cannot be read as a raster"),
@@ -183,3 +183,89 @@ def test_views_bad_inputs(tmp_path, campus_files, args, message):
     out = tmp_path / "out"
     r = run("views", "--footprints", campus_files["footprints"], *args, "--out", out, "-q")
     assert_cli_error(r, message, out)
+
+
+def test_mesh_in_projected_coordinates_needs_no_origin(campus_files, tmp_path):
+    """An OBJ already in the CRS (UTM metres): --mesh-crs alone places it (origin 0,0,0)."""
+    from ovp_planner.core.cli import main
+    from ovp_planner.core.roughmodel import read_mesh_metadata
+
+    _, origin = read_mesh_metadata(campus_files["mesh_metadata"])
+    m = trimesh.load(campus_files["mesh"], force="mesh", process=False)
+    m.vertices = np.asarray(m.vertices) + np.asarray(origin)
+    obj = tmp_path / "utm.obj"
+    m.export(obj, file_type="obj", include_normals=False)
+    out = tmp_path / "site"
+    assert main(["roughmodel", "--mesh", str(obj), "--mesh-crs", "EPSG:32649", "--out", str(out), "-q"]) == 0
+    ref = tmp_path / "ref"
+    assert main(["roughmodel", "--mesh", campus_files["mesh"], "--mesh-metadata", campus_files["mesh_metadata"],
+                 "--out", str(ref), "-q"]) == 0
+    a = json.loads((out / "report.json").read_text())["model"]
+    b = json.loads((ref / "report.json").read_text())["model"]
+    assert a["buildings"] == b["buildings"] and a["faces"] == b["faces"]
+
+
+@pytest.mark.parametrize(("gsd", "message"), [("0.2", "at --gsd 0.2 the camera is 1,592 m away, above --max-agl 120"),
+                                              ("5", "at --gsd 5 the camera is 39,812 m away, above --max-agl 120")])
+def test_gsd_too_coarse_is_an_error(campus_files, tmp_path, gsd, message):
+    p = run("views", "--footprints", campus_files["footprints"], "--gsd", gsd, "--max-agl", "120",
+            "--out", str(tmp_path / "out"), "-q")
+    assert p.returncode == 1 and message in p.stderr and len(p.stderr.strip().splitlines()) == 1
+    assert not (tmp_path / "out").exists()
+
+
+def test_gsd_inside_the_margin_is_an_error(campus_files, tmp_path):
+    p = run("views", "--footprints", campus_files["footprints"], "--gsd", "0.0005", "--margin", "5",
+            "--out", str(tmp_path / "out"), "-q")
+    assert p.returncode == 1 and "inside the safe-flying zone's 5.0 m margin" in p.stderr
+
+
+def test_mostly_unseen_is_an_error(campus_files, tmp_path, monkeypatch, capsys):
+    """More unseen evaluation points than MAX_UNSEEN end the run (here the limit is lowered
+    below the campus's 0.1 % at this GSD so that the rule, not the site, decides)."""
+    import ovp_planner.core.planviews as pv
+    from ovp_planner.core.cli import main
+
+    monkeypatch.setattr(pv, "MAX_UNSEEN", 0.0001)
+    rc = main(["views", "--footprints", campus_files["footprints"], "--gsd", "0.02", "--out", str(tmp_path / "out"), "-q"])
+    err = capsys.readouterr().err
+    assert rc == 1 and len(err.strip().splitlines()) == 1
+    assert "% of the evaluation points are unseen (more than 0.01 %)" in err and "--gsd 0.02 (159.3 m away" in err
+    assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize("where", ["proc", "file-parent", "missing-parents"])
+def test_output_places(campus_files, tmp_path, where):
+    f = tmp_path / "afile"
+    f.write_text("x")
+    out = {"proc": "/proc/ovp_out", "file-parent": str(f / "sub" / "out"),
+           "missing-parents": str(tmp_path / "a" / "b" / "out")}[where]
+    p = run("roughmodel", "--footprints", campus_files["footprints"], "--out", out, "-q")
+    if where == "missing-parents":
+        assert p.returncode == 0 and os.path.isfile(os.path.join(out, "report.json"))
+        return
+    assert p.returncode == 1 and len(p.stderr.strip().splitlines()) == 1 and "Traceback" not in p.stderr
+    assert "give another --out" in p.stderr
+    assert not os.path.exists(out)
+
+
+def test_failed_run_removes_the_parents_it_made(campus_files, tmp_path):
+    out = tmp_path / "new" / "deeper" / "out"
+    p = run("views", "--footprints", campus_files["footprints"], "--gsd", "0.2", "--max-agl", "120", "--out", str(out), "-q")
+    assert p.returncode == 1 and not (tmp_path / "new").exists()
+
+
+def test_sigterm_removes_the_temporary_folder(campus_files, tmp_path):
+    import signal
+    import time
+
+    cmd = [*OVP, "views", "--footprints", campus_files["footprints"], "--out", str(tmp_path / "out"), "-q"]
+    proc = subprocess.Popen(cmd, stderr=subprocess.PIPE, text=True)
+    t0 = time.time()
+    while not any(p.name.startswith(".out.tmp-") for p in tmp_path.iterdir()):
+        assert proc.poll() is None and time.time() - t0 < 120
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 143 and "terminated" in err
+    assert list(tmp_path.iterdir()) == []
