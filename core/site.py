@@ -23,7 +23,8 @@ __all__ = ["SiteInputs", "Site", "build_site", "buildings_layer", "safe_zone_lay
 
 @dataclass
 class SiteInputs:
-    """What a site is built from: footprints (+ DSM, DTM), a DSM alone, or a mesh."""
+    """What a site is built from: footprints (+ DSM, DTM), a DSM alone, a mesh, or CityJSON
+    (+ DTM; with ``cityjson_as="boxes"`` also a DSM, whose cells are obstacles)."""
 
     footprints: Footprints | None = None
     dsm: Raster | None = None
@@ -33,6 +34,14 @@ class SiteInputs:
     mesh_origin: tuple[float, float, float] | None = None
     mesh_metadata: str | None = None
     mesh_similarity: np.ndarray | None = None
+    #: a CityJSON file (1.0, 1.1, 2.0) whose buildings are the rough model (:mod:`.cityjson`)
+    cityjson: str | None = None
+    #: CRS of its vertices when the file has none (wins over the file's)
+    cityjson_crs: object | None = None
+    #: highest LoD to use (None: the highest each building has)
+    lod: float | None = None
+    #: "mesh" (default) or "boxes"
+    cityjson_as: str | None = None
     #: the user's allowed flight area: polygons (a :class:`Footprints` layer)
     flight_area: Footprints | None = None
 
@@ -61,14 +70,38 @@ def build_site(inputs: SiteInputs, options: SiteOptions | None = None, progress=
                view_distance: float | None = None) -> Site:
     """Rough model + obstacle model + safe-flying zone.
 
-    Footprints win over a mesh; a DSM without footprints gives a height-field model.
-    ``view_distance`` (m; default that of the default camera and GSD) sets the default extent
-    of a footprints-only site (:mod:`.obstacles`).
+    Footprints and a mesh exclude each other, and CityJSON excludes both; a DSM without
+    footprints gives a height-field model.  ``view_distance`` (m; default that of the default
+    camera and GSD) sets the default extent of a footprints-only or CityJSON site
+    (:mod:`.obstacles`): what CityJSON does not show is unknown, as beside footprints.
     """
     opts = options or SiteOptions()
     prog = as_progress(progress)
     sub = prog.sub(0.0, 0.85)
-    if inputs.footprints is not None:
+    if view_distance is None:
+        from .camera import camera_preset
+        from .planviews import ViewPlanOptions
+
+        # the default camera and GSD of every front-end
+        view_distance = ViewPlanOptions(camera=camera_preset("P1")).resolved_distance()
+    cityjson_buffer = None
+    if inputs.cityjson is not None:
+        from .cityjson import DEFAULT_KIND, from_cityjson
+        from .obstacles import _default_buffer
+
+        if inputs.footprints is not None or inputs.mesh is not None:
+            raise InputError("give CityJSON (--cityjson) or footprints (--footprints) or a mesh (--mesh), not two of them")
+        kind = inputs.cityjson_as or DEFAULT_KIND
+        if inputs.dsm is not None and kind != "boxes":
+            raise InputError("a DSM with CityJSON adds obstacles to boxes only: give --cityjson-as boxes, or leave out --dsm")
+        # A mesh's obstacle model covers the ground the model has: as far from the buildings
+        # as flights may go beside footprints (the viewing distance + margin + 1 m).
+        cityjson_buffer = _default_buffer(opts, view_distance)
+        model = from_cityjson(
+            inputs.cityjson, inputs.cityjson_crs, inputs.lod, kind, inputs.dtm, opts, sub,
+            pad=max(opts.ground_pad, cityjson_buffer),
+        )
+    elif inputs.footprints is not None:
         if inputs.mesh is not None:
             raise InputError("give footprints or a mesh, not both")
         model = from_footprints(inputs.footprints, inputs.dsm, inputs.dtm, opts, sub)
@@ -80,16 +113,17 @@ def build_site(inputs: SiteInputs, options: SiteOptions | None = None, progress=
     elif inputs.dsm is not None:
         model = from_dsm(inputs.dsm, inputs.dtm, opts, sub)
     else:
-        raise InputError("no site input: give footprints (--footprints), a DSM (--dsm) or a mesh (--mesh)")
-    if view_distance is None:
-        from .camera import camera_preset
-        from .planviews import ViewPlanOptions
-
-        # the default camera and GSD of every front-end
-        view_distance = ViewPlanOptions(camera=camera_preset("P1")).resolved_distance()
+        raise InputError(
+            "no site input: give footprints (--footprints), a DSM (--dsm), a mesh (--mesh) or CityJSON (--cityjson)"
+        )
     area = flight_area_local(inputs.flight_area, model.frame) if inputs.flight_area is not None else None
     dsm = inputs.dsm if model.kind in ("boxes", "heightfield") else None
     obstacles = build_obstacles(model, opts, dsm, area, view_distance)
+    if cityjson_buffer is not None and model.kind == "mesh" and area is None:
+        obstacles.notes.append(
+            f"CityJSON: obstacles other than the file's buildings (trees, masts) are unknown; flights stay within "
+            f"{cityjson_buffer:.1f} m of the buildings' bounding box (--extent-buffer)"
+        )
     zone = build_safe_zone(model, opts, obstacles)
     prog(1.0)
     return Site(model, zone, opts, obstacles)
