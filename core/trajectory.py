@@ -123,6 +123,8 @@ class FlightArea:
     inset : float
         route corners are taken this far (m) inside the polygon, so that routes along an edge
         stay strictly inside
+    simplify : float
+        the corners' outline is simplified within this distance (m), inward
 
     Notes
     -----
@@ -131,11 +133,12 @@ class FlightArea:
     built on the first route asked for: ``O(k²)`` segment tests for ``k`` reflex corners.
     """
 
-    def __init__(self, polygon, inset: float = 0.01):
+    def __init__(self, polygon, inset: float = 0.01, simplify: float = 0.5):
         if polygon is None or polygon.is_empty or polygon.geom_type not in ("Polygon", "MultiPolygon"):
             raise InputError("a flight area must be a polygon with area; check the zone polygons")
         self.polygon = polygon
         self.inset = float(inset)
+        self.simplify = float(simplify)
         # covers() on the exact polygon, with a hair of tolerance for points computed onto its edge
         self._cover = polygon.buffer(1e-7, join_style="mitre")
         shapely.prepare(self._cover)
@@ -152,6 +155,14 @@ class FlightArea:
 
     def _build(self) -> None:
         inner = self.polygon.buffer(-self.inset, join_style="mitre")
+        # arcs of buffered borders hold many reflex corners decimetres apart; a route along one
+        # would be a string of waypoints too close for DJI: simplify inward first
+        if self.simplify > 0 and not inner.is_empty:
+            shrunk = inner.buffer(-self.simplify, join_style="mitre")
+            simple = shapely.make_valid(shapely.simplify(shrunk, self.simplify)).intersection(inner)
+            parts = [g for g in shapely.get_parts(simple) if g.geom_type == "Polygon" and g.area > 0]
+            if parts:
+                inner = shapely.union_all(parts)
         nodes = []
         for part in shapely.get_parts(inner):
             part = shapely.geometry.polygon.orient(part, 1.0)  # interior on the left of every ring
@@ -521,8 +532,8 @@ def respace(zone: SafeZone, path: np.ndarray, kind: np.ndarray, view: np.ndarray
                     path[j] = q
                     done = True
                     break
-        i += 1 if not done or i >= len(path) else 0
-        i = max(i, 1)
+        # after a change, look again from the pair before it (a lifted point has two neighbours)
+        i = max(i - 1, 1) if done else i + 1
     return path, kind, view
 
 

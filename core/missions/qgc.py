@@ -166,6 +166,14 @@ def mission_items(mission: Mission, firmware: str = "px4") -> list[RawItem]:
     prev = (lat0, lon0, mission.item_height(climb, ref))
     for it in items[k:end]:
         alt = mission.item_height(it, ref)
+        if (it.photo and out and out[-1].command in _CAPTURES and abs(alt - prev[2]) < 1e-3
+                and _metres(prev[0], prev[1], it.lat, it.lon) < 1e-3):
+            # another view from the same station (the mission model merges views closer than
+            # 0.5 m): no second waypoint at the same spot, only the new gimbal/yaw, the hover
+            # for it to settle, and the shot
+            seq += 1
+            _station_shot(out, it, px4, seq)
+            continue
         for la, lo, h in _legs_split([prev, (it.lat, it.lon, alt)], DIST_WPS_M)[0]:
             out.append(RawItem(mavlink.MAV_CMD_NAV_WAYPOINT, frame, (0.0, 0.0, 0.0, _NAN if px4 else 0.0, la, lo, h)))
         prev = (it.lat, it.lon, alt)
@@ -200,6 +208,28 @@ def mission_items(mission: Mission, firmware: str = "px4") -> list[RawItem]:
         out.append(RawItem(mavlink.MAV_CMD_NAV_WAYPOINT, frame, (0.0, 0.0, 0.0, _NAN if px4 else 0.0, lat0, lon0, float(h))))
     out.append(RawItem(mavlink.MAV_CMD_NAV_LAND, frame, (0.0, 0.0, 0.0, _NAN, lat0, lon0, ground)))
     return out
+
+
+_CAPTURES = (mavlink.MAV_CMD_IMAGE_START_CAPTURE, mavlink.MAV_CMD_DO_DIGICAM_CONTROL)
+
+
+def _station_shot(out: list, it, px4: bool, seq: int) -> None:
+    """Items for a further view from the waypoint just flown: gimbal (and ArduPilot's yaw),
+    a delay of the view's hold, the capture."""
+    yaw = _opt(it.heading_deg)
+    pitch = float(it.gimbal_pitch_deg) if it.gimbal_pitch_deg is not None else _NAN
+    out.append(RawItem(mavlink.MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW, MISSION,
+                       (pitch, yaw, _NAN, _NAN,
+                        float(mavlink.GIMBAL_MANAGER_FLAGS_YAW_LOCK) if not math.isnan(yaw) else 0.0, 0.0, 0.0)))
+    if not px4 and it.heading_deg is not None:
+        out.append(RawItem(mavlink.MAV_CMD_CONDITION_YAW, MISSION, (yaw, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)))
+    hold = float(it.hold_s) if px4 else (float(math.ceil(float(it.hold_s) - 1e-9)) if it.hold_s > 0 else 0.0)
+    # NAV_DELAY p1 = seconds, p2-p4 = -1 (no time of day)
+    out.append(RawItem(mavlink.MAV_CMD_NAV_DELAY, MISSION, (hold, -1.0, -1.0, -1.0, 0.0, 0.0, 0.0)))
+    if px4:
+        out.append(RawItem(mavlink.MAV_CMD_IMAGE_START_CAPTURE, MISSION, (0.0, 0.0, 1.0, float(seq), 0.0, 0.0, 0.0)))
+    else:
+        out.append(RawItem(mavlink.MAV_CMD_DO_DIGICAM_CONTROL, MISSION, (0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0)))
 
 
 # -- .plan ---------------------------------------------------------------------------------
@@ -403,6 +433,13 @@ def _mission_from_raw(raw: list[dict], home: tuple[float, float, float], path, z
             pitch = yaw = None
         elif cmd in captures and items and items[-1].action == "transit":
             items[-1].action, items[-1].photo = "view", True
+        elif cmd in captures and items and items[-1].action == "view":
+            # a further shot from the same station, with the gimbal/yaw set since the last one
+            last = items[-1]
+            items.append(MissionItem("view", last.lat, last.lon, last.height,
+                                     (yaw % 360.0) if yaw is not None else last.heading_deg,
+                                     pitch if pitch is not None else last.gimbal_pitch_deg, True, 0.0))
+            pitch = yaw = None
         elif cmd == mavlink.MAV_CMD_NAV_LAND:
             if items and items[-1].action == "transit" and _metres(lat0, lon0, items[-1].lat, items[-1].lon) < _SAME_POINT_M:
                 items[-1].action = "return"
