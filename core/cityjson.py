@@ -488,8 +488,10 @@ def _ground_grid(points: np.ndarray, values: np.ndarray, bounds, cell: float) ->
         z = griddata(points, values, (X, Y), method="linear")
     except Exception:  # noqa: BLE001 (Qhull: all points collinear)
         z = np.full(X.shape, np.nan)
-    near = griddata(points, values, (X, Y), method="nearest")
-    return Grid(np.where(np.isfinite(z), z, near), g.x0, g.y0, g.cell)
+    out = ~np.isfinite(z)
+    if out.any():
+        z[out] = griddata(points, values, (X[out], Y[out]), method="nearest")
+    return Grid(z, g.x0, g.y0, g.cell)
 
 
 def from_cityjson(
@@ -683,7 +685,9 @@ def from_cityjson(
         ground = ground.filled() if np.isfinite(ground.z).any() else Grid.constant(float(np.median(ground_b[ok_b])), extent.bounds)
     else:
         pts = np.array([shapely.get_coordinates(b_fp[k].representative_point())[0] for k in keep_idx])
-        ground = _ground_grid(pts, ground_b[keep_idx], extent.bounds, opts.grid_cell)
+        # as coarse as the ground mesh (5 m): a surface through the buildings' grounds has
+        # no finer detail, and a city-wide grid of 1 m would cost seconds and gigabytes
+        ground = _ground_grid(pts, ground_b[keep_idx], extent.bounds, max(opts.grid_cell, 5.0))
 
     # ---- buildings and their boxes
     buildings: list[Building] = []

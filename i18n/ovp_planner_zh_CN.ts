@@ -469,37 +469,37 @@ GSD（米/像素）决定观测距离；DISTANCE（米）会覆盖它。观测�
         <translation>场地</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/roughmodel.py" line="107"/>
+        <location filename="../processing/algorithms/roughmodel.py" line="110"/>
         <source>Number of buildings</source>
         <translation>建筑物数量</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/roughmodel.py" line="88"/>
+        <location filename="../processing/algorithms/roughmodel.py" line="91"/>
         <source>Buildings</source>
         <translation>建筑物</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/roughmodel.py" line="93"/>
+        <location filename="../processing/algorithms/roughmodel.py" line="96"/>
         <source>Safe-flying zone</source>
         <translation>安全飞行区</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/roughmodel.py" line="98"/>
+        <location filename="../processing/algorithms/roughmodel.py" line="101"/>
         <source>Rough model mesh</source>
         <translation>粗略模型网格</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/roughmodel.py" line="98"/>
+        <location filename="../processing/algorithms/roughmodel.py" line="101"/>
         <source>PLY files (*.ply)</source>
         <translation>PLY 文件 (*.ply)</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/roughmodel.py" line="111"/>
+        <location filename="../processing/algorithms/roughmodel.py" line="114"/>
         <source>Cancelled: no outputs were written.</source>
         <translation>已取消：未写入任何输出。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/roughmodel.py" line="144"/>
+        <location filename="../processing/algorithms/roughmodel.py" line="147"/>
         <source>Mesh written in local coordinates: add the origin {0}, {1}, {2} of {3}.</source>
         <translation>网格以局部坐标写出：请加上 {3} 中的原点 {0}, {1}, {2}。</translation>
     </message>
@@ -507,7 +507,7 @@ GSD（米/像素）决定观测距离；DISTANCE（米）会覆盖它。观测�
         <location filename="../processing/algorithms/roughmodel.py" line="50"/>
         <source>Builds the rough model of a site (paper section 3.1) and its safe-flying zone (section 3.2), the volume a flight must stay out of.
 
-Inputs, one of: footprint polygons with a height field (boxes); footprints with a DSM and optionally a DTM (roof heights and ground from the rasters; with Tiers, footprints whose roof has several clear levels become stacked boxes); a DSM alone (a height-field surface whose elevated areas become objects); or a mesh (OBJ, PLY, GLB/glTF, STL) georeferenced by a CRS and an origin X,Y,Z, or by a ContextCapture metadata.xml. Footprints and a mesh cannot be combined.
+Inputs, one of: footprint polygons with a height field (boxes); footprints with a DSM and optionally a DTM (roof heights and ground from the rasters; with Tiers, footprints whose roof has several clear levels become stacked boxes); a DSM alone (a height-field surface whose elevated areas become objects); or a mesh (OBJ, PLY, GLB/glTF, STL) georeferenced by a CRS and an origin X,Y,Z, or by a ContextCapture metadata.xml; or a CityJSON file (1.0, 1.1, 2.0: its LoD1/LoD2 buildings as a mesh or as one box per building part up to its highest vertex, the ground from their lowest vertices or the DTM; CITYJSON_CRS when the file names no CRS). Footprints, a mesh and CityJSON cannot be combined.
 
 Height field: empty detects a common name (height, building:height, ...); a storey field (building:levels, levels, ...) is multiplied by the storey height.
 
@@ -518,7 +518,7 @@ Obstacles and flight area: flights keep the safety margin from more than the rou
 Outputs: Buildings (footprints with feature_id, the input feature id or an object id, height_m above ground, ground_m and top_m in the vertical datum of the inputs, tiers, source); Safe-flying zone (plan polygons with building, bottom_m, top_m, margin_m, margin_v_m: the model dilated by the margin, plus everything below the minimum height above ground; the DSM or mesh obstacles in 5 m bands of height, with an empty building); both in the site&apos;s projected metre CRS (the input&apos;s, or its UTM zone). Mesh (optional): the rough model as PLY in local coordinates; the log gives the origin to add.</source>
         <translation>构建场地的粗略模型（论文第 3.1 节）及其安全飞行区（第 3.2 节），即航线必须避开的空间。
 
-输入（任选其一）：带高度字段的建筑轮廓多边形（盒体）；建筑轮廓加 DSM 及可选的 DTM（屋顶高度与地面取自栅格；启用“分层”时，屋顶有多个明显高度层的轮廓会生成叠置的盒体）；单独的 DSM（高度场表面，高出地面的区域成为对象）；或网格（OBJ、PLY、GLB/glTF、STL），通过坐标参考系和原点 X,Y,Z 或 ContextCapture 的 metadata.xml 进行地理配准。建筑轮廓与网格不能同时使用。
+输入（任选其一）：带高度字段的建筑轮廓多边形（盒体）；建筑轮廓加 DSM 及可选的 DTM（屋顶高度与地面取自栅格；启用“分层”时，屋顶有多个明显高度层的轮廓会生成叠置的盒体）；单独的 DSM（高度场表面，高出地面的区域成为对象）；或网格（OBJ、PLY、GLB/glTF、STL），通过坐标参考系和原点 X,Y,Z 或 ContextCapture 的 metadata.xml 进行地理配准；或 CityJSON 文件（1.0、1.1、2.0：其 LoD1/LoD2 建筑作为网格，或每个建筑部件一个高至其最高顶点的盒体；地面取各建筑的最低顶点或 DTM；文件未注明坐标参考系时使用 CITYJSON_CRS）。建筑轮廓、网格与 CityJSON 不能同时使用。
 
 高度字段：留空时自动识别常见名称（height、building:height 等）；楼层字段（building:levels、levels 等）乘以层高。
 
@@ -532,104 +532,134 @@ Outputs: Buildings (footprints with feature_id, the input feature id or an objec
 <context>
     <name>SiteParameters</name>
     <message>
-        <location filename="../processing/site_params.py" line="101"/>
+        <location filename="../processing/site_params.py" line="114"/>
         <source>Building footprints</source>
         <translation>建筑轮廓</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="106"/>
+        <location filename="../processing/site_params.py" line="119"/>
         <source>Height field (empty: detect)</source>
         <translation>高度字段（留空：自动识别）</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="114"/>
+        <location filename="../processing/site_params.py" line="127"/>
         <source>Default height for footprints without one (m; empty: skip them)</source>
         <translation>无高度轮廓的默认高度（米；留空：跳过这些轮廓）</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="123"/>
+        <location filename="../processing/site_params.py" line="136"/>
         <source>Storey height for storey fields (m)</source>
         <translation>楼层字段的层高（米）</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="132"/>
+        <location filename="../processing/site_params.py" line="145"/>
         <source>Digital surface model (DSM)</source>
         <translation>数字表面模型（DSM）</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="137"/>
+        <location filename="../processing/site_params.py" line="150"/>
         <source>Digital terrain model (DTM)</source>
         <translation>数字地形模型（DTM）</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="142"/>
+        <location filename="../processing/site_params.py" line="155"/>
         <source>Tiers: split multi-level roofs (needs a DSM)</source>
         <translation>分层：拆分多级屋顶（需要 DSM）</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="147"/>
+        <location filename="../processing/site_params.py" line="160"/>
         <source>Mesh (OBJ, PLY, GLB, glTF, STL)</source>
         <translation>网格（OBJ、PLY、GLB、glTF、STL）</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="147"/>
+        <location filename="../processing/site_params.py" line="160"/>
         <source>Meshes (*.obj *.ply *.glb *.gltf *.stl)</source>
         <translation>网格文件 (*.obj *.ply *.glb *.gltf *.stl)</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="156"/>
+        <location filename="../processing/site_params.py" line="169"/>
         <source>Mesh CRS</source>
         <translation>网格坐标参考系</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="159"/>
+        <location filename="../processing/site_params.py" line="172"/>
         <source>Mesh origin X,Y,Z (in the mesh CRS)</source>
         <translation>网格原点 X,Y,Z（网格坐标参考系中）</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="164"/>
+        <location filename="../processing/site_params.py" line="177"/>
         <source>Mesh metadata.xml (ContextCapture SRS and origin)</source>
         <translation>网格 metadata.xml（ContextCapture 的 SRS 与原点）</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="164"/>
+        <location filename="../processing/site_params.py" line="177"/>
         <source>Metadata (*.xml)</source>
         <translation>元数据 (*.xml)</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="173"/>
+        <location filename="../processing/site_params.py" line="227"/>
         <source>Safety margin around the model (m)</source>
         <translation>模型周围的安全距离（米）</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="182"/>
+        <location filename="../processing/site_params.py" line="236"/>
         <source>Minimum flying height above ground (m)</source>
         <translation>最低离地飞行高度（米）</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="359"/>
+        <location filename="../processing/site_params.py" line="437"/>
         <source>{0} model with {1} buildings, heights {2}-{3} m (median {4} m).</source>
         <translation>{0} 模型，含 {1} 栋建筑，高度 {2}-{3} 米（中位数 {4} 米）。</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="365"/>
+        <location filename="../processing/site_params.py" line="443"/>
         <source>{0} model without buildings.</source>
         <translation>{0} 模型，无建筑。</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="191"/>
+        <location filename="../processing/site_params.py" line="245"/>
         <source>Allowed flight area (optional)</source>
         <translation>允许飞行区域（可选）</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="199"/>
+        <location filename="../processing/site_params.py" line="253"/>
         <source>Polygons that flights stay inside, instead of the area the data covers less the safety margin. Where the flight area reaches beyond the data, flights keep the minimum height above ground above the highest known obstacle within 50 m.</source>
         <translation>航线保持在其内的多边形，取代数据覆盖范围减去安全距离的区域。飞行区域超出数据范围之处，航线在 50 米内已知最高障碍物之上保持最低离地高度。</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="206"/>
+        <location filename="../processing/site_params.py" line="260"/>
         <source>Without a DSM or mesh, flights stay within this distance of the footprints (m; empty: the viewing distance + margin + 1 m)</source>
         <translation>无 DSM 或网格时，航线与建筑轮廓保持在此距离以内（米；留空：观测距离 + 安全距离 + 1 米）</translation>
+    </message>
+    <message>
+        <location filename="../processing/site_params.py" line="186"/>
+        <source>CityJSON file (buildings; 1.0, 1.1, 2.0)</source>
+        <translation>CityJSON 文件（建筑物；1.0、1.1、2.0）</translation>
+    </message>
+    <message>
+        <location filename="../processing/site_params.py" line="186"/>
+        <source>CityJSON (*.json)</source>
+        <translation>CityJSON 文件 (*.json)</translation>
+    </message>
+    <message>
+        <location filename="../processing/site_params.py" line="195"/>
+        <source>A 3D city model: its Building objects (with their BuildingParts) are the rough model, by their LoD1 or LoD2 surfaces; not with footprints or a mesh. The ground is the lowest vertex of each building, or the DTM.</source>
+        <translation>三维城市模型：其 Building 对象（连同其 BuildingPart）以 LoD1 或 LoD2 表面构成粗略模型；不能与建筑轮廓或网格同时使用。地面取各建筑的最低顶点，或取 DTM。</translation>
+    </message>
+    <message>
+        <location filename="../processing/site_params.py" line="202"/>
+        <source>CityJSON CRS (when the file has no referenceSystem)</source>
+        <translation>CityJSON 坐标参考系（文件没有 referenceSystem 时）</translation>
+    </message>
+    <message>
+        <location filename="../processing/site_params.py" line="209"/>
+        <source>CityJSON: highest LoD to use (e.g. 1.2 or 2.2; empty: the highest)</source>
+        <translation>CityJSON：使用的最高 LoD（如 1.2 或 2.2；留空：最高可用）</translation>
+    </message>
+    <message>
+        <location filename="../processing/site_params.py" line="218"/>
+        <source>CityJSON model: mesh (the surfaces) or boxes (one per building part)</source>
+        <translation>CityJSON 模型：mesh（网格，即原表面）或 boxes（盒体，每个建筑部件一个）</translation>
     </message>
 </context>
 <context>

@@ -618,6 +618,10 @@ CLI_FLAG_PARAMETERS: dict[str, str] = {
     "--mesh-crs": "MESH_CRS",
     "--mesh-origin": "MESH_ORIGIN",
     "--mesh-metadata": "MESH_METADATA",
+    "--cityjson": "CITYJSON",
+    "--cityjson-crs": "CITYJSON_CRS",
+    "--lod": "LOD",
+    "--cityjson-as": "CITYJSON_AS",
     "--margin": "MARGIN",
     "--min-agl": "MIN_AGL",
     "--flight-area": "FLIGHT_AREA",
@@ -663,7 +667,7 @@ CLI_FLAG_PARAMETERS: dict[str, str] = {
 #: value placeholders the CLI's messages put after a flag ("--dsm PATH", "--mesh-origin X,Y,Z")
 _METAVARS = (
     "NAME", "PATH", "CRS", "XML", "X,Y,Z", "M", "GB", "F", "N", "T", "W,H", "MIN,MAX", "PATH|LON,LAT",
-    "M/S", "M2", "S", "MIN", "LIST",
+    "M/S", "M2", "S", "MIN", "LIST", "L",
 )
 _FLAG = re.compile(
     r"(?<![\w-])(--[a-z][a-z0-9-]*)"

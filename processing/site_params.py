@@ -2,8 +2,8 @@
 ``ovp:planviews``, ...): one declaration and one reader, so the algorithms cannot drift.
 
 The parameters (``INPUT`` ... ``EXTENT_BUFFER``) become a core
-:class:`~ovp_planner.core.site.SiteInputs` (footprints, DSM, DTM or a mesh, and the allowed
-flight area, read through QGIS/GDAL by :mod:`.qgis_io`) and
+:class:`~ovp_planner.core.site.SiteInputs` (footprints, DSM, DTM, a mesh or a CityJSON file,
+and the allowed flight area, read through QGIS/GDAL by :mod:`.qgis_io`) and
 :class:`~ovp_planner.core.config.SiteOptions` (heights, tiers, safe-zone margin, minimum
 height above ground and the extent buffer of a footprints-only site).
 """
@@ -15,6 +15,7 @@ from qgis.core import (
     QgsProcessingException,
     QgsProcessingParameterBoolean,
     QgsProcessingParameterCrs,
+    QgsProcessingParameterEnum,
     QgsProcessingParameterFeatureSource,
     QgsProcessingParameterField,
     QgsProcessingParameterFile,
@@ -28,10 +29,15 @@ from ..core.errors import InputError
 from . import qgis_io
 from .compat import FILE_BEHAVIOR_FILE, NUMBER_DOUBLE, SOURCE_VECTOR_POLYGON, set_advanced
 
-__all__ = ["SiteParameterNames", "SiteParameters", "MESH_EXTENSIONS", "site_report", "obstacles_summary"]
+__all__ = [
+    "SiteParameterNames", "SiteParameters", "MESH_EXTENSIONS", "CITYJSON_KINDS", "site_report",
+    "obstacles_summary",
+]
 
 #: mesh formats the core reads (trimesh)
 MESH_EXTENSIONS = (".obj", ".ply", ".glb", ".gltf", ".stl")
+#: the CITYJSON_AS choices (the core's ``--cityjson-as``), the default first
+CITYJSON_KINDS = ("mesh", "boxes")
 
 
 def obstacles_summary(obstacles) -> dict | None:
@@ -64,6 +70,10 @@ class SiteParameterNames:
     MESH_CRS = "MESH_CRS"
     MESH_ORIGIN = "MESH_ORIGIN"
     MESH_METADATA = "MESH_METADATA"
+    CITYJSON = "CITYJSON"
+    CITYJSON_CRS = "CITYJSON_CRS"
+    LOD = "LOD"
+    CITYJSON_AS = "CITYJSON_AS"
     MARGIN = "MARGIN"
     MIN_AGL = "MIN_AGL"
     FLIGHT_AREA = "FLIGHT_AREA"
@@ -72,10 +82,13 @@ class SiteParameterNames:
     #: every site parameter, in dialog order
     SITE_PARAMETERS = (
         INPUT, HEIGHT_FIELD, DEFAULT_HEIGHT, STOREY_HEIGHT, DSM, DTM, TIERS, MESH, MESH_CRS,
-        MESH_ORIGIN, MESH_METADATA, MARGIN, MIN_AGL, FLIGHT_AREA, EXTENT_BUFFER,
+        MESH_ORIGIN, MESH_METADATA, CITYJSON, CITYJSON_CRS, LOD, CITYJSON_AS, MARGIN, MIN_AGL,
+        FLIGHT_AREA, EXTENT_BUFFER,
     )
     #: those collapsed under "Advanced parameters"
-    SITE_ADVANCED = (TIERS, STOREY_HEIGHT, MESH_CRS, MESH_ORIGIN, MESH_METADATA, EXTENT_BUFFER)
+    SITE_ADVANCED = (
+        TIERS, STOREY_HEIGHT, MESH_CRS, MESH_ORIGIN, MESH_METADATA, CITYJSON_CRS, LOD, EXTENT_BUFFER,
+    )
 
 
 class SiteParameters(SiteParameterNames):
@@ -171,6 +184,47 @@ class SiteParameters(SiteParameterNames):
             )
         )
         alg.addParameter(
+            QgsProcessingParameterFile(
+                self.CITYJSON,
+                self.tr("CityJSON file (buildings; 1.0, 1.1, 2.0)"),
+                behavior=FILE_BEHAVIOR_FILE,
+                optional=True,
+                fileFilter=self.tr("CityJSON (*.json)"),
+            )
+        )
+        alg.parameterDefinition(self.CITYJSON).setHelp(
+            self.tr(
+                "A 3D city model: its Building objects (with their BuildingParts) are the rough "
+                "model, by their LoD1 or LoD2 surfaces; not with footprints or a mesh. The ground "
+                "is the lowest vertex of each building, or the DTM."
+            )
+        )
+        alg.addParameter(
+            QgsProcessingParameterCrs(
+                self.CITYJSON_CRS,
+                self.tr("CityJSON CRS (when the file has no referenceSystem)"),
+                optional=True,
+            )
+        )
+        alg.addParameter(
+            QgsProcessingParameterNumber(
+                self.LOD,
+                self.tr("CityJSON: highest LoD to use (e.g. 1.2 or 2.2; empty: the highest)"),
+                type=NUMBER_DOUBLE,
+                optional=True,
+                minValue=0.0,
+            )
+        )
+        alg.addParameter(
+            QgsProcessingParameterEnum(
+                self.CITYJSON_AS,
+                self.tr("CityJSON model: mesh (the surfaces) or boxes (one per building part)"),
+                options=list(CITYJSON_KINDS),
+                defaultValue=CITYJSON_KINDS[0],
+                usesStaticStrings=True,
+            )
+        )
+        alg.addParameter(
             QgsProcessingParameterNumber(
                 self.MARGIN,
                 self.tr("Safety margin around the model (m)"),
@@ -260,6 +314,9 @@ class SiteParameters(SiteParameterNames):
             )
             inputs.mesh_metadata = alg.parameterAsFile(parameters, self.MESH_METADATA, context) or None
 
+        if alg.parameterDefinition(self.CITYJSON) is not None:
+            self._read_cityjson(inputs, parameters, context)
+
         if alg.parameterDefinition(self.FLIGHT_AREA) is not None:
             area = alg.parameterAsSource(parameters, self.FLIGHT_AREA, context)
             if area is None and parameters.get(self.FLIGHT_AREA) not in (None, ""):
@@ -288,6 +345,27 @@ class SiteParameters(SiteParameterNames):
             extent_buffer=extent_buffer,
         )
         return inputs, options
+
+    def _read_cityjson(self, inputs, parameters, context) -> None:
+        """CITYJSON and its CRS, LoD and model kind into ``inputs`` (the core checks them)."""
+        alg = self.alg
+        path = alg.parameterAsFile(parameters, self.CITYJSON, context)
+        given = [n for n in (self.CITYJSON_CRS, self.LOD) if parameters.get(n) not in (None, "")]
+        if not path:
+            if given:
+                raise InputError(f"{given[0]} needs CITYJSON (a CityJSON file)")
+            return
+        inputs.cityjson = path
+        crs = alg.parameterAsCrs(parameters, self.CITYJSON_CRS, context)
+        # By its EPSG code where it has one: QGIS 3.22's WKT of a compound CRS (7415 = RD New
+        # + NAP) keeps the horizontal part only, and the vertical datum would be lost.
+        auth = crs.authid() if crs is not None and crs.isValid() else ""
+        inputs.cityjson_crs = auth if auth.upper().startswith("EPSG:") else (qgis_io.crs_wkt(crs) or None)
+        inputs.lod = self._optional_double(parameters, self.LOD, context)
+        kind = alg.parameterAsEnumString(parameters, self.CITYJSON_AS, context) or CITYJSON_KINDS[0]
+        if kind not in CITYJSON_KINDS:
+            raise InputError(f"{self.CITYJSON_AS} must be {' or '.join(CITYJSON_KINDS)}, got {kind!r}")
+        inputs.cityjson_as = kind
 
     def _optional_double(self, parameters, name, context) -> float | None:
         """An optional number parameter (a number or, from qgis_process, a string): ``None``

@@ -21,7 +21,7 @@ __all__ = ["RoughModelAlgorithm", "MESH_EXTENSIONS"]
 
 
 class RoughModelAlgorithm(SiteParameterNames, OvpAlgorithm):
-    """Footprints (+ DSM/DTM), a DSM alone, or a mesh -> buildings, safe-flying zone, mesh.
+    """Footprints (+ DSM/DTM), a DSM alone, a mesh or CityJSON -> buildings, safe-flying zone, mesh.
 
     The site parameters (``INPUT`` ... ``MIN_AGL``) are those of :mod:`..site_params`.
     """
@@ -55,7 +55,10 @@ class RoughModelAlgorithm(SiteParameterNames, OvpAlgorithm):
             "footprints whose roof has several clear levels become stacked boxes); a DSM alone "
             "(a height-field surface whose elevated areas become objects); or a mesh (OBJ, PLY, "
             "GLB/glTF, STL) georeferenced by a CRS and an origin X,Y,Z, or by a "
-            "ContextCapture metadata.xml. Footprints and a mesh cannot be combined.\n\n"
+            "ContextCapture metadata.xml; or a CityJSON file (1.0, 1.1, 2.0: its LoD1/LoD2 "
+            "buildings as a mesh or as one box per building part up to its highest vertex, the "
+            "ground from their lowest vertices or the DTM; CITYJSON_CRS when the file names no "
+            "CRS). Footprints, a mesh and CityJSON cannot be combined.\n\n"
             "Height field: empty detects a common name (height, building:height, ...); a "
             "storey field (building:levels, levels, ...) is multiplied by the storey height.\n\n"
             "Per-feature rule: a footprint without a usable polygon is skipped; a footprint "

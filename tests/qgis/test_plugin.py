@@ -57,8 +57,8 @@ def test_algorithm_parameters(ovp_plugin):
     params = {p.name(): p for p in alg.parameterDefinitions()}
     expected = {
         "INPUT", "HEIGHT_FIELD", "DEFAULT_HEIGHT", "STOREY_HEIGHT", "DSM", "DTM", "TIERS", "MESH",
-        "MESH_CRS", "MESH_ORIGIN", "MESH_METADATA", "MARGIN", "MIN_AGL", "FLIGHT_AREA", "EXTENT_BUFFER",
-        "BUILDINGS", "SAFE_ZONE", "MESH_OUTPUT",
+        "MESH_CRS", "MESH_ORIGIN", "MESH_METADATA", "CITYJSON", "CITYJSON_CRS", "LOD", "CITYJSON_AS",
+        "MARGIN", "MIN_AGL", "FLIGHT_AREA", "EXTENT_BUFFER", "BUILDINGS", "SAFE_ZONE", "MESH_OUTPUT",
     }
     assert set(params) == expected
     assert params["STOREY_HEIGHT"].defaultValue() == 3
@@ -71,11 +71,17 @@ def test_algorithm_parameters(ovp_plugin):
 
     optional = {n for n, p in params.items() if p.flags() & FLAG_OPTIONAL}
     assert {"INPUT", "HEIGHT_FIELD", "DEFAULT_HEIGHT", "DSM", "DTM", "MESH", "MESH_CRS",
-            "MESH_ORIGIN", "MESH_METADATA", "MESH_OUTPUT", "FLIGHT_AREA", "EXTENT_BUFFER"} <= optional
+            "MESH_ORIGIN", "MESH_METADATA", "MESH_OUTPUT", "FLIGHT_AREA", "EXTENT_BUFFER",
+            "CITYJSON", "CITYJSON_CRS", "LOD"} <= optional
+    assert params["CITYJSON_AS"].options() == ["mesh", "boxes"] and params["CITYJSON_AS"].defaultValue() == "mesh"
+    assert "*.json" in params["CITYJSON"].fileFilter() and "BuildingPart" in params["CITYJSON"].help()
+    assert params["LOD"].defaultValue() is None
     assert not {"BUILDINGS", "SAFE_ZONE", "MARGIN", "MIN_AGL"} & optional
     from ovp_planner.processing.compat import FLAG_ADVANCED
 
     assert params["EXTENT_BUFFER"].flags() & FLAG_ADVANCED and not params["FLIGHT_AREA"].flags() & FLAG_ADVANCED
+    assert params["CITYJSON_CRS"].flags() & FLAG_ADVANCED and params["LOD"].flags() & FLAG_ADVANCED
+    assert not (params["CITYJSON"].flags() | params["CITYJSON_AS"].flags()) & FLAG_ADVANCED
     assert params["EXTENT_BUFFER"].defaultValue() is None
     assert "50 m" in params["FLIGHT_AREA"].help()
     outputs = {o.name() for o in alg.outputDefinitions()}

@@ -112,8 +112,8 @@ def test_plugins_lists_ovp_planner(qp):
 def test_help_lists_parameters(qp):
     res = qp("help", "ovp:roughmodel")
     assert res.returncode == 0, res.stderr
-    for name in ("INPUT", "HEIGHT_FIELD", "DSM", "DTM", "MESH", "MESH_ORIGIN", "MARGIN", "MIN_AGL",
-                 "BUILDINGS", "SAFE_ZONE", "MESH_OUTPUT"):
+    for name in ("INPUT", "HEIGHT_FIELD", "DSM", "DTM", "MESH", "MESH_ORIGIN", "CITYJSON", "CITYJSON_CRS",
+                 "LOD", "CITYJSON_AS", "MARGIN", "MIN_AGL", "BUILDINGS", "SAFE_ZONE", "MESH_OUTPUT"):
         assert name in res.stdout
     assert "Per-feature rule" in res.stdout
 

@@ -353,6 +353,74 @@ def test_error_unsupported_mesh_format(ovp_plugin, campus):
 
 
 # ---------------------------------------------------------------------------------------------
+# CityJSON (the shared 3DBAG / Den Haag samples)
+
+
+def _cityjson(name: str) -> str:
+    from pathlib import Path
+
+    d = Path(os.environ.get("OVP_SHARED", Path(__file__).resolve().parents[2].parent / "shared")) / "data" / "cityjson"
+    if not (d / name).is_file():
+        if os.environ.get("CI"):
+            pytest.fail(f"shared data missing in CI: {d}")
+        pytest.skip(f"no shared data at {d}")
+    return str(d / name)
+
+
+def _building_ids(path: str) -> list[str]:
+    import json
+
+    with open(path, encoding="utf-8") as f:
+        objects = json.load(f)["CityObjects"]
+    return [k for k, o in objects.items() if o["type"] == "Building"]
+
+
+@pytest.mark.parametrize("kind", ["mesh", "boxes"])
+def test_cityjson_den_haag(ovp_plugin, tmp_path, kind):
+    path = _cityjson("DH_01_subs.city.json")
+    fb = Recorder()
+    res = run(
+        {"CITYJSON": path, "CITYJSON_CRS": "EPSG:7415", "CITYJSON_AS": kind,
+         "BUILDINGS": "TEMPORARY_OUTPUT", "SAFE_ZONE": "TEMPORARY_OUTPUT", "MESH_OUTPUT": str(tmp_path / "m.ply")},
+        fb,
+    )
+    rows = features(res["BUILDINGS"])
+    assert res["BUILDING_COUNT"] == 4 and sorted(r["feature_id"] for r in rows) == sorted(_building_ids(path))
+    assert res["BUILDINGS"].crs().authid() == "EPSG:28992"  # the horizontal part of RD New + NAP
+    # each building's parts are its tiers; the highest reaches the ridge (AbsoluteRidgeHeight 14.739 m NAP)
+    assert sorted(r["tiers"] for r in rows) == [1, 2, 3, 3]
+    assert max(r["top_m"] for r in rows) == pytest.approx(14.739, abs=0.01)
+    assert {r["source"] for r in rows} == {"cityjson:LoD2"}
+    assert res["SAFE_ZONE"].featureCount() > 0 and os.path.getsize(res["MESH_OUTPUT"]) > 0
+    assert any("NAP height" in m for m in fb.infos + fb.warnings)
+    if kind == "mesh":
+        assert any("CityJSON: obstacles other than" in w for w in fb.warnings)
+
+
+def test_cityjson_lod_and_crs_as_strings(ovp_plugin):
+    """qgis_process passes every value as a string: LOD 1.2 gives the LoD1.2 boxes."""
+    path = _cityjson("multi_lod.json")
+    res = run({"CITYJSON": path, "CITYJSON_CRS": "EPSG:7415", "LOD": "1.2", "CITYJSON_AS": "boxes",
+               "BUILDINGS": "TEMPORARY_OUTPUT", "SAFE_ZONE": "TEMPORARY_OUTPUT"})
+    rows = features(res["BUILDINGS"])
+    assert sorted(r["feature_id"] for r in rows) == sorted(_building_ids(path)) and len(rows) == 10
+    assert {r["source"] for r in rows} == {"cityjson:LoD1.2"}
+
+
+def test_cityjson_errors(ovp_plugin, campus_layers):
+    path = _cityjson("multi_lod.json")
+    msg = _error({"CITYJSON": path})
+    assert "has no CRS" in msg and "CITYJSON_CRS" in msg and "--" not in msg
+    msg = _error({"CITYJSON": path, "CITYJSON_CRS": "EPSG:7415", "LOD": "1"})
+    assert "LoD <= 1" in msg and "give LOD 1.2 or more" in msg
+    msg = _error({"CITYJSON": path, "CITYJSON_CRS": "EPSG:7415", "INPUT": campus_layers["footprints"]})
+    assert "not two of them" in msg
+    msg = _error({"CITYJSON": path, "CITYJSON_CRS": "EPSG:7415", "DSM": campus_layers["dsm"]})
+    assert "CITYJSON_AS boxes" in msg
+    assert "needs CITYJSON" in _error({"LOD": "2", "INPUT": campus_layers["footprints"]})
+
+
+# ---------------------------------------------------------------------------------------------
 # cancel: like QGIS's own algorithms, a cancelled run stops without raising; it returns no
 # outputs and writes nothing.
 
