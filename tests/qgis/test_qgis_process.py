@@ -152,6 +152,22 @@ def test_run_dsm_only_text_mode(qp, campus, tmp_path):
     assert _count(str(b)) > 0 and _count(str(s)) > 0
 
 
+def test_run_cityjson_boxes(qp, tmp_path):
+    """CITYJSON, CITYJSON_CRS, LOD and CITYJSON_AS as qgis_process strings (the Den Haag sample)."""
+    shared = Path(os.environ.get("OVP_SHARED", _repo_root().parent / "shared"))
+    src = shared / "data" / "cityjson" / "DH_01_subs.city.json"
+    if not src.is_file():
+        if os.environ.get("CI"):
+            pytest.fail(f"shared data missing in CI: {src}")
+        pytest.skip(f"no shared data at {src}")
+    b, s = tmp_path / "b.gpkg", tmp_path / "s.gpkg"
+    res = qp("--json", "run", "ovp:roughmodel", "--", f"CITYJSON={src}", "CITYJSON_CRS=EPSG:7415", "LOD=2",
+             "CITYJSON_AS=boxes", f"BUILDINGS={b}", f"SAFE_ZONE={s}")
+    assert res.returncode == 0, res.stderr
+    assert json.loads(res.stdout)["results"]["BUILDING_COUNT"] == 4
+    assert _count(str(b)) == 4 and _count(str(s)) > 0
+
+
 @pytest.mark.parametrize("json_mode", [False, True], ids=["text", "json"])
 def test_run_failure_is_one_error_line(qp, tmp_path, json_mode):
     src = _no_heights_geojson(tmp_path / "hall_footprints.geojson")
