@@ -211,7 +211,7 @@ def test_mesh_glb_is_y_up_and_similarity(tmp_path):
 def test_mesh_errors(tmp_path, campus_files):
     with pytest.raises(InputError, match="has no CRS"):
         from_mesh(campus_files["mesh"])
-    with pytest.raises(InputError, match="no origin offset"):
+    with pytest.raises(InputError, match="lie outside the area of .* needs --mesh-origin"):
         from_mesh(campus_files["mesh"], crs="EPSG:32649")
     bad = tmp_path / "bad.obj"
     bad.write_text("this is not a mesh\n")
