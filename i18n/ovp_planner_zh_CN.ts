@@ -469,37 +469,37 @@ GSD（米/像素）决定观测距离；DISTANCE（米）会覆盖它。观测�
         <translation>场地</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/roughmodel.py" line="110"/>
+        <location filename="../processing/algorithms/roughmodel.py" line="112"/>
         <source>Number of buildings</source>
         <translation>建筑物数量</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/roughmodel.py" line="91"/>
+        <location filename="../processing/algorithms/roughmodel.py" line="93"/>
         <source>Buildings</source>
         <translation>建筑物</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/roughmodel.py" line="96"/>
+        <location filename="../processing/algorithms/roughmodel.py" line="98"/>
         <source>Safe-flying zone</source>
         <translation>安全飞行区</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/roughmodel.py" line="101"/>
+        <location filename="../processing/algorithms/roughmodel.py" line="103"/>
         <source>Rough model mesh</source>
         <translation>粗略模型网格</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/roughmodel.py" line="101"/>
+        <location filename="../processing/algorithms/roughmodel.py" line="103"/>
         <source>PLY files (*.ply)</source>
         <translation>PLY 文件 (*.ply)</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/roughmodel.py" line="114"/>
+        <location filename="../processing/algorithms/roughmodel.py" line="116"/>
         <source>Cancelled: no outputs were written.</source>
         <translation>已取消：未写入任何输出。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/roughmodel.py" line="147"/>
+        <location filename="../processing/algorithms/roughmodel.py" line="149"/>
         <source>Mesh written in local coordinates: add the origin {0}, {1}, {2} of {3}.</source>
         <translation>网格以局部坐标写出：请加上 {3} 中的原点 {0}, {1}, {2}。</translation>
     </message>
@@ -509,7 +509,7 @@ GSD（米/像素）决定观测距离；DISTANCE（米）会覆盖它。观测�
 
 Inputs, one of: footprint polygons with a height field (boxes); footprints with a DSM and optionally a DTM (roof heights and ground from the rasters; with Tiers, footprints whose roof has several clear levels become stacked boxes); a DSM alone (a height-field surface whose elevated areas become objects); or a mesh (OBJ, PLY, GLB/glTF, STL) georeferenced by a CRS and an origin X,Y,Z, or by a ContextCapture metadata.xml; or a CityJSON file (1.0, 1.1, 2.0: its LoD1/LoD2 buildings as a mesh or as one box per building part up to its highest vertex, the ground from their lowest vertices or the DTM; CITYJSON_CRS when the file names no CRS). Footprints, a mesh and CityJSON cannot be combined.
 
-Height field: empty detects a common name (height, building:height, ...); a storey field (building:levels, levels, ...) is multiplied by the storey height.
+Heights, feature by feature: each footprint takes the first usable value of the height field, then the common height fields (height, building:height, ...), then the storey fields (building:levels, levels, ...) times the storey height, then the default height; &quot;3;4&quot; gives the larger.
 
 Per-feature rule: a footprint without a usable polygon is skipped; a footprint whose height cannot be found (missing or non-positive attribute, or too few valid DSM cells) gets the default height when one is given and is skipped otherwise; invalid rings are repaired. Each case is reported as a warning with a count and the first feature ids. An empty layer, a layer without CRS, no height at all or rasters that miss the footprints stop the algorithm with an error.
 
@@ -520,7 +520,7 @@ Outputs: Buildings (footprints with feature_id, the input feature id or an objec
 
 输入（任选其一）：带高度字段的建筑轮廓多边形（盒体）；建筑轮廓加 DSM 及可选的 DTM（屋顶高度与地面取自栅格；启用“分层”时，屋顶有多个明显高度层的轮廓会生成叠置的盒体）；单独的 DSM（高度场表面，高出地面的区域成为对象）；或网格（OBJ、PLY、GLB/glTF、STL），通过坐标参考系和原点 X,Y,Z 或 ContextCapture 的 metadata.xml 进行地理配准；或 CityJSON 文件（1.0、1.1、2.0：其 LoD1/LoD2 建筑作为网格，或每个建筑部件一个高至其最高顶点的盒体；地面取各建筑的最低顶点或 DTM；文件未注明坐标参考系时使用 CITYJSON_CRS）。建筑轮廓、网格与 CityJSON 不能同时使用。
 
-高度字段：留空时自动识别常见名称（height、building:height 等）；楼层字段（building:levels、levels 等）乘以层高。
+逐要素确定高度：每个建筑轮廓依次取高度字段、常见高度字段（height、building:height 等）、楼层字段（building:levels、levels 等）乘以层高、默认高度中第一个可用的值；“3;4”取较大者。
 
 逐要素规则：没有可用多边形的轮廓会被跳过；找不到高度的轮廓（属性缺失或非正值，或有效 DSM 像元过少）在给定默认高度时使用默认高度，否则跳过；无效的环会被修复。每种情况都以警告形式报告数量及前几个要素 ID。图层为空、图层没有坐标参考系、完全没有高度或栅格未覆盖建筑轮廓时，算法以错误终止。
 
