@@ -68,6 +68,7 @@ from .roughmodel import (
     _polygonal,
     _raster_cell_m,
     _resample,
+    ground_boxes,
 )
 from .sources import Raster
 
@@ -728,14 +729,8 @@ def from_cityjson(
     }
 
     if kind == "boxes":
-        # on sloping ground a box based at its building's ground would float over the low
-        # side: as for footprints, boxes on the ground reach down to the lowest ground under them
-        for b in buildings:
-            ring = shapely.segmentize(shapely.boundary(b.footprint), max(ground.cell, 1.0))
-            xy = shapely.get_coordinates(ring)
-            lowest = float(np.min(ground.height_at(xy[:, 0], xy[:, 1]))) if len(xy) else b.ground
-            if lowest < b.ground:
-                b.tiers = [Tier(t.polygon, lowest - 0.05, t.z_top) if t.z_bottom <= b.ground + 1e-6 else t for t in b.tiers]
+        # as for footprints, boxes on the ground reach down to the lowest ground under them
+        ground_boxes(buildings, ground)
         V, F, ids = _assemble(buildings, ground, extent)
         prog(1.0)
         return RoughModel(frame, "boxes", V, F, ids, buildings, ground, extent, None, report, sources)

@@ -569,6 +569,18 @@ def _tiers_from_cells(fid, footprint, ground, rows, cols, zvals, dsm: Raster, fr
     return tiers
 
 
+def ground_boxes(buildings: list[Building], ground: Grid) -> None:
+    """On sloping ground a box based at its building's ground would float over the low side:
+    every tier that stands on the ground reaches down to the lowest ground under its footprint
+    (in place)."""
+    for b in buildings:
+        ring = shapely.segmentize(shapely.boundary(b.footprint), max(ground.cell, 1.0))
+        xy = shapely.get_coordinates(ring)
+        low = float(np.min(ground.height_at(xy[:, 0], xy[:, 1]))) if len(xy) else b.ground
+        if low < b.ground:
+            b.tiers = [Tier(t.polygon, low - 0.05, t.z_top) if t.z_bottom <= b.ground + 1e-6 else t for t in b.tiers]
+
+
 def from_footprints(
     footprints: Footprints,
     dsm: Raster | None = None,
@@ -741,14 +753,7 @@ def from_footprints(
     else:
         ground = Grid.constant(float(np.median(ground_local)), extent.bounds)
 
-    # On sloping ground a box based at its median ground would float over the low side:
-    # extend every tier that stands on the ground down to the lowest ground under it.
-    for b in buildings:
-        ring = shapely.segmentize(shapely.boundary(b.footprint), max(ground.cell, 1.0))
-        xy = shapely.get_coordinates(ring)
-        low = float(np.min(ground.height_at(xy[:, 0], xy[:, 1]))) if len(xy) else b.ground
-        if low < b.ground:
-            b.tiers = [Tier(t.polygon, low - 0.05, t.z_top) if t.z_bottom <= b.ground + 1e-6 else t for t in b.tiers]
+    ground_boxes(buildings, ground)
     V, F, ids = _assemble(buildings, ground, extent)
     prog(1.0)
     sources = {

@@ -65,3 +65,20 @@ def sample_flight(zone: int = 3, fid: int = 7, shift=(0.0, 0.0), heading=(359.5,
     pitch = np.array([-30.0, -45.0, -90.0])
     return flight, Views(views_xyz[[1, 2, 0]], np.tile([0.0, 1.0, 0.0], (3, 1)), np.array(heading, dtype=float),
                          pitch, np.full(3, -1))
+
+
+def random_views_and_takeoff(site, rng, n_views: int = 25):
+    """Up to ``n_views`` random view positions outside the safe-flying zone over the model's
+    extent, and a take-off point on open ground (its column clear to 200 m)."""
+    from ovp_planner.core.trajectory import _buildings_only
+
+    zone = site.zone
+    lo = np.array(site.model.extent.bounds[:2])
+    hi = np.array(site.model.extent.bounds[2:])
+    cand = np.column_stack([rng.uniform(lo, hi, (400, 2)), rng.uniform(6.5, 90, 400)])
+    views = cand[~zone.contains(cand)][:n_views]
+    ground = np.column_stack([rng.uniform(lo, hi, (400, 2)), np.zeros(400)])
+    ground[:, 2] = zone.ground.height_at(ground[:, 0], ground[:, 1])
+    free = _buildings_only(zone).segments_clear(ground, ground + [0, 0, 200])
+    assert len(views) > 0 and free.any()  # the extent always has open ground and air
+    return views, ground[np.nonzero(free)[0][0]]

@@ -13,7 +13,9 @@ from ovp_planner.core.config import SiteOptions
 from ovp_planner.core.drones import drone_preset
 from ovp_planner.core.site import SiteInputs, build_site
 from ovp_planner.core.sources import Footprints, Raster
-from ovp_planner.core.trajectory import _buildings_only, build_flights
+from ovp_planner.core.trajectory import build_flights
+
+from .small_site import random_views_and_takeoff
 
 E0, N0 = 500000.0, 5000000.0
 MARGIN = 4.0
@@ -77,15 +79,7 @@ def test_no_flight_sample_near_a_dsm_cell_on_random_sites(boxes, tree_seed, seed
     zone = site.zone
     off = np.array(site.model.frame.origin) - [E0, N0, 0.0]
     rng = np.random.default_rng(seed)
-    lo = np.array(site.model.extent.bounds[:2])
-    hi = np.array(site.model.extent.bounds[2:])
-    cand = np.column_stack([rng.uniform(lo, hi, (400, 2)), rng.uniform(6.5, 90, 400)])
-    views = cand[~zone.contains(cand)][:25]
-    ground = np.column_stack([rng.uniform(lo, hi, (400, 2)), np.zeros(400)])
-    ground[:, 2] = zone.ground.height_at(ground[:, 0], ground[:, 1])
-    free = _buildings_only(zone).segments_clear(ground, ground + [0, 0, 200])
-    assert len(views) > 0 and free.any()
-    takeoff = ground[np.nonzero(free)[0][0]]
+    views, takeoff = random_views_and_takeoff(site, rng)
     flights = build_flights(views, rng.permutation(len(views)), takeoff, zone, drone_preset("M300"))
     assert sorted(np.concatenate([f.view_ids for f in flights])) == list(range(len(views)))
     for f in flights:

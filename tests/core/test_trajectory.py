@@ -21,7 +21,7 @@ from ovp_planner.core.trajectory import (
     interpolated_images,
 )
 
-from .small_site import small_site
+from .small_site import random_views_and_takeoff, small_site
 
 
 def _legs_clear(zone, f):
@@ -136,16 +136,9 @@ def test_no_leg_inside_the_safe_zone_on_random_sites(boxes, seed):
     site = build_site(SiteInputs(footprints=fp), SiteOptions(ground_elevation=0.0, margin=4.0, min_agl=6.0))
     zone = site.zone
     rng = np.random.default_rng(seed)
-    lo = np.array(site.model.extent.bounds[:2])
-    hi = np.array(site.model.extent.bounds[2:])
-    cand = np.column_stack([rng.uniform(lo, hi, (400, 2)), rng.uniform(6.5, 90, 400)])
-    views = cand[~zone.contains(cand)][:25]
     # take-off: open ground outside every dilated footprint
-    ground = np.column_stack([rng.uniform(lo, hi, (400, 2)), np.zeros(400)])
-    free = _buildings_only(zone).segments_clear(ground, ground + [0, 0, 200])
-    assert len(views) > 0 and free.any()  # the extent always has open ground and air
+    views, takeoff = random_views_and_takeoff(site, rng)
     _RAN.append(1)
-    takeoff = ground[np.nonzero(free)[0][0]]
     # box sites have no overhangs, so every detour must succeed (no RouteError)
     flights = build_flights(views, rng.permutation(len(views)), takeoff, zone, drone_preset("M300"))
     assert sorted(np.concatenate([f.view_ids for f in flights])) == list(range(len(views)))
