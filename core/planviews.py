@@ -274,13 +274,14 @@ def views_layer(model, views: Views):
     """Views as PointZ with ``heading_deg``, ``pitch_deg``, ``z_m`` and the model point aimed at."""
     from .site import Layer
 
+    # columns as arrays: the layer is written in bulk
     cols = {
-        "view_id": list(range(len(views))),
+        "view_id": np.arange(len(views), dtype=np.int64),
         # rounding may turn 359.9996 into 360.0: wrap after rounding
-        "heading_deg": [round(float(v), 3) % 360.0 for v in views.heading_deg],
-        "pitch_deg": [round(float(v), 3) for v in views.pitch_deg],
-        "z_m": [round(float(v + model.frame.origin[2]), 3) for v in views.position[:, 2]],
-        "target": [int(v) for v in views.target],
+        "heading_deg": np.round(np.asarray(views.heading_deg, dtype=float), 3) % 360.0,
+        "pitch_deg": np.round(np.asarray(views.pitch_deg, dtype=float), 3),
+        "z_m": np.round(views.position[:, 2] + model.frame.origin[2], 3),
+        "target": np.asarray(views.target, dtype=np.int64),
     }
     return Layer(_points_z(model, views.position), cols, model.frame.crs.to_wkt())
 
@@ -292,10 +293,10 @@ def points_layer(model, pts: SurfacePoints, h: np.ndarray, t_h: float):
 
     lev = levels(h, t_h)
     cols = {
-        "h": [round(float(v), 4) for v in h],
-        "level": [LEVELS[i] for i in lev],
-        "surface": [SURFACES[i] for i in pts.surface],
-        "building": [int(b) for b in pts.building],
+        "h": np.round(np.asarray(h, dtype=float), 4),
+        "level": np.asarray(LEVELS, dtype=object)[lev],
+        "surface": np.asarray(SURFACES, dtype=object)[pts.surface],
+        "building": np.asarray(pts.building, dtype=np.int64),
     }
     return Layer(_points_z(model, pts.points), cols, model.frame.crs.to_wkt())
 
