@@ -195,7 +195,9 @@ def _folder(doc: ET.Element, mission: Mission) -> None:
     _sub(line, "extrude", "1")
     _sub(line, "tessellate", "0")
     _sub(line, "altitudeMode", "absolute")
-    _sub(line, "coordinates", " ".join(_lonlatalt(it.lon, it.lat, a) for it, a in zip(items, alts)))
+    # the path passes each spot once: further views from one station are placemarks only
+    coords = [_lonlatalt(it.lon, it.lat, a) for it, a in zip(items, alts)]
+    _sub(line, "coordinates", " ".join(c for k, c in enumerate(coords) if k == 0 or c != coords[k - 1]))
 
     view_no = 0
     for seq, (it, alt) in enumerate(zip(items, alts)):

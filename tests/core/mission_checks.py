@@ -69,9 +69,14 @@ def check_missions(out, drone: str = "M300", camera: str = "P1", firmware: str =
             check_wpml(m, drone)
             wps = wpml_waypoints(m)
             _no_repeat([(w.lat, w.lon, w.height) for w in wps], f)
-        elif ext == "kml" and schema is not None:
+        elif ext == "kml":
             from lxml import etree
 
             doc = etree.parse(f)
-            assert schema.validate(doc), f"{f}: {schema.error_log.last_error}"
+            if schema is not None:
+                assert schema.validate(doc), f"{f}: {schema.error_log.last_error}"
+            ns = {"k": "http://www.opengis.net/kml/2.2"}
+            for line in doc.iterfind(".//k:LineString/k:coordinates", ns):
+                pts = [tuple(float(v) for v in c.split(",")) for c in line.text.split()]
+                _no_repeat([(p[1], p[0], p[2]) for p in pts], f + " path")
     return counts
