@@ -330,3 +330,52 @@ def test_flight_area_beyond_the_data(campus_files, tmp_path):
     assert known >= h
     assert site.zone.contains([[x, y, h + 10.0 - 0.5]])[0]
     assert not site.zone.contains([[x, y, h + 10.0 + 0.5]])[0]
+
+
+def test_alexandria_real_dsm_every_format(alexandria, tmp_path):
+    """The real 2 m LiDAR DSM of Old Town Alexandria (trees up to 50 m above ground) with its
+    84 footprints: every flight keeps the margin from every DSM cell above the DTM, stays over
+    the DSM, and every written file passes the validators.  The flights (UTM 18N on WGS 84) are
+    moved into the rasters' NAD83 / UTM 18N for the check."""
+    from pyproj import Transformer
+
+    from .mission_checks import check_missions, kml_schema
+
+    out = tmp_path / "plan"
+    report = _plan(out, "--footprints", str(alexandria / "buildings.geojson"), "--dsm", str(alexandria / "dsm.tif"),
+                   "--dtm", str(alexandria / "dtm.tif"))
+    assert report["safety"]["ok"] and report["site"]["obstacles"]["source"] == "dsm"
+    with fiona.open(os.path.join(out, "site.gpkg"), layer="flights") as src:
+        paths = [np.asarray(f.geometry["coordinates"], dtype=float) for f in src]
+        crs = src.crs_wkt
+    pts = np.vstack([path_samples(p, 0.5)[0] for p in paths])
+    dsm = read_raster(str(alexandria / "dsm.tif"))
+    t = Transformer.from_crs(crs, dsm.crs, always_xy=True)
+    x, y = t.transform(pts[:, 0], pts[:, 1])
+    q = np.column_stack([x, y, pts[:, 2]])
+    x0, dx, _, y1, _, dy = dsm.geotransform
+    rows, cols = dsm.data.shape
+    # inside the DSM, less the margin
+    assert (q[:, 0] >= x0 + MARGIN - 0.5).all() and (q[:, 0] <= x0 + cols * dx - MARGIN + 0.5).all()
+    assert (q[:, 1] <= y1 - MARGIN + 0.5).all() and (q[:, 1] >= y1 + rows * dy + MARGIN - 0.5).all()
+    # clearance to every DSM cell standing more than 1 m above the DTM (trees, roofs, masts)
+    dtm = read_raster(str(alexandria / "dtm.tif"))
+    top = np.where(dsm.data > dtm.data + 1.0, dsm.data, np.nan)
+    c = np.floor((q[:, 0] - x0) / dx).astype(int)
+    r = np.floor((q[:, 1] - y1) / dy).astype(int)
+    w = int(np.ceil((MARGIN + 1.0) / dx)) + 1
+    best = np.full(len(q), np.inf)
+    for i in range(-w, w + 1):
+        for j in range(-w, w + 1):
+            rr, cc = np.clip(r + i, 0, rows - 1), np.clip(c + j, 0, cols - 1)
+            z = top[rr, cc]
+            cx = x0 + (cc + 0.5) * dx
+            cy = y1 + (rr + 0.5) * dy
+            ddx = np.maximum(np.abs(q[:, 0] - cx) - dx / 2, 0)
+            ddy = np.maximum(np.abs(q[:, 1] - cy) - abs(dy) / 2, 0)
+            d = np.sqrt(ddx**2 + ddy**2 + np.maximum(q[:, 2] - z, 0) ** 2)
+            best = np.minimum(best, np.where(np.isfinite(z), d, np.inf))
+    print(f"\nAlexandria: {len(q)} samples, min clearance to the real DSM {best.min():.2f} m (margin {MARGIN})")
+    assert best.min() >= MARGIN - 1e-6
+    counts = check_missions(out, schema=kml_schema())
+    assert counts["plan"] == counts["kmz"] == sum(z["flights_count"] for z in report["zones"])
