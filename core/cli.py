@@ -444,31 +444,11 @@ def _run_views(a: argparse.Namespace, site, options, bar, tmp: str, timings: dic
     Returns ``(report, view plan, flight plan or None)``; views the flight planner moved to keep
     drones apart are the ones written and evaluated.
     """
-    from .planviews import plan_views, reevaluate
+    from .pipeline import plan_site
 
-    t = time.perf_counter()
-    plan = plan_views(site, options, Progress(bar).sub(0.1, 0.95 if fopts else 1.0))
-    timings["plan_views"] = round(time.perf_counter() - t, 3)
-    fplan = None
-    if fopts is not None:
-        from .plan import plan_flights
-
-        t = time.perf_counter()
-        fplan = plan_flights(site, plan.views, fopts, Progress(bar).sub(0.95, 1.0))
-        timings["flights"] = round(time.perf_counter() - t, 3)
-        t = time.perf_counter()
-        # the safety audit, before anything is written: a violation ends the run here
-        from .audit import audit_flights, check_audit, extent_effect
-
-        safety = audit_flights(site.zone, fplan.flights)
-        safety["extent"] = extent_effect(site.zone, plan)
-        fplan.report["safety"] = safety
-        timings["safety_audit"] = round(time.perf_counter() - t, 3)
-        check_audit(safety)
-        if fplan.views is not None:
-            t = time.perf_counter()
-            plan = reevaluate(site, plan, fplan.views, options.camera)
-            timings["evaluate_flown"] = round(time.perf_counter() - t, 3)
+    result = plan_site(site, options, fopts, Progress(bar).sub(0.1, 1.0))
+    plan, fplan = result.views, result.flights
+    timings.update(result.timings)
     report = write_site(site, tmp, timings)
     t = time.perf_counter()
     write_views(plan, site, tmp)

@@ -342,8 +342,8 @@ class FlightParameters(FlightParameterNames):
         Reads the site, view and flight parameters (all checked before the site is built) and
         writes nothing.  Raises ``Cancelled`` when the feedback is cancelled.
         """
-        from ...core.plan import FlightPlanOptions, plan_flights
-        from ...core.planviews import plan_views
+        from ...core.pipeline import plan_site
+        from ...core.plan import FlightPlanOptions
         from ...core.site import build_site
 
         alg = self.alg
@@ -364,48 +364,43 @@ class FlightParameters(FlightParameterNames):
         options = FlightPlanOptions(
             **settings, user_zones=zones, takeoffs=takeoffs, seed=view_options.seed
         )
-        plan = plan_views(site, view_options, progress=prog.sub(0.05, 0.95))
+        # views, flights, the safety audit (before anything is written) and the flown views'
+        # levels: the pipeline the command line runs
+        result = plan_site(site, view_options, options, progress=prog.sub(0.05, 1.0),
+                           log=self.audit_log(feedback))
+        plan, fplan = result.views, result.flights
+        timings.update({k: v for k, v in result.timings.items() if k != "plan_views"})
+        if fplan.report.get("safety", {}).get("obstacles") is not None:
+            fplan.report["safety"]["obstacles"] = obstacles_summary(site.obstacles)
         feedback.pushInfo(
             self.tr("{0} optimised views; {1} % of the evaluation points at level I.").format(
                 len(plan.views), f"{float(plan.report['levels']['I']['percent']):g}"
             )
         )
-        t = time.perf_counter()
-        fplan = plan_flights(site, plan.views, options, progress=prog.sub(0.95, 1.0))
-        timings["flights"] = round(time.perf_counter() - t, 3)
-        t = time.perf_counter()
-        # the safety audit, before anything is written: a violation ends the run here
-        self.audit(site, fplan, feedback, plan)
-        timings["safety_audit"] = round(time.perf_counter() - t, 3)
-        if fplan.views is not None:
-            # views moved to keep the drones apart: the layers and levels are of the flown views
-            from ...core.planviews import reevaluate
-
-            plan = reevaluate(site, plan, fplan.views, view_options.camera)
         self.report_zones(fplan, feedback)
         if feedback.isCanceled():
             raise Cancelled()
         return PlannedSite(site, plan, options, fplan, timings)
 
-    def audit(self, site, fplan, feedback, view_plan=None) -> dict:
-        """The safety audit of the flights, as the ``ovp`` command line runs it: into
-        ``fplan.report["safety"]`` (with ``extent``, what the data extent cost the views of
-        ``view_plan``, when given), its line to the log; raises ``SafetyError`` when it fails."""
-        from ...core.audit import audit_flights, audit_line, check_audit, extent_effect
+    @staticmethod
+    def audit_log(feedback):
+        """The audit's line to the log: information, or a warning when it failed."""
 
-        safety = audit_flights(site.zone, fplan.flights)
-        if view_plan is not None:
-            safety["extent"] = extent_effect(site.zone, view_plan)
-        if safety.get("obstacles") is not None:
-            safety["obstacles"] = obstacles_summary(site.obstacles)
-        fplan.report["safety"] = safety
-        line = audit_line(safety)
-        if safety["ok"]:
-            feedback.pushInfo(line)
-        else:
-            feedback.pushWarning(line)
-        check_audit(safety)
-        return safety
+        def log(line: str, ok: bool) -> None:
+            (feedback.pushInfo if ok else feedback.pushWarning)(line)
+
+        return log
+
+    def audit(self, site, fplan, feedback, view_plan=None) -> dict:
+        """The safety audit of the flights (:func:`core.pipeline.safety_audit`, as the ``ovp``
+        command line runs it), its line to the log; raises ``SafetyError`` when it fails."""
+        from ...core.pipeline import safety_audit
+
+        try:
+            return safety_audit(site, fplan, view_plan, self.audit_log(feedback))
+        finally:
+            if fplan.report.get("safety", {}).get("obstacles") is not None:
+                fplan.report["safety"]["obstacles"] = obstacles_summary(site.obstacles)
 
     def layers(self, site, views, fplan, drone_name: str, names, view_ids=None) -> dict:
         """The core layers of ``names`` (of :attr:`FLIGHT_SINKS`): ``{name: (Layer, wkb type)}``.
