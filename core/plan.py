@@ -41,6 +41,7 @@ from .trajectory import (
     FlightOptions,
     build_flights,
     choose_takeoff,
+    flyable_area,
     validate_takeoff,
 )
 from .viewpoints import Views
@@ -194,6 +195,13 @@ def plan_flights(site: Site, views: Views, options: FlightPlanOptions, progress=
             takeoffs[z.id] = validate_takeoff(zone, zp.region, given, what=f"take-off point of zone {z.id}")
         else:
             takeoffs[z.id] = _takeoff(zone, z, routers.get(z.id), pos[in_zone, :2])
+        router = routers.get(z.id)
+        if router is not None and not router.segments_inside(takeoffs[z.id], takeoffs[z.id])[0]:
+            # a take-off outside the zone's area: its flights route through all the data
+            # covers (they are then not kept apart from the other zones', and the report says so)
+            fly = flyable_area(zone)
+            if fly is not None:
+                routers[z.id] = fly
         next_id = 1
         for sz in z.subzones:
             members = in_zone[zp.view_subzone[in_zone] == sz.id]
@@ -229,13 +237,19 @@ def _polygons_only(geom):
 
 
 def _takeoff(zone, z, area: FlightArea | None, view_xy: np.ndarray) -> np.ndarray:
-    """Open ground in the zone's flight area, else (no open ground there) anywhere in the zone."""
+    """Open ground in the zone's flight area, else (no open ground there) anywhere in the zone,
+    else (a zone over one building) the nearest open ground anywhere the data covers."""
     if area is not None:
         try:
             return choose_takeoff(zone, area.polygon, view_xy)
         except InputError:
             pass
-    return choose_takeoff(zone, z.polygon, view_xy)
+    try:
+        return choose_takeoff(zone, z.polygon, view_xy)
+    except InputError:
+        if zone.flyable is None:
+            raise
+    return choose_takeoff(zone, zone.flyable, view_xy)
 
 
 def _path_inside(area, path: np.ndarray) -> bool:
