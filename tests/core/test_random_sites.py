@@ -69,8 +69,12 @@ def schema():
     return kml_schema()
 
 
+#: cases the on-demand runs found, kept in CI: one slab on 5-6 drones (zones with no open ground)
+REGRESSIONS = [143, 195]
+
+
 @pytest.mark.slow
-@pytest.mark.parametrize("case", range(N_CASES))
+@pytest.mark.parametrize("case", sorted(set(range(N_CASES)) | set(REGRESSIONS)))
 def test_random_site_plans_and_every_file_validates(case, tmp_path, schema):
     rng = np.random.default_rng(9000 + case)
     kind, b = _buildings(rng)
