@@ -70,7 +70,7 @@ def schema():
 
 
 #: cases the on-demand runs found, kept in CI: one slab on 5-6 drones (zones with no open ground)
-REGRESSIONS = [143, 195]
+REGRESSIONS = [143, 195, 730, 831, 902]
 
 
 @pytest.mark.slow
