@@ -96,6 +96,9 @@ def test_random_site_plans_and_every_file_validates(case, tmp_path, schema):
     report = json.loads((out / "report.json").read_text())
     s = report["safety"]
     assert s["ok"] and s["samples_closer_than_margin"] == 0 and s["samples_outside_extent"] == 0
+    # box sites have an exact safe zone: no sample of any leg (but the take-off and landing
+    # columns, checked against the buildings alone) lies in it
+    assert s["samples_in_safe_zone"] == 0
     counts = check_missions(out, drone, DRONES[drone], firmware, schema)
     flights = sum(z["flights_count"] for z in report["zones"])
     assert counts["plan"] == counts["waypoints"] == counts["kml"] == flights
