@@ -19,10 +19,20 @@ import tempfile
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "tests", "core"))
 
-import mission_checks  # noqa: E402
-import sites  # noqa: E402
+
+def _load(name: str):
+    """A helper module of tests/core by its path (nothing goes on sys.path)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(f"ovp_bench_{name}", os.path.join(HERE, "..", "tests", "core", f"{name}.py"))
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+sites = _load("sites")
+mission_checks = _load("mission_checks")
 
 CASES = {
     "town-rd": (lambda: sites.town(150, seed=1), "EPSG:28992", ["--drones", "3", "--camera", "P1", "--gsd", "0.008", "--margin", "5"]),

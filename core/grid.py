@@ -8,7 +8,7 @@ import numpy as np
 import shapely
 from scipy import ndimage
 
-__all__ = ["Grid", "cells_to_polygons", "rasterize_triangles_max"]
+__all__ = ["Grid", "cells_to_polygons", "rasterize_triangles_max", "polygons_only", "simplify_inward"]
 
 
 @dataclass
@@ -234,3 +234,21 @@ def _point_triangle_distance_2d(px, py, tri2: np.ndarray) -> np.ndarray:
     # A triangle degenerate in plan (a wall) has no inside: the edge distance is the answer.
     area = np.abs(cross(b - a, cc - a))
     return np.where(inside & (area > 1e-12), 0.0, dist)
+
+
+def polygons_only(geom, min_area: float = 0.0):
+    """The polygons of ``geom`` larger than ``min_area`` (m²), unioned (an empty Polygon if none):
+    what an intersection or a repair leaves once its stray lines and points are gone."""
+    if geom is None or geom.is_empty:
+        return shapely.Polygon()
+    parts = [g for g in shapely.get_parts(geom) if g.geom_type == "Polygon" and g.area > min_area]
+    return shapely.union_all(parts) if parts else shapely.Polygon()
+
+
+def simplify_inward(poly, tolerance: float):
+    """``poly`` simplified without growing: shrunk by ``tolerance`` first, so the simplified
+    outline (within ``tolerance`` of the shrunk one) stays inside ``poly``."""
+    if poly.is_empty or tolerance <= 0:
+        return poly
+    shrunk = poly.buffer(-tolerance, join_style="mitre")
+    return polygons_only(shapely.make_valid(shapely.simplify(shrunk, tolerance)).intersection(poly))

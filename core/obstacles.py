@@ -43,7 +43,7 @@ from scipy import ndimage
 
 from .config import SiteOptions
 from .errors import InputError
-from .grid import Grid, cells_to_polygons
+from .grid import Grid, cells_to_polygons, polygons_only, simplify_inward
 
 __all__ = ["Obstacles", "build_obstacles", "cut_spikes", "fill_nodata_holes", "dsm_obstacle_grid"]
 
@@ -209,17 +209,6 @@ def _above_ground(top: Grid, ground: Grid, floor: float) -> Grid:
     return Grid(z, top.x0, top.y0, top.cell)
 
 
-def _safe_simplify(poly, tolerance: float):
-    """``poly`` simplified without growing: shrunk by ``tolerance`` first (the simplified
-    outline stays within ``tolerance`` of the shrunk one)."""
-    if poly.is_empty or tolerance <= 0:
-        return poly
-    shrunk = poly.buffer(-tolerance, join_style="mitre")
-    s = shapely.make_valid(shapely.simplify(shrunk, tolerance)).intersection(poly)
-    parts = [g for g in shapely.get_parts(s) if g.geom_type == "Polygon" and g.area > 0]
-    return shapely.union_all(parts) if parts else shapely.Polygon()
-
-
 def _pad_grid(g: Grid, bounds) -> Grid:
     """``g`` grown (NaN cells) to cover ``bounds``."""
     minx, miny, maxx, maxy = bounds
@@ -319,20 +308,17 @@ def build_obstacles(model, opts: SiteOptions, dsm=None, flight_area=None, view_d
             f"{buf:.1f} m of the footprints (--extent-buffer) and rely on the boxes only"
         )
     if flight_area is not None:
-        fa = shapely.make_valid(flight_area)
-        fa = shapely.union_all([g for g in shapely.get_parts(fa) if g.geom_type == "Polygon"]) if not fa.is_empty else fa
+        fa = polygons_only(shapely.make_valid(flight_area))
         if fa.is_empty or fa.area <= 0:
             raise InputError("--flight-area has no polygon with area; give a polygon layer")
         flyable = fa
-        unknown = fa.difference(extent.buffer(-margin * _ARC - 0.01))
-        unknown = shapely.union_all([g for g in shapely.get_parts(unknown) if g.geom_type == "Polygon" and g.area > 1.0]) \
-            if not unknown.is_empty else unknown
+        unknown = polygons_only(fa.difference(extent.buffer(-margin * _ARC - 0.01)), min_area=1.0)
         stats["flight_area_m2"] = round(float(fa.area), 1)
     else:
         # shrink by the margin (circumscribed, so a chord never comes closer), then simplify
         # inward so that routing sees few corners
         flyable = extent.buffer(-margin * _ARC - 0.01, join_style="mitre") if margin > 0 else extent
-        flyable = _safe_simplify(flyable, max(0.25, (top.cell if top is not None else 1.0) * 0.75))
+        flyable = simplify_inward(flyable, max(0.25, (top.cell if top is not None else 1.0) * 0.75))
         unknown = shapely.Polygon()
     if flyable.is_empty:
         raise InputError(

@@ -29,9 +29,11 @@ import numpy as np
 import shapely
 from scipy.spatial import cKDTree
 
+from .audit import path_samples
 from .cluster import ClusterOptions, cluster_views
 from .drones import Drone
 from .errors import InputError
+from .grid import polygons_only
 from .progress import as_progress
 from .site import Site
 from .tour import plan_tour
@@ -182,7 +184,7 @@ def plan_flights(site: Site, views: Views, options: FlightPlanOptions, progress=
         # every flight stays inside the area the data covers: each zone's area is clipped to it
         if not areas:
             areas = {z.id: z.polygon for z in zp.zones}
-        areas = {zid: _polygons_only(a.intersection(fly)) for zid, a in areas.items()}
+        areas = {zid: polygons_only(a.intersection(fly)) for zid, a in areas.items()}
     routers = {zid: FlightArea(a) for zid, a in areas.items() if not a.is_empty}
     prog(0.1)
     takeoffs: dict[int, np.ndarray] = {}
@@ -229,11 +231,6 @@ def plan_flights(site: Site, views: Views, options: FlightPlanOptions, progress=
     if moves["moved_views"]:
         flown = Views(pos, views.direction, views.heading_deg, views.pitch_deg, views.target, dict(views.stats))
     return FlightPlan(zp, flights, takeoffs, report, flown, areas or None)
-
-
-def _polygons_only(geom):
-    parts = [g for g in shapely.get_parts(geom) if g.geom_type == "Polygon" and g.area > 0]
-    return shapely.union_all(parts) if parts else shapely.Polygon()
 
 
 def _takeoff(zone, z, area: FlightArea | None, view_xy: np.ndarray) -> np.ndarray:
@@ -370,19 +367,11 @@ def _recount(zp: ZonePlan, work: np.ndarray) -> None:
             s.n_views, s.work_s = int(sm.sum()), float(work[sm].sum())
 
 
-def _samples(path: np.ndarray, step: float) -> np.ndarray:
-    seg = np.diff(path, axis=0)
-    n = np.maximum(np.ceil(np.linalg.norm(seg, axis=1) / step).astype(int), 1)
-    t = np.concatenate([np.arange(k) / k for k in n])
-    i = np.repeat(np.arange(len(seg)), n)
-    return np.vstack([path[i] + t[:, None] * seg[i], path[-1:]])
-
-
 def min_separation(flights: list[Flight], step: float = 1.0) -> float | None:
     """Closest approach (m, 3D, sampled every ``step`` m) between paths of different zones."""
     by_zone: dict[int, list[np.ndarray]] = {}
     for f in flights:
-        by_zone.setdefault(f.zone, []).append(_samples(f.path, step))
+        by_zone.setdefault(f.zone, []).append(path_samples(f.path, step)[0])
     zones = sorted(by_zone)
     if len(zones) < 2:
         return None

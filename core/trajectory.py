@@ -29,6 +29,7 @@ from scipy.sparse.csgraph import dijkstra
 
 from .drones import Drone
 from .errors import InputError
+from .grid import simplify_inward
 from .safezone import SafeZone
 
 __all__ = [
@@ -157,12 +158,9 @@ class FlightArea:
         inner = self.polygon.buffer(-self.inset, join_style="mitre")
         # arcs of buffered borders hold many reflex corners decimetres apart; a route along one
         # would be a string of waypoints too close for DJI: simplify inward first
-        if self.simplify > 0 and not inner.is_empty:
-            shrunk = inner.buffer(-self.simplify, join_style="mitre")
-            simple = shapely.make_valid(shapely.simplify(shrunk, self.simplify)).intersection(inner)
-            parts = [g for g in shapely.get_parts(simple) if g.geom_type == "Polygon" and g.area > 0]
-            if parts:
-                inner = shapely.union_all(parts)
+        simple = simplify_inward(inner, self.simplify)
+        if not simple.is_empty:
+            inner = simple
         nodes = []
         for part in shapely.get_parts(inner):
             part = shapely.geometry.polygon.orient(part, 1.0)  # interior on the left of every ring

@@ -370,8 +370,7 @@ class FlightParameters(FlightParameterNames):
                            log=self.audit_log(feedback))
         plan, fplan = result.views, result.flights
         timings.update({k: v for k, v in result.timings.items() if k != "plan_views"})
-        if fplan.report.get("safety", {}).get("obstacles") is not None:
-            fplan.report["safety"]["obstacles"] = obstacles_summary(site.obstacles)
+        self.name_obstacles(site, fplan)
         feedback.pushInfo(
             self.tr("{0} optimised views; {1} % of the evaluation points at level I.").format(
                 len(plan.views), f"{float(plan.report['levels']['I']['percent']):g}"
@@ -399,8 +398,13 @@ class FlightParameters(FlightParameterNames):
         try:
             return safety_audit(site, fplan, view_plan, self.audit_log(feedback))
         finally:
-            if fplan.report.get("safety", {}).get("obstacles") is not None:
-                fplan.report["safety"]["obstacles"] = obstacles_summary(site.obstacles)
+            self.name_obstacles(site, fplan)
+
+    @staticmethod
+    def name_obstacles(site, fplan) -> None:
+        """The audit's obstacle summary with Processing's parameter names in its notes."""
+        if fplan.report.get("safety", {}).get("obstacles") is not None:
+            fplan.report["safety"]["obstacles"] = obstacles_summary(site.obstacles)
 
     def layers(self, site, views, fplan, drone_name: str, names, view_ids=None) -> dict:
         """The core layers of ``names`` (of :attr:`FLIGHT_SINKS`): ``{name: (Layer, wkb type)}``.
