@@ -175,7 +175,8 @@ def mission_from_flight(flight, views, frame, speed: float, shot_time_s: float, 
     flight : Flight
         path ``(m, 3)`` local, ``kind`` and ``view`` per waypoint
     views : Views
-        the views the flight was built from (``flight.view`` indexes them)
+        the views the flight was built from (``flight.view`` indexes them); their headings and
+        pitches are kept to :data:`ANGLE_DECIMALS` decimals
     frame : LocalFrame
         local frame of ``flight.path``
     speed : float
@@ -210,8 +211,8 @@ def mission_from_flight(flight, views, frame, speed: float, shot_time_s: float, 
         if kind == "view":
             if not 0 <= vi < len(views):
                 raise InputError(f"flight {flight.id}: waypoint {k} is a view with index {vi} outside the {len(views)} views")
-            items.append(MissionItem(kind, lat, lon, height, float(views.heading_deg[vi]) % 360.0,
-                                     float(views.pitch_deg[vi]), True, float(shot_time_s), _n(n[k])))
+            items.append(MissionItem(kind, lat, lon, height, _angle(views.heading_deg[vi]) % 360.0,
+                                     _angle(views.pitch_deg[vi]), True, float(shot_time_s), _n(n[k])))
         else:
             items.append(MissionItem(kind, lat, lon, height, geoid_n=_n(n[k])))
     merged = _one_station(items, path)
@@ -240,6 +241,16 @@ def _one_station(items: list[MissionItem], path: np.ndarray) -> int:
             path[k] = path[k - 1]
             moved += 1
     return moved
+
+
+#: decimals of the view angles (heading, gimbal pitch) of a mission, 0.001° — those of the
+#: waypoints layer (``core.plan.flights_layers``), so that a flight and its waypoints layer give
+#: the same mission (and far below what a gimbal resolves)
+ANGLE_DECIMALS = 3
+
+
+def _angle(v) -> float:
+    return round(float(v), ANGLE_DECIMALS)
 
 
 def _n(v) -> float | None:
