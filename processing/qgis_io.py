@@ -318,14 +318,14 @@ def waypoints_from_source(
 ) -> dict:
     """The columns of a Waypoints layer for ``core.missions.export.missions_from_waypoints``.
 
-    Returns ``lon``, ``lat`` (WGS84 degrees), ``z`` (the points' Z, else the ``z_m`` field:
+    Returns ``x``, ``y`` (in the layer's CRS), ``z`` (the points' Z, else the ``z_m`` field:
     absolute heights in the site's vertical datum) and the :data:`WAYPOINT_FIELDS` as
     ``(n,)`` arrays, plus ``crs`` (the layer's pyproj CRS, whose vertical part may tell the
     datum of the heights).
     """
     import numpy as np
 
-    from ..core.geo import WGS84, parse_crs, transform_xy
+    from ..core.geo import parse_crs
 
     hint = "give the Waypoints layer of ovp:trajectories or ovp:planflights"
     names = {f.name() for f in source.fields()}
@@ -339,8 +339,7 @@ def waypoints_from_source(
         if not extra:
             raise InputError(f"{name}: the points have no Z and the layer has no z_m field; {hint}")
         z = _numbers(cols["z_m"], name, "z_m")
-    lon, lat = transform_xy(crs, WGS84, xyz[:, 0], xyz[:, 1])
-    out = {"lon": np.asarray(lon, dtype=float), "lat": np.asarray(lat, dtype=float), "z": z, "crs": crs}
+    out = {"x": np.asarray(xyz[:, 0], dtype=float), "y": np.asarray(xyz[:, 1], dtype=float), "z": z, "crs": crs}
     for f in ("zone", "flight", "sequence"):
         out[f] = _numbers(cols[f], name, f, integer=True)
     out["action"] = np.array(["" if v is None else str(v) for v in cols["action"]], dtype=object)

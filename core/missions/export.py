@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import InputError
-from .model import Mission, MissionItem, check_height_ref, mission_from_flight
+from .model import Mission, check_height_ref, mission_from_flight
 
 __all__ = [
     "MISSION_FORMATS",
@@ -35,7 +35,9 @@ __all__ = [
     "site_vertical_datum",
     "default_formats",
     "vertical_datum_of",
+    "missions_from_flights",
     "missions_from_plan",
+    "flights_from_waypoints",
     "missions_from_waypoints",
     "write_missions",
 ]
@@ -183,67 +185,125 @@ def site_vertical_datum(inputs) -> str | None:
     return None
 
 
-def missions_from_plan(site, fplan, views, speed: float, shot_time_s: float, drone_name: str = "",
-                       height_ref: str = "relative", vertical_datum: str | None = None, geoid=None) -> list[Mission]:
-    """One :class:`Mission` per flight of ``fplan`` (a :class:`~ovp_planner.core.plan.FlightPlan`)."""
-    return [mission_from_flight(f, views, site.model.frame, speed, shot_time_s, drone_name,
-                                height_ref, vertical_datum, geoid) for f in fplan.flights]
+def missions_from_flights(flights, views, frame, speed: float, shot_time_s: float, drone_name: str = "",
+                          height_ref: str = "relative", vertical_datum: str | None = None,
+                          geoid=None) -> list[Mission]:
+    """The mission builder: one :class:`Mission` per :class:`~ovp_planner.core.trajectory.Flight`
+    (:func:`~.model.mission_from_flight`), in the order of ``flights``.
 
-
-def missions_from_waypoints(lon, lat, z, zone, flight, sequence, action, heading_deg, pitch_deg, *,
-                            speed: float, shot_time_s: float, drone_name: str = "",
-                            height_ref: str = "relative", vertical_datum: str | None = None,
-                            geoid=None) -> list[Mission]:
-    """Missions from a ``waypoints`` layer (``ovp plan`` / ``ovp:trajectories``), in WGS84.
+    Every route to mission files ends here: ``ovp plan`` and ``ovp:fullpipeline`` with the
+    planned flights (:func:`missions_from_plan`), ``ovp:exportmissions`` with the flights
+    decoded from a waypoints layer (:func:`missions_from_waypoints`).
 
     Parameters
     ----------
-    lon, lat : (n,) float
-        WGS84 degrees
+    flights : sequence of Flight
+        paths in ``frame``'s local coordinates; ``flight.view`` indexes ``views``
+    views : Views
+        the views' headings and gimbal pitches
+    frame : LocalFrame
+    speed, shot_time_s, drone_name, height_ref, vertical_datum, geoid
+        as in :func:`~.model.mission_from_flight`
+    """
+    check_height_ref(height_ref, vertical_datum, geoid)
+    return [mission_from_flight(f, views, frame, speed, shot_time_s, drone_name, height_ref, vertical_datum, geoid)
+            for f in flights]
+
+
+def missions_from_plan(site, fplan, views, speed: float, shot_time_s: float, drone_name: str = "",
+                       height_ref: str = "relative", vertical_datum: str | None = None, geoid=None) -> list[Mission]:
+    """One :class:`Mission` per flight of ``fplan`` (a :class:`~ovp_planner.core.plan.FlightPlan`)
+    over ``site``, built from the views ``views`` the flights fly (:func:`missions_from_flights`)."""
+    return missions_from_flights(fplan.flights, views, site.model.frame, speed, shot_time_s, drone_name,
+                                 height_ref, vertical_datum, geoid)
+
+
+#: waypoint actions of a waypoints layer that are views (``photo``: ``core.plan.flights_layers``)
+PHOTO_ACTIONS = ("photo", "view")
+
+
+def flights_from_waypoints(x, y, z, crs, zone, flight, sequence, action, heading_deg, pitch_deg):
+    """The flights of a ``waypoints`` layer (:func:`~ovp_planner.core.plan.flights_layers`:
+    ``ovp plan``, ``ovp:planflights``, ``ovp:trajectories``), decoded for :func:`missions_from_flights`.
+
+    Parameters
+    ----------
+    x, y : (n,) float
+        the points' coordinates in ``crs``
     z : (n,) float
         absolute heights in the site's vertical datum (the layer's Z)
+    crs : pyproj.CRS
+        the layer's CRS
     zone, flight, sequence : (n,) int
-        the flight each waypoint belongs to and its order in it
+        the flight each waypoint belongs to and its order in it; the first is the take-off
     action : (n,) str
         ``takeoff``, ``climb``, ``transit``, ``detour``, ``photo`` (a view), ``return``, ``land``
     heading_deg, pitch_deg : (n,) float
-        view heading and gimbal pitch (used for ``photo`` waypoints)
+        view heading and gimbal pitch (read at ``photo`` waypoints only)
+
+    Returns
+    -------
+    frame : LocalFrame
+        the layer's CRS with origin 0 when it is a projected metre CRS (so the local
+        coordinates are the layer's), else the UTM frame of :func:`~ovp_planner.core.geo.choose_frame`
+    flights : list of Flight
+        one per (zone, flight), sorted by them; ``view`` indexes ``views``; ``subzone`` and
+        ``time_s`` are not in the layer (0)
+    views : Views
+        one per ``photo`` waypoint: its position, heading and pitch
     """
-    check_height_ref(height_ref, vertical_datum, geoid)
-    cols = [np.asarray(c) for c in (lon, lat, z, zone, flight, sequence, heading_deg, pitch_deg)]
+    from ..geo import LocalFrame, choose_frame, horizontal_crs, is_metric_projected
+    from ..trajectory import VIEW, Flight
+    from ..viewpoints import Views
+
+    cols = [np.asarray(c) for c in (x, y, z, zone, flight, sequence, heading_deg, pitch_deg)]
     action = np.asarray(action, dtype=object)
     n = len(action)
     if any(len(c) != n for c in cols):
         raise InputError("waypoints: every column needs one value per waypoint")
     if n == 0:
         raise InputError("waypoints: the layer is empty; give the Waypoints output of ovp:trajectories or ovp:planflights")
-    lon, lat, z, zone, flight, sequence, heading_deg, pitch_deg = (c.astype(float) for c in cols)
-    if not np.isfinite(np.column_stack([lon, lat, z])).all():
-        raise InputError("waypoints: every waypoint needs a longitude, latitude and Z (a PointZ layer)")
-    n_geoid = geoid.height(lat, lon) if geoid is not None else None
-    missions = []
-    keys = sorted({(int(a), int(b)) for a, b in zip(zone, flight)})
-    for zk, fj in keys:
+    x, y, z, zone, flight, sequence, heading_deg, pitch_deg = (c.astype(float) for c in cols)
+    if not np.isfinite(np.column_stack([x, y, z])).all():
+        raise InputError("waypoints: every waypoint needs X, Y and Z (a PointZ layer)")
+    photo = np.isin(action.astype(str), PHOTO_ACTIONS)
+    bad = np.flatnonzero(photo & ~np.isfinite(heading_deg + pitch_deg))
+    if len(bad):
+        raise InputError(f"waypoints: photo waypoint {int(bad[0]) + 1} has no heading_deg or pitch_deg")
+    if is_metric_projected(crs):
+        frame = LocalFrame(horizontal_crs(crs), (0.0, 0.0, 0.0))
+    else:
+        frame = choose_frame(crs, (x.min(), y.min(), x.max(), y.max()))
+    local = frame.from_crs(crs, x, y, z)
+
+    flights, view_of = [], np.full(n, -1, dtype=np.int64)
+    view_rows: list[np.ndarray] = []
+    for zk, fj in sorted({(int(a), int(b)) for a, b in zip(zone, flight)}):
         idx = np.nonzero((zone == zk) & (flight == fj))[0]
         idx = idx[np.argsort(sequence[idx], kind="stable")]
         if len(idx) < 2:
             raise InputError(f"waypoints: zone {zk} flight {fj} has {len(idx)} waypoint; a flight needs a take-off and a landing")
-        z0 = float(z[idx[0]])
-        items = []
-        for k in idx:
-            act = str(action[k])
-            kind = "view" if act in ("photo", "view") else act
-            gn = None if n_geoid is None else round(float(n_geoid[k]), 4)
-            if kind == "view":
-                items.append(MissionItem("view", float(lat[k]), float(lon[k]), float(z[k]) - z0,
-                                         float(heading_deg[k]) % 360.0, float(pitch_deg[k]), True, float(shot_time_s), gn))
-            else:
-                items.append(MissionItem(kind, float(lat[k]), float(lon[k]), float(z[k]) - z0, geoid_n=gn))
-        k0 = idx[0]
-        missions.append(Mission(zk, fj, items, height_ref, (float(lat[k0]), float(lon[k0]), z0), float(speed), drone_name,
-                                vertical_datum=vertical_datum,
-                                takeoff_geoid_n=None if n_geoid is None else round(float(n_geoid[k0]), 4)))
-    return missions
+        shots = idx[photo[idx]]
+        view_of[shots] = sum(len(v) for v in view_rows) + np.arange(len(shots))
+        view_rows.append(shots)
+        kind = np.array([VIEW if photo[k] else str(action[k]) for k in idx], dtype=object)
+        flights.append(Flight(zk, 0, fj, local[idx], kind, view_of[idx], 0.0))
+    rows = np.concatenate(view_rows)
+    h, p = np.radians(heading_deg[rows]), np.radians(pitch_deg[rows])
+    direction = np.column_stack([np.sin(h) * np.cos(p), np.cos(h) * np.cos(p), np.sin(p)])
+    views = Views(local[rows], direction, heading_deg[rows], pitch_deg[rows], np.full(len(rows), -1, dtype=np.int64))
+    return frame, flights, views
+
+
+def missions_from_waypoints(x, y, z, crs, zone, flight, sequence, action, heading_deg, pitch_deg, *,
+                            speed: float, shot_time_s: float, drone_name: str = "",
+                            height_ref: str = "relative", vertical_datum: str | None = None,
+                            geoid=None) -> list[Mission]:
+    """Missions from a ``waypoints`` layer: its flights (:func:`flights_from_waypoints`, which
+    describes the columns) through :func:`missions_from_flights`, sorted by zone and flight."""
+    check_height_ref(height_ref, vertical_datum, geoid)
+    frame, flights, views = flights_from_waypoints(x, y, z, crs, zone, flight, sequence, action, heading_deg, pitch_deg)
+    return missions_from_flights(flights, views, frame, speed, shot_time_s, drone_name, height_ref, vertical_datum, geoid)
 
 
 def _render(missions: list[Mission], formats: list[str], firmware: str, drone: str, camera: str) -> dict[str, bytes]:

@@ -30,7 +30,6 @@ __all__ = [
     "FIRMWARE_CHOICES",
     "HEIGHT_REF_CHOICES",
     "VERTICAL_DATUM_CHOICES",
-    "waypoint_columns",
 ]
 
 #: FORMATS values, the core's format names (``core.missions.export.MISSION_FORMATS``; static
@@ -40,27 +39,6 @@ FIRMWARE_CHOICES = ["px4", "ardupilot"]
 HEIGHT_REF_CHOICES = ["relative", "egm96", "wgs84"]
 #: ``unknown``: the waypoints layer's CRS tells, when it has a vertical part
 VERTICAL_DATUM_CHOICES = ["unknown", "egm96", "wgs84"]
-
-
-def waypoint_columns(layer) -> dict:
-    """The columns of :func:`..qgis_io.waypoints_from_source` from a core ``waypoints`` Layer
-    (``core.plan.flights_layers``: PointZ in a projected CRS, absolute heights)."""
-    import numpy as np
-    import shapely
-
-    from ...core.geo import WGS84, parse_crs, transform_xy
-
-    crs = parse_crs(layer.crs_wkt, "waypoints")
-    xyz = shapely.get_coordinates(np.asarray(layer.geometries, dtype=object), include_z=True)
-    lon, lat = transform_xy(crs, WGS84, xyz[:, 0], xyz[:, 1])
-    cols = layer.columns
-    out = {"lon": np.asarray(lon, dtype=float), "lat": np.asarray(lat, dtype=float), "z": xyz[:, 2], "crs": crs}
-    for f in ("zone", "flight", "sequence"):
-        out[f] = np.asarray(cols[f], dtype=np.int64)
-    out["action"] = np.asarray(cols["action"], dtype=object)
-    for f in ("heading_deg", "pitch_deg"):
-        out[f] = np.asarray(cols[f], dtype=float)
-    return out
 
 
 class MissionParameterNames:
@@ -155,15 +133,28 @@ class MissionParameters(MissionParameterNames):
         return {**vars(settings), "folder": folder}
 
     def missions(self, columns: dict, export: dict, drone, speed: float, shot_time_s: float) -> list:
-        """Core ``Mission`` objects of waypoint ``columns`` (:func:`..qgis_io.waypoints_from_source`)."""
+        """Core ``Mission`` objects of waypoint ``columns`` (:func:`..qgis_io.waypoints_from_source`):
+        the layer's flights, decoded, through the mission builder of ``ovp plan``."""
         from ...core.missions.export import missions_from_waypoints
 
         return missions_from_waypoints(
-            columns["lon"], columns["lat"], columns["z"], columns["zone"], columns["flight"],
+            columns["x"], columns["y"], columns["z"], columns["crs"], columns["zone"], columns["flight"],
             columns["sequence"], columns["action"], columns["heading_deg"], columns["pitch_deg"],
             speed=speed, shot_time_s=shot_time_s, drone_name=drone.name,
             height_ref=export["height_ref"], vertical_datum=export["vertical_datum"],
             geoid=export["geoid"],
+        )
+
+    def plan_missions(self, planned, export: dict) -> list:
+        """Core ``Mission`` objects of the flights of ``planned`` (a ``PlannedSite``), built as
+        ``ovp plan`` builds them (:func:`core.missions.export.missions_from_plan`)."""
+        from ...core.missions.export import missions_from_plan
+
+        options = planned.options
+        return missions_from_plan(
+            planned.site, planned.fplan, planned.view_plan.views,
+            options.flight.speed or options.drone.cruise_speed, options.flight.shot_time_s,
+            options.drone.name, export["height_ref"], export["vertical_datum"], export["geoid"],
         )
 
     def write(self, missions: list, export: dict, drone_key: str, feedback) -> dict:

@@ -7,7 +7,7 @@ from ...core.errors import Cancelled
 from ..site_params import SiteParameterNames, SiteParameters
 from ..view_params import ViewParameterNames, ViewParameters
 from .base import OvpAlgorithm
-from .exportmissions import MissionParameterNames, MissionParameters, waypoint_columns
+from .exportmissions import MissionParameterNames, MissionParameters
 from .planflights import FlightParameterNames, FlightParameters
 
 __all__ = ["FullPipelineAlgorithm"]
@@ -16,8 +16,10 @@ __all__ = ["FullPipelineAlgorithm"]
 class FullPipelineAlgorithm(
     SiteParameterNames, ViewParameterNames, FlightParameterNames, MissionParameterNames, OvpAlgorithm
 ):
-    """``ovp:planflights`` and ``ovp:exportmissions`` of its Waypoints, sharing their code:
-    :meth:`FlightParameters.plan_site` plans, :class:`MissionParameters` exports.
+    """``ovp:planflights`` and ``ovp:exportmissions`` in one, sharing their code:
+    :meth:`FlightParameters.plan_site` plans, :class:`MissionParameters` exports.  The missions
+    are built from the planned flights with the builder of ``ovp plan`` (the same files as
+    ``ovp:exportmissions`` writes from the Waypoints layer, which it decodes into flights).
 
     The view planning's CAMERA is also the DJI WPML payload.
     """
@@ -90,11 +92,8 @@ class FullPipelineAlgorithm(
             planned.site, planned.view_plan.views, planned.fplan, planned.options.drone.name,
             self.FLIGHT_SINKS,
         )
-        drone = planned.options.drone
-        missions = mission.missions(
-            waypoint_columns(layers[self.WAYPOINTS][0]), export, drone,
-            planned.options.flight.speed or drone.cruise_speed, planned.options.flight.shot_time_s,
-        )
+        # from the planned flights, as ``ovp plan`` builds them
+        missions = mission.plan_missions(planned, export)
         if feedback.isCanceled():
             raise Cancelled()
         feedback.setProgress(100)

@@ -78,6 +78,81 @@ def test_mission_files_are_byte_identical_across_runs(planned_out):
         assert pa.read_bytes() == pb.read_bytes(), pa.name
 
 
+def _waypoint_columns(gpkg) -> dict:
+    """The columns of the ``waypoints`` layer of ``ovp plan``'s site.gpkg, as
+    :func:`missions_from_waypoints` takes them (what ovp:exportmissions reads from a layer)."""
+    import fiona
+    import numpy as np
+    from ovp_planner.core.geo import parse_crs
+
+    with fiona.open(gpkg, layer="waypoints") as src:
+        feats = list(src)
+        crs = parse_crs(src.crs_wkt)
+    xyz = np.array([f.geometry["coordinates"] for f in feats], dtype=float)
+    cols = {"x": xyz[:, 0], "y": xyz[:, 1], "z": xyz[:, 2], "crs": crs}
+    for k in ("zone", "flight", "sequence", "action", "heading_deg", "pitch_deg"):
+        cols[k] = np.array([f.properties[k] for f in feats], dtype=object if k == "action" else float)
+    return cols
+
+
+def _layer_missions(cols: dict):
+    from ovp_planner.core.drones import drone_preset
+    from ovp_planner.core.missions.export import missions_from_waypoints
+
+    drone = drone_preset("M300")
+    return missions_from_waypoints(
+        cols["x"], cols["y"], cols["z"], cols["crs"], cols["zone"], cols["flight"], cols["sequence"], cols["action"],
+        cols["heading_deg"], cols["pitch_deg"], speed=drone.cruise_speed, shot_time_s=2.0, drone_name=drone.name)
+
+
+def test_the_waypoints_layer_gives_the_same_mission_files(planned_out, tmp_path):
+    """The waypoints layer of ``ovp plan``, decoded into flights (ovp:exportmissions' path),
+    writes the files ``ovp plan`` wrote from its flights, byte for byte."""
+    from ovp_planner.core.missions.export import MISSION_FORMATS, write_missions
+
+    out = planned_out[0]
+    written = write_missions(_layer_missions(_waypoint_columns(out / "site.gpkg")), tmp_path, MISSION_FORMATS,
+                             drone="M300", camera="P1")
+    assert ["missions/" + f for f in written] == json.loads((out / "report.json").read_text())["mission_files"]
+    for rel in written:
+        assert (tmp_path / rel).read_bytes() == (out / "missions" / rel).read_bytes(), rel
+
+
+def test_a_waypoints_layer_in_degrees_gives_the_same_missions(planned_out):
+    """A layer in WGS84 degrees is decoded in the UTM frame of its centre: the same missions to
+    float precision (stations merged the same way)."""
+    from ovp_planner.core.geo import WGS84, transform_xy
+
+    cols = _waypoint_columns(planned_out[0] / "site.gpkg")
+    ref = _layer_missions(cols)
+    lon, lat = transform_xy(cols["crs"], WGS84, cols["x"], cols["y"])
+    got = _layer_missions({**cols, "x": lon, "y": lat, "crs": WGS84})
+    assert [(m.zone, m.flight) for m in got] == [(m.zone, m.flight) for m in ref]
+    for a, b in zip(ref, got):
+        assert len(a.items) == len(b.items) and a.stats == b.stats
+        for p, q in zip(a.items, b.items):
+            assert (p.action, p.photo, p.heading_deg, p.gimbal_pitch_deg, p.hold_s) == \
+                (q.action, q.photo, q.heading_deg, q.gimbal_pitch_deg, q.hold_s)
+            assert _metres(p.lat, p.lon, q.lat, q.lon) < 1e-6 and q.height == pytest.approx(p.height, abs=1e-9)
+
+
+def test_waypoints_layer_errors(planned_out):
+    import numpy as np
+    from ovp_planner.core.errors import InputError
+
+    cols = _waypoint_columns(planned_out[0] / "site.gpkg")
+    photo = int(np.flatnonzero(cols["action"] == "photo")[0])
+    heading = cols["heading_deg"].copy()
+    heading[photo] = np.nan
+    with pytest.raises(InputError, match=f"photo waypoint {photo + 1} has no heading_deg"):
+        _layer_missions({**cols, "heading_deg": heading})
+    one = cols["sequence"] == 0
+    with pytest.raises(InputError, match="has 1 waypoint; a flight needs a take-off and a landing"):
+        _layer_missions({k: (v[one] if k != "crs" else v) for k, v in cols.items()})
+    with pytest.raises(InputError, match="the layer is empty"):
+        _layer_missions({k: (v[:0] if k != "crs" else v) for k, v in cols.items()})
+
+
 def _fails(tmp_path, small_files, args, message):  # noqa: F811
     out = tmp_path / "out"
     r = run("plan", "--footprints", small_files["fp"], *M300, *args, "--out", out, "-q")
