@@ -101,8 +101,16 @@ def add_view_arguments(p: argparse.ArgumentParser) -> None:
     v.add_argument("--evaluation-spacing", type=float, default=1.5, metavar="M", help="spacing of the independent evaluation points (default 1.5)")
     v.add_argument("--ground-margin", type=float, default=20.0, metavar="M", help="sample ground within this distance of buildings (default 20)")
     v.add_argument("--max-agl", type=float, default=200.0, metavar="M", help="highest view above the ground (default 200)")
-    v.add_argument("--max-memory-gb", type=float, default=8.0, metavar="GB", help="memory the visibility may take, estimated before allocating (default 8)")
     v.add_argument("--no-substitution", action="store_true", help="skip the optimiser's step 2")
+    e = p.add_argument_group("zones in parallel (Dask distributed, the 'dask' extra)")
+    e.add_argument("--workers", type=int, metavar="N",
+                   help="Dask worker processes for the zones (default: a local cluster of one per core when Dask is "
+                        "installed and the site is large; 0 = plan the zones one after another in this process)")
+    e.add_argument("--threads-per-worker", type=int, metavar="N", help="threads of each worker (default 1)")
+    e.add_argument("--scheduler", metavar="ADDRESS", help="use a running Dask scheduler (tcp://host:8786) instead of a local cluster")
+    e.add_argument("--memory-budget", "--max-memory-gb", dest="memory_budget", type=float, metavar="GB",
+                   help="memory the run may take (default 60 %% of the RAM); a zone whose visibility (estimated before "
+                        "allocating) exceeds its share is split into smaller parts")
 
 
 def add_flight_arguments(p: argparse.ArgumentParser) -> None:
@@ -277,10 +285,21 @@ def plan_options_from_args(a: argparse.Namespace):
         ground_constraint_spacing=a.ground_constraint_spacing,
         evaluation_spacing=a.evaluation_spacing,
         ground_margin=a.ground_margin,
-        max_memory_gb=a.max_memory_gb,
+        max_memory_gb=a.memory_budget,
         views=ViewOptions(max_agl=a.max_agl),
         optimize=OptimizeOptions(substitute=not a.no_substitution),
     )
+
+
+def engine_options_from_args(a: argparse.Namespace):
+    from .errors import InputError
+    from .parallel import EngineOptions
+
+    if a.memory_budget is not None and not a.memory_budget > 0:
+        raise InputError(f"--memory-budget must be > 0 GB, got {a.memory_budget:g}")
+    opts = EngineOptions(workers=a.workers, threads_per_worker=a.threads_per_worker, scheduler=a.scheduler)
+    opts.check()
+    return opts
 
 
 def add_output_arguments(p: argparse.ArgumentParser) -> None:
@@ -438,7 +457,7 @@ def write_views(plan, site, out: str) -> None:
     write_layers(os.path.join(out, "site.gpkg"), {k: (v.geometries, v.columns, v.crs_wkt) for k, v in layers.items()})
 
 
-def _run_views(a: argparse.Namespace, site, options, bar, tmp: str, timings: dict, fopts=None):
+def _run_views(a: argparse.Namespace, site, options, bar, tmp: str, timings: dict, fopts=None, engine=None):
     """Plan the views (and with ``fopts`` the flights), write the site and view layers.
 
     Returns ``(report, view plan, flight plan or None)``; views the flight planner moved to keep
@@ -446,7 +465,7 @@ def _run_views(a: argparse.Namespace, site, options, bar, tmp: str, timings: dic
     """
     from .pipeline import plan_site
 
-    result = plan_site(site, options, fopts, Progress(bar).sub(0.1, 1.0))
+    result = plan_site(site, options, fopts, Progress(bar).sub(0.1, 1.0), engine_options=engine)
     plan, fplan = result.views, result.flights
     timings.update(result.timings)
     report = write_site(site, tmp, timings)
@@ -466,6 +485,7 @@ def cmd_views(a: argparse.Namespace) -> int:
     check_output_dir(a.out, a.overwrite)
     options = plan_options_from_args(a)
     options.resolved_distance()
+    engine = engine_options_from_args(a)  # the engine flags are checked before any planning
     timings: dict[str, float] = {}
     bar = _Bar(a.quiet, "views")
     try:
@@ -474,7 +494,7 @@ def cmd_views(a: argparse.Namespace) -> int:
         site = build_site(inputs, options_from_args(a), Progress(bar).sub(0.0, 0.1), options.resolved_distance())
         timings["rough_model"] = round(time.perf_counter() - t, 3)
         with atomic_output_dir(a.out, a.overwrite) as tmp:
-            report, plan, _ = _run_views(a, site, options, bar, tmp, timings)
+            report, plan, _ = _run_views(a, site, options, bar, tmp, timings, engine=engine)
             write_json(os.path.join(tmp, "report.json"), report)
     finally:
         bar.close()
@@ -490,6 +510,7 @@ def cmd_plan(a: argparse.Namespace) -> int:
     check_output_dir(a.out, a.overwrite)
     options = plan_options_from_args(a)
     options.resolved_distance()
+    engine = engine_options_from_args(a)  # the engine flags are checked before any planning
     timings: dict[str, float] = {}
     bar = _Bar(a.quiet, "plan")
     try:
@@ -500,7 +521,7 @@ def cmd_plan(a: argparse.Namespace) -> int:
         timings["rough_model"] = round(time.perf_counter() - t, 3)
         fopts = flight_options_from_args(a, site)
         with atomic_output_dir(a.out, a.overwrite) as tmp:
-            report, plan, fplan = _run_views(a, site, options, bar, tmp, timings, fopts)
+            report, plan, fplan = _run_views(a, site, options, bar, tmp, timings, fopts, engine)
             write_flight_outputs(site, plan, fplan, fopts, tmp, margs, report, timings)
             write_json(os.path.join(tmp, "report.json"), report)
     finally:

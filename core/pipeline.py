@@ -55,33 +55,58 @@ def safety_audit(site, fplan, view_plan=None, log: Callable[[str, bool], None] |
 
 
 def plan_site(site, view_options, flight_options=None, progress=None,
-              log: Callable[[str, bool], None] | None = None) -> SitePlan:
+              log: Callable[[str, bool], None] | None = None, engine_options=None) -> SitePlan:
     """Optimised views of ``site`` and, with ``flight_options`` (a
     :class:`~.plan.FlightPlanOptions`), their zones and flights, audited for safety; views the
     flight planner moved to keep the drones apart are evaluated again where they are flown.
 
-    ``progress`` is a callback of 0..100; ``log(line, ok)`` gets the audit's line.
+    With several drones (or the user's zones) the site is zoned first, on the initial views'
+    estimated flight work, and each zone is planned on its own (:func:`~.planviews.plan_views`),
+    on the engine ``engine_options`` (:class:`~.parallel.EngineOptions`) describes; the flights
+    then fly exactly those zones.  ``progress`` is a callback of 0..100; ``log(line, ok)`` gets
+    the audit's line.
     """
+    import dataclasses
+
+    from .parallel import Engine, EngineOptions
     from .planviews import plan_views, reevaluate
 
     prog = as_progress(progress)
     timings: dict[str, float] = {}
-    t = time.perf_counter()
-    plan = plan_views(site, view_options, prog.sub(0.0, 0.95 if flight_options is not None else 1.0))
-    timings["plan_views"] = round(time.perf_counter() - t, 3)
-    if flight_options is None:
-        return SitePlan(plan, None, timings)
-    from .plan import plan_flights
+    zoning = None
+    zone_polys: list = []
+    if flight_options is not None and (flight_options.n_drones > 1 or flight_options.user_zones is not None):
+        from .plan import zone_views
 
-    t = time.perf_counter()
-    fplan = plan_flights(site, plan.views, flight_options, prog.sub(0.95, 1.0))
-    timings["flights"] = round(time.perf_counter() - t, 3)
-    t = time.perf_counter()
-    # the safety audit, before anything is written: a violation ends the run here
-    safety_audit(site, fplan, plan, log)
-    timings["safety_audit"] = round(time.perf_counter() - t, 3)
-    if fplan.views is not None:
+        def zoning(init):
+            # zones balanced on the initial views' flight work (the optimised views follow them),
+            # the candidates moved into their zone's flight area
+            polys, views, stats = zone_views(site, init, flight_options)
+            zone_polys[:] = polys
+            return polys, views, stats
+
+    with Engine(engine_options or EngineOptions()) as engine:
         t = time.perf_counter()
-        plan = reevaluate(site, plan, fplan.views, view_options.camera)
-        timings["evaluate_flown"] = round(time.perf_counter() - t, 3)
+        plan = plan_views(site, view_options, prog.sub(0.0, 0.9 if flight_options is not None else 1.0),
+                          zoning=zoning, engine=engine)
+        timings["plan_views"] = round(time.perf_counter() - t, 3)
+        if flight_options is None:
+            return SitePlan(plan, None, timings)
+        from .plan import plan_flights
+
+        fopts = flight_options
+        if zone_polys and fopts.user_zones is None:
+            fopts = dataclasses.replace(fopts, user_zones=list(zone_polys), zones_from_plan=True)
+        t = time.perf_counter()
+        fplan = plan_flights(site, plan.views, fopts, prog.sub(0.9, 0.95))
+        timings["flights"] = round(time.perf_counter() - t, 3)
+        t = time.perf_counter()
+        # the safety audit, before anything is written: a violation ends the run here
+        safety_audit(site, fplan, plan, log)
+        timings["safety_audit"] = round(time.perf_counter() - t, 3)
+        if fplan.views is not None:
+            t = time.perf_counter()
+            plan = reevaluate(site, plan, fplan.views, view_options.camera, engine)
+            timings["evaluate_flown"] = round(time.perf_counter() - t, 3)
+        prog(1.0)
     return SitePlan(plan, fplan, timings)

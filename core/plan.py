@@ -49,7 +49,7 @@ from .trajectory import (
 from .viewpoints import Views
 from .zones import ZoneOptions, ZonePlan, flight_areas, make_zones, user_zones
 
-__all__ = ["FlightPlanOptions", "FlightPlan", "plan_zones", "plan_flights", "view_work", "min_separation"]
+__all__ = ["FlightPlanOptions", "FlightPlan", "plan_zones", "zone_views", "plan_flights", "view_work", "min_separation"]
 
 
 @dataclass(frozen=True)
@@ -61,6 +61,9 @@ class FlightPlanOptions:
     cluster: ClusterOptions = field(default_factory=ClusterOptions)
     #: user zone polygons (local plan coordinates), instead of automatic zones
     user_zones: list | None = None
+    #: ``user_zones`` are the zones the views were planned in (:func:`~.pipeline.plan_site`
+    #: zones the site on its initial views first), not the user's
+    zones_from_plan: bool = False
     #: take-off points per zone (local plan ``(2,)``); one for all zones, or one per zone
     takeoffs: list | None = None
     seed: int = 0
@@ -231,6 +234,39 @@ def plan_flights(site: Site, views: Views, options: FlightPlanOptions, progress=
     if moves["moved_views"]:
         flown = Views(pos, views.direction, views.heading_deg, views.pitch_deg, views.target, dict(views.stats))
     return FlightPlan(zp, flights, takeoffs, report, flown, areas or None)
+
+
+def zone_views(site: Site, views: Views, options: FlightPlanOptions) -> tuple[list, Views, dict]:
+    """Zones for planning views zone by zone (:func:`~.pipeline.plan_site`): zones balanced on
+    the flight work of ``views`` (the initial views), and those views moved into their zone's
+    flight area, as :func:`plan_flights` moves flown views, so that the optimiser scores every
+    candidate where it would be flown.  Candidates no area takes are left out.
+
+    Returns the zone polygons, the candidate views and the counts for the report.
+    """
+    work = view_work(views, options.drone, options.flight)
+    zp = plan_zones(site, views, options, work)
+    polys = [z.polygon for z in zp.zones]
+    margin = float(site.zone.margin)
+    stats = {"zones": len(polys), **_no_moves(), "dropped_views": 0}
+    if not (options.separate and margin > 0 and len(zp.zones) > 1):
+        return polys, views, stats
+    areas = {z.id: a for z, a in zip(zp.zones, flight_areas(zp, margin + _SEP_SLACK))}
+    fly = site.zone.flyable
+    if fly is not None:
+        areas = {zid: polygons_only(a.intersection(fly)) for zid, a in areas.items()}
+    shift = 1.5 * margin if options.max_view_shift is None else float(options.max_view_shift)
+    pos, moves = _keep_views_apart(zp, areas, views, site.zone, shift, work)
+    stats.update(moves)
+    inside = np.zeros(len(views), dtype=bool)
+    for a in areas.values():
+        if not a.is_empty:
+            inside |= shapely.intersects_xy(a, pos[:, 0], pos[:, 1])
+    keep = np.flatnonzero(inside)
+    stats["dropped_views"] = int(len(views) - len(keep))
+    out = Views(pos[keep], views.direction[keep], views.heading_deg[keep], views.pitch_deg[keep], views.target[keep],
+                dict(views.stats))
+    return polys, out, stats
 
 
 def _takeoff(zone, z, area: FlightArea | None, view_xy: np.ndarray) -> np.ndarray:

@@ -54,8 +54,12 @@ class ViewPlanOptions:
     evaluation_spacing: float = 1.5
     #: ground within this plan distance of a building is sampled (m)
     ground_margin: float = 20.0
-    #: memory the visibility may take (GB), checked by an estimate before allocating
-    max_memory_gb: float = 8.0
+    #: memory the whole run may take (GB); None = 60 % of the RAM.  A zone whose visibility
+    #: (estimated before allocating) exceeds its share is split into parts
+    max_memory_gb: float | None = None
+    #: a part's optimiser may also keep views made for model points this far (m) outside it
+    #: (0: only its own; see :func:`plan_parts`)
+    halo: float = 0.0
     views: ViewOptions = field(default_factory=ViewOptions)
     optimize: OptimizeOptions | None = None
 
@@ -83,6 +87,8 @@ class ViewPlan:
     h_model: np.ndarray
     h_evaluation: np.ndarray
     report: dict
+    #: the plan polygons of the parts planned independently (one: the whole site)
+    parts: list = field(default_factory=list)
 
 
 def estimate_pairs(views: Views, pts: SurfacePoints, camera: Camera, d_max: float, samples: int = 64, seed: int = 0) -> int:
@@ -112,10 +118,23 @@ def _gsd_text(cam, d: float, opts) -> str:
     return f"--gsd {opts.gsd:g}" if opts.distance is None and opts.gsd is not None else f"--distance {d:g}"
 
 
-def plan_views(site: Site, options: ViewPlanOptions, progress=None) -> ViewPlan:
-    """Optimised views for a site; see :class:`ViewPlanOptions`."""
-    opts = options
-    prog = as_progress(progress)
+@dataclass
+class _Prepared:
+    """What every part of a plan shares: points, initial views and parameters."""
+
+    d: float
+    disk: float
+    d_max: float
+    params: ReconParams
+    mp: SurfacePoints
+    cp: SurfacePoints
+    ep: SurfacePoints
+    init: Views
+    est_pairs: int
+    timings: dict
+
+
+def _prepare(site: Site, opts: ViewPlanOptions, prog) -> _Prepared:
     cam = opts.camera
     d = opts.resolved_distance()
     disk = float(cam.disk_size(d, opts.overlap))
@@ -164,37 +183,326 @@ def plan_views(site: Site, options: ViewPlanOptions, progress=None) -> ViewPlan:
             f"no valid initial view: every view at {d:.1f} m is inside the safe-flying zone, above "
             "the maximum height or outside the gimbal range; change --gsd/--distance or --margin"
         )
-
     est = estimate_pairs(init, cp, cam, d_max, seed=int(seeds[3]))
-    need_gb = est * _BYTES_PER_PAIR / 1e9
-    if need_gb > opts.max_memory_gb:
-        raise InputError(
-            f"view budget too large: about {est / 1e6:.0f} M visibility pairs ({len(init)} views x "
-            f"{len(cp)} constraint points) need about {need_gb:.1f} GB, more than the "
-            f"{opts.max_memory_gb:g} GB allowed; use a coarser --gsd or --overlap, a larger "
-            "--constraint-spacing, or raise --max-memory-gb"
-        )
+    return _Prepared(d, disk, d_max, params, mp, cp, ep, init, est, timings)
 
-    t = time.perf_counter()
-    vis = compute_visibility(init, cp, cam, d_max, occ, params.max_normal_angle, progress=prog.sub(0.12, 0.4))
-    timings["visibility"] = time.perf_counter() - t
-    t = time.perf_counter()
-    res = optimize_views(vis, params, init.position, init.direction, opts.optimize, prog.sub(0.4, 0.9))
-    timings["optimize"] = time.perf_counter() - t
-    final = init.subset(np.nonzero(res.active)[0])
-    if len(final) == 0:
-        raise InputError(
-            f"no view is left after the optimisation at {_gsd_text(cam, d, opts)} ({d:.1f} m): no constraint point can "
-            f"reach --th {params.t_h:g}; give a finer --gsd, a lower --th or a larger --dmax"
-        )
 
+@dataclass
+class UnitShared:
+    """What every part of a plan needs, sent once to each worker: the ray-casting scene (the
+    whole site's model, so that a building of the next zone still blocks a view), the camera
+    and the parameters."""
+
+    vertices: np.ndarray
+    faces: np.ndarray
+    camera: Camera
+    params: ReconParams
+    optimize: OptimizeOptions | None = None
+
+    def occluder(self) -> Occluder:
+        occ = self.__dict__.get("_occ")
+        if occ is None:
+            occ = self.__dict__["_occ"] = Occluder(self.vertices, self.faces)
+        return occ
+
+    def __getstate__(self):
+        # the Embree scene stays behind: each worker builds its own once
+        return {k: v for k, v in self.__dict__.items() if k != "_occ"}
+
+
+@dataclass
+class UnitTask:
+    """One part of a plan: its candidate views and the constraint points it owns (global ids
+    into the site's initial views and constraint points)."""
+
+    name: str
+    view_ids: np.ndarray
+    views: Views
+    point_ids: np.ndarray
+    points: SurfacePoints
+
+
+@dataclass
+class UnitResult:
+    kept: np.ndarray
+    step1: np.ndarray
+    h: np.ndarray
+    h_initial: np.ndarray
+    excluded: np.ndarray
+    stats: dict
+    pairs: int
+    seconds: dict
+    peak_rss_mb: float
+
+
+def optimise_unit(shared: UnitShared, task: UnitTask, progress=None) -> UnitResult:
+    """Visibility and both optimisation steps of one part (runs in a worker or in-process)."""
+    from .parallel import peak_rss_mb
+
+    prog = as_progress(progress)
+    p = shared.params
     t = time.perf_counter()
-    all_final = np.ones(len(final), dtype=bool)
-    vis_e = compute_visibility(final, ep, cam, d_max, occ, params.max_normal_angle, progress=prog.sub(0.9, 0.97))
-    h_eval = point_h(vis_e, all_final, params)
-    vis_m = compute_visibility(final, mp, cam, d_max, occ, params.max_normal_angle)
-    h_model = point_h(vis_m, all_final, params)
-    timings["evaluate"] = time.perf_counter() - t
+    vis = compute_visibility(task.views, task.points, shared.camera, p.d_max, shared.occluder(), p.max_normal_angle,
+                             progress=prog.sub(0.0, 0.3))
+    t_vis = time.perf_counter() - t
+    t = time.perf_counter()
+    res = optimize_views(vis, p, task.views.position, task.views.direction, shared.optimize, prog.sub(0.3, 1.0))
+    t_opt = time.perf_counter() - t
+    return UnitResult(
+        task.view_ids[res.active], task.view_ids[res.step1], res.h, res.h_initial, res.excluded, res.stats,
+        int(vis.nnz), {"visibility": t_vis, "optimize": t_opt}, peak_rss_mb(),
+    )
+
+
+@dataclass
+class EvalTask:
+    name: str
+    views: Views
+    points: SurfacePoints
+
+
+def evaluate_unit(shared: UnitShared, task: EvalTask, progress=None) -> np.ndarray:
+    """h of ``task.points`` under all of ``task.views`` (every view that can see them)."""
+    p = shared.params
+    vis = compute_visibility(task.views, task.points, shared.camera, p.d_max, shared.occluder(), p.max_normal_angle,
+                             progress=progress)
+    return point_h(vis, np.ones(len(task.views), dtype=bool), p)
+
+
+def owners(xy: np.ndarray, polygons: list) -> np.ndarray:
+    """Index of the polygon each plan point ``xy : (n, 2)`` falls in (on a shared border: the
+    first; outside all: the nearest), so that each point has exactly one owner."""
+    import shapely
+
+    n = len(xy)
+    out = np.full(n, -1, dtype=np.int64)
+    if len(polygons) == 1:
+        out[:] = 0
+        return out
+    for k, poly in enumerate(polygons):
+        free = np.flatnonzero(out < 0)
+        if len(free) == 0:
+            break
+        hit = shapely.intersects_xy(poly, xy[free, 0], xy[free, 1])
+        out[free[hit]] = k
+    free = np.flatnonzero(out < 0)
+    if len(free):
+        pts = shapely.points(xy[free])
+        dist = np.stack([shapely.distance(poly, pts) for poly in polygons], axis=1)
+        out[free] = np.argmin(dist, axis=1)
+    return out
+
+
+#: a part is not split below this many candidate views
+_MIN_PART_VIEWS = 64
+#: a worker's own memory besides its part (GB): interpreter, numba, the scene
+_WORKER_BASE_GB = 0.45
+
+
+def _split_part(poly, xy: np.ndarray):
+    """Two halves of ``poly`` across its longer side, at the median of ``xy`` (the part's
+    constraint points), so that each half holds about half the work."""
+    import shapely
+
+    x0, y0, x1, y1 = poly.bounds
+    axis = 0 if (x1 - x0) >= (y1 - y0) else 1
+    cut = float(np.median(xy[:, axis])) if len(xy) else ((x0 + x1) / 2 if axis == 0 else (y0 + y1) / 2)
+    big = 1e7
+    if axis == 0:
+        lo, hi = shapely.box(-big, -big, cut, big), shapely.box(cut, -big, big, big)
+    else:
+        lo, hi = shapely.box(-big, -big, big, cut), shapely.box(-big, cut, big, big)
+    return [poly.intersection(lo), poly.intersection(hi)]
+
+
+def plan_parts(prep: _Prepared, zones: list, camera: Camera, allowance_gb: float, budget_text: str,
+               halo: float = 0.0) -> tuple[list[UnitTask], list[str], list]:
+    """The zones (plan polygons), split until each part's visibility fits ``allowance_gb``.
+
+    Each constraint point belongs to exactly one part (:func:`owners`); a part's candidate
+    views are the initial views made for the model points it holds (and, with ``halo`` > 0,
+    for the model points within ``halo`` of it).
+    """
+    work = [(f"zone {i + 1}", poly) for i, poly in enumerate(zones)] if len(zones) > 1 else [("site", zones[0])]
+    cp_xy = prep.cp.points[:, :2]
+    tgt_xy = prep.mp.points[np.clip(prep.init.target, 0, None), :2]
+    done: list[tuple[str, object]] = []
+    while work:
+        name, poly = work.pop(0)
+        vids, pids = _members(poly, cp_xy, tgt_xy, halo)
+        est = estimate_pairs(prep.init.subset(vids), prep.cp.subset(pids), camera, prep.d_max) if len(vids) else 0
+        gb = est * _BYTES_PER_PAIR / 1e9
+        if gb > allowance_gb and len(vids) > _MIN_PART_VIEWS:
+            halves = _split_part(poly, cp_xy[pids])
+            work[0:0] = [(f"{name}.{k + 1}", h) for k, h in enumerate(halves) if not h.is_empty]
+            continue
+        if gb > allowance_gb:
+            raise InputError(
+                f"{budget_text} is too small: a part of {name.split('.')[0]} with {len(vids)} views needs about "
+                f"{gb:.2f} GB of visibility, and splitting it further would leave too few views; give a larger "
+                f"{budget_text.split()[0]}"
+            )
+        done.append((name, poly))
+    polys = [p for _, p in done]
+    owner_p = owners(cp_xy, polys)
+    owner_v = owners(tgt_xy, polys)
+    tasks = []
+    for k, (name, poly) in enumerate(done):
+        pids = np.flatnonzero(owner_p == k)
+        if halo > 0:
+            import shapely
+
+            vids = np.flatnonzero((owner_v == k) | shapely.intersects_xy(poly.buffer(halo), tgt_xy[:, 0], tgt_xy[:, 1]))
+        else:
+            vids = np.flatnonzero(owner_v == k)
+        tasks.append(UnitTask(name, vids, prep.init.subset(vids), pids, prep.cp.subset(pids)))
+    return tasks, [n for n, _ in done], polys
+
+
+def _members(poly, cp_xy, tgt_xy, halo):
+    """Candidate views and constraint points of one prospective part (for its estimate)."""
+    import shapely
+
+    pids = np.flatnonzero(shapely.intersects_xy(poly, cp_xy[:, 0], cp_xy[:, 1]))
+    area = poly.buffer(halo) if halo > 0 else poly
+    vids = np.flatnonzero(shapely.intersects_xy(area, tgt_xy[:, 0], tgt_xy[:, 1]))
+    return vids, pids
+
+
+def _merge(results: list[UnitResult], tasks: list[UnitTask], n_views: int, n_points: int) -> tuple[OptimizeResult, int]:
+    """One :class:`OptimizeResult` over the site's initial views and constraint points from the
+    parts' results (a view kept by two parts, with a halo, is one view)."""
+    active = np.zeros(n_views, dtype=bool)
+    step1 = np.zeros(n_views, dtype=bool)
+    h = np.zeros(n_points)
+    h0 = np.zeros(n_points)
+    excluded = np.zeros(n_points, dtype=bool)
+    for r, t in zip(results, tasks):
+        active[r.kept] = True
+        step1[r.step1] = True
+        h[t.point_ids] = r.h
+        h0[t.point_ids] = r.h_initial
+        excluded[t.point_ids] = r.excluded
+    pairs = sum(r.pairs for r in results)
+    if len(results) == 1:
+        return OptimizeResult(active, step1, h, h0, excluded, dict(results[0].stats)), pairs
+    stats: dict = {}
+    for r in results:
+        for k, v in r.stats.items():
+            if isinstance(v, (int, float)) and not isinstance(v, bool):
+                stats[k] = stats.get(k, 0) + v
+    for k, v in list(stats.items()):
+        stats[k] = round(v, 3) if isinstance(v, float) else v
+    stats["views"] = int(active.sum())
+    stats["after_step1"] = int(step1.sum())
+    stats["parts"] = len(results)
+    return OptimizeResult(active, step1, h, h0, excluded, stats), pairs
+
+
+def _near(views: Views, pts: SurfacePoints, reach: float) -> np.ndarray:
+    """Views within plan distance ``reach`` of the points' bounding box (every view that can
+    see one of them at distance <= reach)."""
+    if len(pts) == 0:
+        return np.zeros(0, dtype=np.int64)
+    lo = pts.points[:, :2].min(axis=0) - reach
+    hi = pts.points[:, :2].max(axis=0) + reach
+    xy = views.position[:, :2]
+    return np.flatnonzero(np.all((xy >= lo) & (xy <= hi), axis=1))
+
+
+def evaluate_parts(engine, shared: UnitShared, views: Views, sets: list[SurfacePoints], polys: list,
+                   progress=None) -> list[np.ndarray]:
+    """h of every point of each of ``sets`` under ``views``, computed per part (the points a
+    part owns against the views that can reach them), in the points' order."""
+    prog = as_progress(progress)
+    tasks, slots, weights = [], [], []
+    for si, pts in enumerate(sets):
+        own = owners(pts.points[:, :2], polys)
+        for k in range(len(polys)):
+            idx = np.flatnonzero(own == k)
+            if len(idx) == 0:
+                continue
+            sub = pts.subset(idx)
+            vids = _near(views, sub, shared.params.d_max)
+            tasks.append(EvalTask(f"part {k + 1}", views.subset(vids), sub))
+            slots.append((si, idx))
+            weights.append(float(len(idx)) * max(1, len(vids)) ** 0.5)
+    out = [np.zeros(len(pts)) for pts in sets]
+    if tasks:
+        res = engine.map(evaluate_unit, shared, tasks, weights, prog, [t.name for t in tasks])
+        for (si, idx), h in zip(slots, res):
+            out[si][idx] = h
+    return out
+
+
+def plan_views(site: Site, options: ViewPlanOptions, progress=None, zoning=None, engine=None) -> ViewPlan:
+    """Optimised views for a site; see :class:`ViewPlanOptions`.
+
+    ``zoning(initial_views) -> (plan polygons, candidate views, counts)`` (optional) gives the
+    zones that are planned independently (:func:`plan_parts`) and the views to choose from
+    (e.g. moved into their zones); without it the site is one zone.  Each zone is
+    split further when its visibility would exceed its share of the memory budget.  ``engine``
+    (:class:`~.parallel.Engine`) runs the parts; default in-process.
+    """
+    from .parallel import RAM_SHARE, Engine, EngineOptions, peak_rss_mb, total_ram_gb
+
+    opts = options
+    prog = as_progress(progress)
+    cam = opts.camera
+    prep = _prepare(site, opts, prog)
+    d, disk, d_max, params, mp, cp, ep, init = prep.d, prep.disk, prep.d_max, prep.params, prep.mp, prep.cp, prep.ep, prep.init
+    zone = site.zone
+    max_agl = opts.views.max_agl if opts.views is not None else None
+    timings = prep.timings
+    memory: dict[str, float] = {"prepare": peak_rss_mb()}
+    own_engine = engine is None
+    if own_engine:
+        engine = Engine(EngineOptions(workers=0))
+    try:
+        t = time.perf_counter()
+        zoning_stats = None
+        if zoning is not None:
+            zones, init, zoning_stats = zoning(init)
+            prep.init = init
+        else:
+            zones = [site.model.extent]
+        timings["zoning"] = time.perf_counter() - t
+        engine.ensure(prep.est_pairs)
+        budget = float(opts.max_memory_gb) if opts.max_memory_gb is not None else RAM_SHARE * total_ram_gb()
+        base = peak_rss_mb() / 1000.0
+        conc = engine.concurrency
+        allowance = (budget - base) / conc - (_WORKER_BASE_GB if engine.client is not None else 0.0)
+        budget_text = f"--memory-budget {budget:g} GB"
+        if allowance <= 0:
+            raise InputError(
+                f"{budget_text} is too small: the site itself takes {base:.1f} GB; give a larger --memory-budget"
+            )
+        t = time.perf_counter()
+        tasks, names, polys = plan_parts(prep, zones, cam, allowance, budget_text, opts.halo)
+        timings["parts"] = time.perf_counter() - t
+        shared = UnitShared(site.model.vertices, site.model.faces, cam, params, opts.optimize)
+        t = time.perf_counter()
+        results = engine.map(optimise_unit, shared, tasks, [max(1.0, len(x.view_ids)) for x in tasks],
+                             prog.sub(0.12, 0.9), names)
+        timings["optimize_parts"] = time.perf_counter() - t
+        res, pairs = _merge(results, tasks, len(init), len(cp))
+        memory["optimize"] = max([peak_rss_mb()] + [r.peak_rss_mb for r in results])
+        timings["visibility"] = sum(r.seconds["visibility"] for r in results)
+        timings["optimize"] = sum(r.seconds["optimize"] for r in results)
+        final = init.subset(np.nonzero(res.active)[0])
+        if len(final) == 0:
+            raise InputError(
+                f"no view is left after the optimisation at {_gsd_text(cam, d, opts)} ({d:.1f} m): no constraint point can "
+                f"reach --th {params.t_h:g}; give a finer --gsd, a lower --th or a larger --dmax"
+            )
+        t = time.perf_counter()
+        h_eval, h_model = evaluate_parts(engine, shared, final, [ep, mp], polys, prog.sub(0.9, 0.99))
+        timings["evaluate"] = time.perf_counter() - t
+        memory["evaluate"] = peak_rss_mb()
+        engine_info = engine.describe()
+    finally:
+        if own_engine:
+            engine.close()
     unseen = float(np.mean(h_eval <= 0.0)) if len(h_eval) else 1.0
     if unseen > MAX_UNSEEN:
         raise InputError(
@@ -204,6 +512,13 @@ def plan_views(site: Site, options: ViewPlanOptions, progress=None) -> ViewPlan:
             "smaller --margin or a higher --max-agl"
         )
     prog(1.0)
+    vis_nnz = pairs
+    parts = [
+        {"part": n, "initial_views": len(tk.view_ids), "constraint_points": len(tk.point_ids), "views": len(r.kept),
+         "visibility_pairs": r.pairs, "seconds": round(r.seconds["visibility"] + r.seconds["optimize"], 3),
+         "peak_rss_mb": r.peak_rss_mb}
+        for n, tk, r in zip(names, tasks, results)
+    ]
 
     surf = np.asarray(SURFACES, dtype=object)
     report = {
@@ -222,7 +537,8 @@ def plan_views(site: Site, options: ViewPlanOptions, progress=None) -> ViewPlan:
             "views": len(final),
             "constraint_points": len(cp),
             "evaluation_points": len(ep),
-            "visibility_pairs": int(vis.nnz),
+            "visibility_pairs": int(vis_nnz),
+            "estimated_pairs": int(prep.est_pairs),
             "excluded_constraint_points": int(res.excluded.sum()),
         },
         "initial_views": init.stats,
@@ -232,26 +548,36 @@ def plan_views(site: Site, options: ViewPlanOptions, progress=None) -> ViewPlan:
         "levels_constraint": level_table(res.h, params.t_h),
         "levels_constraint_by_surface": level_table(res.h, params.t_h, surf[cp.surface])["by_group"],
         "timings_s": {k: round(v, 3) for k, v in timings.items()},
+        "parts": parts,
+        "zoning": zoning_stats,
+        "engine": engine_info,
+        "peak_rss_mb": memory,
     }
-    return ViewPlan(d, disk, params, mp, init, final, cp, ep, res, h_model, h_eval, report)
+    return ViewPlan(d, disk, params, mp, init, final, cp, ep, res, h_model, h_eval, report, polys)
 
 
 
 
-def reevaluate(site: Site, plan: ViewPlan, views: Views, camera: Camera) -> ViewPlan:
+def reevaluate(site: Site, plan: ViewPlan, views: Views, camera: Camera, engine=None) -> ViewPlan:
     """``plan`` with ``views`` (e.g. the views as flown, moved to keep drones apart) and every
     level figure measured again on them; the planned figures stay in ``report["planned"]``."""
     import dataclasses
 
+    from .parallel import Engine, EngineOptions
+
     if len(views) != len(plan.views):
         raise InputError(f"re-evaluation needs the same {len(plan.views)} views, got {len(views)}")
     params = plan.params
-    occ = Occluder(site.model.vertices, site.model.faces)
-    every = np.ones(len(views), dtype=bool)
-    h = {}
-    for key, pts in (("evaluation", plan.evaluation), ("model", plan.model_points), ("constraint", plan.constraint)):
-        vis = compute_visibility(views, pts, camera, params.d_max, occ, params.max_normal_angle)
-        h[key] = point_h(vis, every, params)
+    shared = UnitShared(site.model.vertices, site.model.faces, camera, params)
+    polys = plan.parts or [site.model.extent]
+    own = engine is None
+    engine = engine or Engine(EngineOptions(workers=0))
+    try:
+        h_e, h_m, h_c = evaluate_parts(engine, shared, views, [plan.evaluation, plan.model_points, plan.constraint], polys)
+    finally:
+        if own:
+            engine.close()
+    h = {"evaluation": h_e, "model": h_m, "constraint": h_c}
     surf = np.asarray(SURFACES, dtype=object)
     report = dict(plan.report)
     report["planned"] = {k: plan.report[k] for k in ("levels", "levels_by_surface", "levels_constraint", "levels_constraint_by_surface")}

@@ -204,7 +204,7 @@ def test_optimizer_on_a_hand_made_case():
         ({"overlap": 1.2}, "overlap must be in \\(0, 1\\)"),
         ({"overlap": 0.0}, "overlap must be in \\(0, 1\\)"),
         ({"distance": 2.0}, "inside the safe-flying zone"),
-        ({"distance": 25.0, "max_memory_gb": 1e-6}, "view budget too large"),
+        ({"distance": 25.0, "max_memory_gb": 1e-6}, "--memory-budget 1e-06 GB is too small"),
     ],
 )
 def test_bad_plan_inputs(site, kwargs, match):

@@ -1,0 +1,268 @@
+"""Where independent parts of a plan run: one after another in this process, or on Dask
+distributed (a local cluster sized to the machine, or an existing scheduler).
+
+The zones of a site are planned independently (:func:`~ovp_planner.core.pipeline.plan_site`):
+each task is a pure function of data (numpy arrays, shapely geometries, frozen options), so the
+same tasks give the same results on any engine, and results come back in task order whatever
+order they finished in.  Dask is a soft dependency (the ``dask`` extra): without it the tasks
+run in-process, which is also what ``workers=0`` asks for.
+
+Nothing here knows about planning: :meth:`Engine.map` takes a function, its shared inputs (sent
+to every worker once) and one input per task.
+"""
+
+from __future__ import annotations
+
+import os
+import resource
+import sys
+import threading
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+from .errors import Cancelled, InputError, OvpError
+from .progress import as_progress
+
+__all__ = ["EngineOptions", "Engine", "have_dask", "peak_rss_mb", "WorkerLost"]
+
+
+class WorkerLost(OvpError):
+    """Every Dask worker that could run a task died (killed, or out of memory)."""
+
+
+def have_dask() -> bool:
+    try:
+        import distributed  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def peak_rss_mb() -> float:
+    """This process's peak resident memory so far (MB).
+
+    Linux's ``VmHWM``: ``ru_maxrss`` would carry the parent's peak into a spawned worker."""
+    try:
+        with open("/proc/self/status") as f:
+            for line in f:
+                if line.startswith("VmHWM:"):
+                    return round(int(line.split()[1]) / 1024.0, 1)
+    except OSError:  # pragma: no cover - not Linux
+        pass
+    kb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    return round(kb / 1024.0 if sys.platform != "darwin" else kb / 2**20, 1)
+
+
+def total_ram_gb() -> float:
+    try:
+        return os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") / 1e9
+    except (ValueError, OSError):  # pragma: no cover - not on Linux
+        return 8.0
+
+
+@dataclass(frozen=True)
+class EngineOptions:
+    """How the independent parts of a plan run.
+
+    ``workers``: None = a Dask local cluster sized to the machine when Dask is installed and the
+    plan is large enough to gain from it (:attr:`min_parallel_pairs`), else in-process; 0 =
+    always in-process; N >= 1 = a local cluster of N worker processes.  ``scheduler`` is the
+    address of a running Dask scheduler (``tcp://host:8786``) to use instead of a local cluster.
+    """
+
+    workers: int | None = None
+    threads_per_worker: int | None = None
+    scheduler: str | None = None
+    #: with ``workers=None``, plans with fewer estimated visibility pairs than this run
+    #: in-process: starting the workers would cost more than they save
+    min_parallel_pairs: int = 8_000_000
+
+    def check(self) -> None:
+        if self.workers is not None and (isinstance(self.workers, bool) or self.workers < 0):
+            raise InputError(f"--workers must be >= 0, got {self.workers}")
+        if self.threads_per_worker is not None and self.threads_per_worker < 1:
+            raise InputError(f"--threads-per-worker must be >= 1, got {self.threads_per_worker}")
+        if (self.workers or self.scheduler) and not have_dask():
+            flag = "--scheduler" if self.scheduler else "--workers"
+            raise InputError(
+                f"{flag} needs Dask distributed: pip install 'ovp-planner[dask]', or leave out {flag} "
+                "to plan the zones one after another"
+            )
+
+    def default_workers(self) -> int:
+        return max(1, os.cpu_count() or 1)
+
+
+#: the share of the machine's RAM a run may take by default
+RAM_SHARE = 0.6
+
+
+def _in_worker(fn, shared, task, threads):
+    """Run ``fn(shared, task)`` in a Dask worker with ``threads`` numba threads."""
+    if threads:
+        try:
+            import numba
+
+            numba.set_num_threads(max(1, min(int(threads), numba.config.NUMBA_NUM_THREADS)))
+        except ImportError:  # pragma: no cover - numba is a soft dependency
+            pass
+    return fn(shared, task)
+
+
+class Engine:
+    """Runs tasks in-process or on Dask; use as a context manager (the cluster stops on exit).
+    Dask starts only when :meth:`ensure` finds it is wanted."""
+
+    def __init__(self, options: EngineOptions | None = None) -> None:
+        self.options = options or EngineOptions()
+        self.options.check()
+        self.client = None
+        self.cluster = None
+        self.workers = 0
+
+    # ------------------------------------------------------------------ lifecycle
+    def __enter__(self) -> Engine:
+        return self
+
+    def ensure(self, estimated_pairs: int) -> None:
+        """Start Dask if the options ask for it, or (``workers=None``) if Dask is installed and
+        a plan of ``estimated_pairs`` visibility pairs gains from it."""
+        if self.client is not None:
+            return
+        o = self.options
+        if o.scheduler or (o.workers or 0) >= 1 or (
+            o.workers is None and have_dask() and estimated_pairs >= o.min_parallel_pairs and o.default_workers() > 1
+        ):
+            self._start()
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def _start(self) -> None:
+        import logging
+
+        from distributed import Client, LocalCluster
+
+        o = self.options
+        if o.scheduler:
+            try:
+                self.client = Client(o.scheduler, timeout="20s")
+            except (OSError, TimeoutError) as exc:
+                raise InputError(f"--scheduler {o.scheduler!r}: no Dask scheduler answers there ({exc}); "
+                                 "give the address of a running scheduler (tcp://host:8786)") from None
+            self.workers = len(self.client.scheduler_info().get("workers", {}))
+            return
+        n = o.workers if o.workers else o.default_workers()
+        tpw = o.threads_per_worker or 1
+        # each worker is a process: its numba threads, BLAS and Embree stay within its share
+        env = {"NUMBA_NUM_THREADS": str(tpw), "OMP_NUM_THREADS": str(tpw), "OPENBLAS_NUM_THREADS": str(tpw),
+               "MKL_NUM_THREADS": str(tpw)}
+        self.cluster = LocalCluster(
+            n_workers=n, threads_per_worker=tpw, processes=True, dashboard_address=None,
+            silence_logs=logging.ERROR, memory_limit=0, env=env,
+        )
+        self.client = Client(self.cluster)
+        self.workers = n
+
+    def close(self) -> None:
+        if self.client is not None:
+            self.client.close()
+            self.client = None
+        if self.cluster is not None:
+            self.cluster.close()
+            self.cluster = None
+
+    @property
+    def concurrency(self) -> int:
+        """How many tasks run at once (each holds its own memory)."""
+        if self.client is None:
+            return 1
+        tpw = self.options.threads_per_worker or 1
+        return max(1, self.workers) * (tpw if self.options.scheduler is None else 1)
+
+    def describe(self) -> dict:
+        if self.client is None:
+            return {"engine": "in-process"}
+        return {"engine": "dask", "workers": self.workers, "threads_per_worker": self.options.threads_per_worker or 1,
+                "scheduler": self.options.scheduler or "local"}
+
+    # ------------------------------------------------------------------ work
+    def map(self, fn: Callable, shared, tasks: Sequence, weights: Sequence[float] | None = None,
+            progress=None, names: Sequence[str] | None = None) -> list:
+        """``[fn(shared, t) for t in tasks]``, in task order.
+
+        ``fn`` must be a module-level function (Dask sends it by reference).  ``weights`` share
+        the progress span between tasks; ``names`` name a task in errors (``"zone 3"``).
+        """
+        prog = as_progress(progress)
+        n = len(tasks)
+        w = [float(x) for x in (weights if weights is not None else [1.0] * n)]
+        total = sum(w) or 1.0
+        names = list(names) if names is not None else [f"part {i + 1}" for i in range(n)]
+        if self.client is None:
+            out = []
+            done = 0.0
+            for i, t in enumerate(tasks):
+                out.append(fn(shared, t, _TaskProgress(prog, done / total, (done + w[i]) / total)))
+                done += w[i]
+            prog(1.0)
+            return out
+        return self._map_dask(fn, shared, tasks, w, total, prog, names)
+
+    def _map_dask(self, fn, shared, tasks, w, total, prog, names) -> list:
+        from distributed import as_completed
+        from distributed.client import FutureCancelledError
+
+        try:
+            from distributed.scheduler import KilledWorker
+        except ImportError:  # pragma: no cover - older distributed
+            from distributed import KilledWorker
+        client = self.client
+        # shared inputs travel once to every worker, as data (no path only this machine has)
+        shared_f = client.scatter(shared, broadcast=True, hash=False)
+        threads = self.options.threads_per_worker or 1
+        futures = [client.submit(_in_worker, fn, shared_f, t, threads, pure=False, key=f"ovp-{i}-{id(self)}-{os.getpid()}")
+                   for i, t in enumerate(tasks)]
+        index = {f.key: i for i, f in enumerate(futures)}
+        results: list = [None] * len(tasks)
+        done = 0.0
+        stop = threading.Event()
+        try:
+            pending = as_completed(futures, with_results=False)
+            while not pending.is_empty():
+                prog.check()
+                batch = pending.next_batch(block=False)
+                if not batch:
+                    time.sleep(0.05)
+                    continue
+                for f in batch:
+                    i = index[f.key]
+                    try:
+                        results[i] = f.result()
+                    except KilledWorker:
+                        raise WorkerLost(
+                            f"{names[i]}: every Dask worker that ran it died (killed, or out of memory); "
+                            "rerun, or give a smaller --memory-budget so that the zones are split smaller"
+                        ) from None
+                    except FutureCancelledError:
+                        raise WorkerLost(f"{names[i]}: the Dask cluster cancelled it (its workers went away); rerun") from None
+                    done += w[i]
+                    prog(done / total)
+        except (Cancelled, OvpError, KeyboardInterrupt):
+            stop.set()
+            client.cancel(futures)
+            raise
+        finally:
+            del shared_f
+        return results
+
+
+class _TaskProgress:
+    """In-process progress of one task, as a 0..1 callback scoped to its share."""
+
+    def __init__(self, prog, a: float, b: float) -> None:
+        self.prog = prog.sub(a, b)
+
+    def __call__(self, f: float) -> None:
+        self.prog(f)
