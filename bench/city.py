@@ -196,9 +196,8 @@ def run(fp: str, out: str, args: list[str]) -> dict:
                                           "view_images", "interpolated_images", "subzones")} for z in r["zones"]],
     })
     try:
-        bad = _checks().check_missions(out)
-        row["mission_files"] = len(r.get("mission_files", []))
-        row["missions_ok"] = not bad
+        row["mission_counts"] = _checks().check_missions(out)  # raises on the first bad file
+        row["missions_ok"] = True
     except Exception as exc:  # the validators' verdict, never the benchmark's end
         row["missions_ok"] = f"{type(exc).__name__}: {exc}"
     return row

@@ -158,11 +158,16 @@ class Engine:
         # each worker is a process: its numba threads, BLAS and Embree stay within its share
         env = {"NUMBA_NUM_THREADS": str(tpw), "OMP_NUM_THREADS": str(tpw), "OPENBLAS_NUM_THREADS": str(tpw),
                "MKL_NUM_THREADS": str(tpw)}
-        self.cluster = LocalCluster(
-            n_workers=n, threads_per_worker=tpw, processes=True, dashboard_address=None,
-            silence_logs=logging.ERROR, memory_limit=0, env=env,
-        )
-        self.client = Client(self.cluster)
+        try:
+            self.cluster = LocalCluster(
+                n_workers=n, threads_per_worker=tpw, processes=True, dashboard_address=None,
+                silence_logs=logging.ERROR, memory_limit=0, env=env,
+            )
+            self.client = Client(self.cluster)
+        except Exception as exc:  # a worker killed or out of memory while starting
+            self.close()
+            raise WorkerLost(f"the Dask workers did not start ({type(exc).__name__}: {exc}); rerun, or give "
+                             "--workers 0 to plan in this process") from None
         self.workers = n
 
     def close(self) -> None:

@@ -299,6 +299,21 @@ _MIN_PART_VIEWS = 64
 _WORKER_BASE_GB = 0.45
 
 
+#: the planner's own memory besides the arrays of the site (GB): interpreter, libraries, numba
+_PROCESS_BASE_GB = 0.35
+
+
+def _site_gb(site: Site, prep: _Prepared) -> float:
+    """Memory (GB) the site's arrays take in the planning process: the model, its points and
+    initial views, twice over for the copies the parts and the layers make."""
+    arrays = [site.model.vertices, site.model.faces]
+    for pts in (prep.mp, prep.cp, prep.ep):
+        arrays += [pts.points, pts.normals, pts.face, pts.building, pts.surface]
+    v = prep.init
+    arrays += [v.position, v.direction, v.heading_deg, v.pitch_deg, v.target]
+    return _PROCESS_BASE_GB + 2.0 * sum(np.asarray(a).nbytes for a in arrays) / 1e9
+
+
 def _split_part(poly, xy: np.ndarray):
     """Two halves of ``poly`` across its longer side, at the median of ``xy`` (the part's
     constraint points), so that each half holds about half the work."""
@@ -469,13 +484,13 @@ def plan_views(site: Site, options: ViewPlanOptions, progress=None, zoning=None,
         timings["zoning"] = time.perf_counter() - t
         engine.ensure(prep.est_pairs)
         budget = float(opts.max_memory_gb) if opts.max_memory_gb is not None else RAM_SHARE * total_ram_gb()
-        base = peak_rss_mb() / 1000.0
+        base = _site_gb(site, prep)
         conc = engine.concurrency
         allowance = (budget - base) / conc - (_WORKER_BASE_GB if engine.client is not None else 0.0)
         budget_text = f"--memory-budget {budget:g} GB"
         if allowance <= 0:
             raise InputError(
-                f"{budget_text} is too small: the site itself takes {base:.1f} GB; give a larger --memory-budget"
+                f"{budget_text} is too small: the site itself takes about {base:.2f} GB; give a larger --memory-budget"
             )
         t = time.perf_counter()
         tasks, names, polys = plan_parts(prep, zones, cam, allowance, budget_text, opts.halo)
