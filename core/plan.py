@@ -192,6 +192,7 @@ def plan_flights(site: Site, views: Views, options: FlightPlanOptions, progress=
     prog(0.1)
     takeoffs: dict[int, np.ndarray] = {}
     flights: list[Flight] = []
+    unreachable: list[int] = []
     n_zone = len(zp.zones)
     for zi, z in enumerate(zp.zones):
         in_zone = np.nonzero(zp.view_zone == z.id)[0]
@@ -214,7 +215,7 @@ def plan_flights(site: Site, views: Views, options: FlightPlanOptions, progress=
                 continue
             order = members[_order_subzone(pos[members], views.direction[members], takeoffs[z.id], opts)]
             fl = build_flights(pos, order, takeoffs[z.id], zone, opts.drone, opts.flight, z.id, sz.id, next_id,
-                               area=routers.get(z.id))
+                               area=routers.get(z.id), skipped=unreachable)
             flights.extend(fl)
             next_id += len(fl)
         prog(0.1 + 0.9 * (zi + 1) / n_zone)
@@ -230,6 +231,8 @@ def plan_flights(site: Site, views: Views, options: FlightPlanOptions, progress=
         "flights_outside_area": len(outside),
         **moves,
     }
+    # views no flight can reach (under an overhang, no open sky near): left out, not refused
+    report["unreachable_views"] = len(unreachable)
     flown = None
     if moves["moved_views"]:
         flown = Views(pos, views.direction, views.heading_deg, views.pitch_deg, views.target, dict(views.stats))
@@ -333,10 +336,19 @@ def _nudge(p: np.ndarray, d: np.ndarray, target, zone, max_shift: float) -> tupl
     if not cands:
         return None
     c = np.array(cands)
-    ok = ~zone.contains(c)
-    ok[ok] &= zone.segments_clear(np.broadcast_to(p, (int(ok.sum()), 3)), c[ok])
-    k = np.flatnonzero(ok)
-    return (c[k[0]], axis[k[0]]) if len(k) else None
+    # the first clear candidate wins: test them in growing batches, nearest first, and stop
+    # there (the same answer as testing all, for a fraction of the safe-zone queries)
+    start, size = 0, 16
+    while start < len(c):
+        part = c[start:start + size]
+        ok = ~zone.contains(part)
+        ok[ok] &= zone.segments_clear(np.broadcast_to(p, (int(ok.sum()), 3)), part[ok])
+        k = np.flatnonzero(ok)
+        if len(k):
+            return c[start + k[0]], axis[start + k[0]]
+        start += size
+        size *= 4
+    return None
 
 
 def _keep_views_apart(zp: ZonePlan, areas: dict, views: Views, zone, max_shift: float, work: np.ndarray):
