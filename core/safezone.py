@@ -124,6 +124,21 @@ class SafeZone:
             inside[pi[hit]] = True
         return inside
 
+    def open_above(self, points) -> np.ndarray:
+        """``(n,) bool``: each point is outside the zone and so is the whole vertical ray up
+        from it (open sky above it).
+
+        The height field, the minimum height above ground and the flyable area are single-valued
+        in plan, so only a prism can hang over a point outside the zone: a part that does not
+        reach the ground (a bridge, an overhang) whose dilated top is at or above the point.
+        """
+        p = np.atleast_2d(np.asarray(points, dtype=float))
+        ok = ~self.contains(p)
+        if self._tree is not None and len(p):
+            pi, ti = self._tree.query(shapely.points(p[:, :2]), predicate="intersects")
+            ok[pi[self.z_top[ti] >= p[pi, 2]]] = False
+        return ok
+
     def segments_clear(self, a, b) -> np.ndarray:
         """``(n,) bool``: which straight segments ``a -> b`` (``(n, 3)`` each) stay outside."""
         a = np.atleast_2d(np.asarray(a, dtype=float))

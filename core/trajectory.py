@@ -38,6 +38,8 @@ __all__ = [
     "FlightArea",
     "RouteError",
     "connect",
+    "escape",
+    "reachable",
     "safe_height_over",
     "build_flights",
     "flight_statistics",
@@ -49,6 +51,13 @@ __all__ = [
 ]
 
 TAKEOFF, CLIMB, TRANSIT, DETOUR, VIEW, RETURN, LAND = "takeoff", "climb", "transit", "detour", "view", "return", "land"
+
+
+#: farthest (m) a flight goes sideways, at a view's height, from under an overhang (a bridge) to
+#: open sky; a view with no open sky within it is not a view a flight can reach
+ESCAPE_REACH = 60.0
+_ESCAPE_STEP = 0.5
+_ESCAPE_DIRECTIONS = 48
 
 
 class RouteError(InputError):
@@ -272,28 +281,121 @@ def safe_height_over(zone: SafeZone, a, b) -> float:
     return z
 
 
-def connect(zone: SafeZone, a, b, clearance: float = 2.0) -> tuple[np.ndarray, list[str]]:
+def escape(zone: SafeZone, p, area: FlightArea | None = None, toward=None, reach: float | None = None) -> np.ndarray | None:
+    """The way out from ``p (3,)`` to open sky (:meth:`SafeZone.open_above`).
+
+    ``(0, 3)`` when nothing hangs over ``p``; else ``(1, 3)``: a point at ``p``'s height with
+    open sky above it, reached from ``p`` by a clear straight leg (inside ``area``), the one that
+    makes the way on to ``toward`` (plan; default: nowhere) shortest; None when there is none
+    within ``reach`` (default :data:`ESCAPE_REACH`) m.
+
+    Only a part that does not reach the ground (a bridge, an overhang) hangs over anything: a
+    view under it is flown to sideways, at its own height, from the nearest open sky.
+    """
+    p = np.asarray(p, dtype=float)
+    if zone.open_above(p[None])[0]:
+        return np.zeros((0, 3))
+    if zone.contains(p[None])[0]:
+        return None
+    reach = ESCAPE_REACH if reach is None else float(reach)
+    r = np.arange(_ESCAPE_STEP, reach + _ESCAPE_STEP / 2, _ESCAPE_STEP)
+    ang = np.arange(_ESCAPE_DIRECTIONS) * (2.0 * np.pi / _ESCAPE_DIRECTIONS)
+    t = None if toward is None else np.asarray(toward, dtype=float)
+    # without a destination the nearest way out wins: rings of 10 m, nearest first (most ways
+    # out are a few metres long); with one, the whole reach at once
+    band = 20 if t is None else len(r)
+    for s0 in range(0, len(r), band):
+        R, A = (v.ravel() for v in np.meshgrid(r[s0 : s0 + band], ang))
+        c = np.column_stack([p[0] + R * np.cos(A), p[1] + R * np.sin(A), np.full(len(R), p[2])])
+        c = c[zone.open_above(c)]
+        if area is not None and len(c):
+            c = c[area.segments_inside(np.broadcast_to(p, c.shape), c)]
+        if not len(c):
+            continue
+        cost = np.hypot(c[:, 0] - p[0], c[:, 1] - p[1])
+        if t is not None:
+            cost = cost + np.hypot(c[:, 0] - t[0], c[:, 1] - t[1])
+        c = c[np.argsort(cost, kind="stable")]
+        for s in range(0, len(c), 256):
+            batch = c[s : s + 256]
+            ok = np.flatnonzero(zone.segments_clear(np.broadcast_to(p, batch.shape), batch))
+            if len(ok):
+                return batch[ok[0]][None]
+    return None
+
+
+def _escape(zone: SafeZone, p, area: FlightArea | None, toward=None) -> np.ndarray | None:
+    """:func:`escape` inside ``area``, else (none there) anywhere in the flyable area: the best
+    there is, and the check of the finished paths against the zones' areas reports it."""
+    out = escape(zone, p, area, toward)
+    if out is None and area is not None:
+        out = escape(zone, p, None, toward)
+    return out
+
+
+def reachable(zone: SafeZone, points, area: FlightArea | None = None) -> np.ndarray:
+    """``(n,) bool``: which ``points (n, 3)`` a flight can reach: outside the zone, with open
+    sky above them or a way out to it (:func:`escape`)."""
+    p = np.atleast_2d(np.asarray(points, dtype=float))
+    ok = zone.open_above(p)
+    under = np.flatnonzero(~ok)
+    if len(under):
+        under = under[~zone.contains(p[under])]
+    for k in under:
+        ok[k] = _escape(zone, p[k], area) is not None
+    return ok
+
+
+def _over(zone: SafeZone, a: np.ndarray, b: np.ndarray, corners: np.ndarray, clearance: float) -> np.ndarray:
+    """Up at ``a``, through the plan ``corners (k, 2)``, down at ``b``: the waypoints strictly
+    between them, at one height above every obstacle along the way (plus ``clearance``)."""
+    xy = np.vstack([a[None, :2], corners, b[None, :2]])
+    over = max(safe_height_over(zone, xy[k], xy[k + 1]) for k in range(len(xy) - 1))
+    z = max(a[2], b[2], over + clearance)
+    return np.column_stack([xy, np.full(len(xy), z)])
+
+
+def connect(zone: SafeZone, a, b, clearance: float = 2.0, area: FlightArea | None = None) -> tuple[np.ndarray, list[str]]:
     """Waypoints strictly between ``a`` and ``b`` that make the route clear (empty if the
     straight leg is), and their kinds.
 
-    Raises :class:`RouteError` when even the up-and-over detour is blocked (an overhang above
-    one of the ends).
+    A blocked leg becomes an up-and-over detour: climb at ``a`` above every obstacle along the
+    leg, cross, descend at ``b``.  An end under an overhang (a bridge) is first left sideways at
+    its own height to the nearest open sky (:func:`escape`, inside ``area`` where it can be).
+    Raises :class:`RouteError` when an end has no way out within :data:`ESCAPE_REACH`.
     """
     a = np.asarray(a, dtype=float)
     b = np.asarray(b, dtype=float)
     if zone.segments_clear(a[None], b[None])[0]:
         return np.zeros((0, 3)), []
-    z = max(a[2], b[2], safe_height_over(zone, a, b) + clearance)
-    p1 = np.array([a[0], a[1], z])
-    p2 = np.array([b[0], b[1], z])
-    pts = np.array([a, p1, p2, b])
-    ok = zone.segments_clear(pts[:-1], pts[1:])
-    if not ok.all():
+    pts = _over(zone, a, b, np.zeros((0, 2)), clearance)
+    path = np.vstack([a[None], pts, b[None]])
+    if zone.segments_clear(path[:-1], path[1:]).all():
+        return pts, [DETOUR] * len(pts)
+    out_a = _escape(zone, a, area, toward=b)
+    out_b = _escape(zone, b, area, toward=a)
+    if out_a is None or out_b is None:
+        end = a if out_a is None else b
+        why = ("lies inside the safe-flying zone" if zone.contains(end[None])[0]
+               else f"has an obstacle over it and no open sky within {ESCAPE_REACH:g} m at its height")
         raise RouteError(
             f"no clear route from ({a[0]:.1f}, {a[1]:.1f}, {a[2]:.1f}) to ({b[0]:.1f}, {b[1]:.1f}, {b[2]:.1f}) "
-            "(local m): an obstacle hangs over one end; drop that view or give another take-off point"
+            f"(local m): ({end[0]:.1f}, {end[1]:.1f}, {end[2]:.1f}) {why}; drop that view or give another take-off point"
         )
-    return pts[1:-1], [DETOUR, DETOUR]
+    ea = out_a[-1] if len(out_a) else a
+    eb = out_b[-1] if len(out_b) else b
+    if zone.segments_clear(ea[None], eb[None])[0] and (area is None or area.segments_inside(ea, eb)[0]):
+        mid = np.zeros((0, 3))
+    else:
+        mid = _over(zone, ea, eb, _plan_route(area, ea, eb), clearance)
+    pts = np.vstack([out_a, mid, out_b[::-1]])
+    path = np.vstack([a[None], pts, b[None]])
+    if not zone.segments_clear(path[:-1], path[1:]).all():
+        raise RouteError(
+            f"no clear route from ({a[0]:.1f}, {a[1]:.1f}, {a[2]:.1f}) to ({b[0]:.1f}, {b[1]:.1f}, {b[2]:.1f}) "
+            "(local m) even through open sky; drop that view or give another take-off point"
+        )
+    return pts, [DETOUR] * len(pts)
 
 
 def _leg_times(path: np.ndarray, speed: float, drone: Drone) -> np.ndarray:
@@ -330,14 +432,14 @@ def _lift(zone: SafeZone, xy: np.ndarray, z: np.ndarray, clearance: float) -> np
     return pts
 
 
-def _chain(zone: SafeZone, pts: np.ndarray, clearance: float) -> np.ndarray:
+def _chain(zone: SafeZone, pts: np.ndarray, clearance: float, area: FlightArea | None = None) -> np.ndarray:
     """Waypoints strictly between ``pts[0]`` and ``pts[-1]``: the corners ``pts[1:-1]`` with the
     detours that make each straight piece clear."""
     out = []
     for k in range(len(pts) - 1):
         if k:
             out.append(pts[k][None])
-        out.append(connect(zone, pts[k], pts[k + 1], clearance)[0])
+        out.append(connect(zone, pts[k], pts[k + 1], clearance, area)[0])
     return np.vstack(out) if out else np.zeros((0, 3))
 
 
@@ -345,11 +447,11 @@ def _leg(zone: SafeZone, a: np.ndarray, b: np.ndarray, clearance: float, area: F
     """Waypoints strictly between two views: through the area's interior, then clear of the zone."""
     corners = _plan_route(area, a, b)
     if not len(corners):
-        return connect(zone, a, b, clearance)[0]
+        return connect(zone, a, b, clearance, area)[0]
     xy = np.vstack([a[None, :2], corners, b[None, :2]])
     s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(xy, axis=0).T))])
     z = a[2] + (b[2] - a[2]) * s[1:-1] / max(s[-1], 1e-12)  # as the straight leg would climb
-    return _chain(zone, np.vstack([a[None], _lift(zone, corners, z, clearance), b[None]]), clearance)
+    return _chain(zone, np.vstack([a[None], _lift(zone, corners, z, clearance), b[None]]), clearance, area)
 
 
 def _out_and_back(zone: SafeZone, takeoff: np.ndarray, view: np.ndarray, opts: FlightOptions, back: bool,
@@ -373,10 +475,10 @@ def _out_and_back(zone: SafeZone, takeoff: np.ndarray, view: np.ndarray, opts: F
     lifted = np.column_stack([corners, np.full(len(corners), z)])
     if back:
         # corners run from a (the view) to b (the take-off point)
-        mid = _chain(zone, np.vstack([view[None], lifted, above[None]]), opts.clearance)
+        mid = _chain(zone, np.vstack([view[None], lifted, above[None]]), opts.clearance, area)
         pts = np.vstack([mid, above[None], takeoff[None]])
         return pts, [RETURN] * len(mid) + [RETURN, LAND]
-    mid = _chain(zone, np.vstack([above[None], lifted, view[None]]), opts.clearance)
+    mid = _chain(zone, np.vstack([above[None], lifted, view[None]]), opts.clearance, area)
     pts = np.vstack([takeoff[None], above[None], mid])
     return pts, [TAKEOFF, CLIMB] + [TRANSIT] * len(mid)
 
@@ -384,7 +486,7 @@ def _out_and_back(zone: SafeZone, takeoff: np.ndarray, view: np.ndarray, opts: F
 def build_flights(
     view_pos: np.ndarray, order: np.ndarray, takeoff: np.ndarray, zone: SafeZone, drone: Drone,
     options: FlightOptions | None = None, zone_id: int = 1, subzone_id: int = 1, first_flight_id: int = 1,
-    area: FlightArea | None = None,
+    area: FlightArea | None = None, skipped: list | None = None,
 ) -> list[Flight]:
     """Cut the tour ``order`` over ``view_pos (n, 3)`` into battery-sized, collision-free flights.
 
@@ -403,6 +505,10 @@ def build_flights(
         plan polygon the flights stay in (the zone's flight area; default the safe zone's
         flyable area): legs leaving it are routed through its interior.  The take-off point
         and the views should lie inside it.
+    skipped : list, optional
+        gets the views of ``order`` no flight can reach (under an overhang with no open sky
+        within :data:`ESCAPE_REACH` at their height, :func:`reachable`): they are left out
+        of the flights, never a reason to refuse the tour.  The view planner keeps no such view.
     """
     opts = options or FlightOptions()
     if area is None:
@@ -415,6 +521,14 @@ def build_flights(
     budget = drone.usable_s
     takeoff = np.asarray(takeoff, dtype=float)
     order = np.asarray(order, dtype=np.int64)
+    # a view outside the zone that no flight can reach is left out (a view inside it is an error,
+    # reported by the route to it)
+    view_pos = np.asarray(view_pos, dtype=float)
+    lost = ~reachable(zone, view_pos[order], area) & ~zone.contains(view_pos[order])
+    if lost.any():
+        if skipped is not None:
+            skipped.extend(int(v) for v in order[lost])
+        order = order[~lost]
     pts = view_pos[order]
     # Survey legs between consecutive tour views, with their detours, once.
     legs = []
