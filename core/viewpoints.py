@@ -1,7 +1,8 @@
 """Initial views (paper section 3.2, eq. 4–5): ``v = s + d·n`` looking along ``−n``.
 
 A view that lands inside the safe-flying zone (which includes everything below the minimum
-height above ground), above the maximum height, outside the gimbal's pitch range, or without a
+height above ground), under an overhang with no way out to open sky (no flight could reach it,
+:func:`~.trajectory.reachable`), above the maximum height, outside the gimbal's pitch range, or without a
 clear line of sight to its model point is rotated away from the normal and its distance varied
 (a fixed search pattern, nearest to the normal first) until it is valid; a point without any
 valid view is dropped and counted.
@@ -17,6 +18,7 @@ from .camera import Camera
 from .errors import InputError
 from .safezone import SafeZone
 from .sampling import SurfacePoints
+from .trajectory import reachable
 
 __all__ = ["Views", "ViewOptions", "initial_views", "orientation", "camera_axes"]
 
@@ -182,7 +184,9 @@ def initial_views(
         ok = (pitch >= camera.pitch_min_deg - 1e-9) & (pitch <= camera.pitch_max_deg + 1e-9)
         if opts.max_agl is not None:
             ok &= p[:, 2] - zone.ground.height_at(p[:, 0], p[:, 1]) <= opts.max_agl
-        ok[ok] &= ~zone.contains(p[ok])
+        # outside the safe-flying zone, and reachable: a view under an overhang (a bridge) needs
+        # open sky within reach at its height, or no flight could get to it
+        ok[ok] &= reachable(zone, p[ok])
         if occluded is not None and ok.any():
             ok[ok] &= ~occluded(s[todo][ok], p[ok])
         idx = todo[ok]
