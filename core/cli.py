@@ -108,7 +108,7 @@ def add_view_arguments(p: argparse.ArgumentParser) -> None:
                         "installed and the site is large; 0 = plan the zones one after another in this process)")
     e.add_argument("--threads-per-worker", type=int, metavar="N", help="threads of each worker (default 1)")
     e.add_argument("--scheduler", metavar="ADDRESS", help="use a running Dask scheduler (tcp://host:8786) instead of a local cluster")
-    e.add_argument("--memory-budget", "--max-memory-gb", dest="memory_budget", type=float, metavar="GB",
+    e.add_argument("--memory-budget", dest="memory_budget", type=float, metavar="GB",
                    help="memory the run may take (default 60 %% of the RAM); a zone whose visibility (estimated before "
                         "allocating) exceeds its share is split into smaller parts")
 

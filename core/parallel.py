@@ -98,6 +98,27 @@ class EngineOptions:
 RAM_SHARE = 0.6
 
 
+def _python_for_workers() -> None:
+    """Spawned workers run ``sys.executable``.  Inside QGIS (``qgis``, ``qgis_process``) this
+    process is not a Python interpreter and ``sys.executable`` is whatever ``python3`` comes
+    first on the PATH (another Python, e.g. pyenv's), so the workers get the interpreter QGIS
+    embeds, by its version; they inherit this process's ``sys.path``, where the plugin is."""
+    import multiprocessing
+
+    try:
+        me = os.path.basename(os.path.realpath("/proc/self/exe"))
+    except OSError:  # pragma: no cover - not Linux
+        return
+    if me.startswith("python"):
+        return
+    ver = f"python{sys.version_info.major}.{sys.version_info.minor}"
+    for prefix in (sys.base_exec_prefix, sys.exec_prefix, "/usr"):
+        cand = os.path.join(prefix, "bin", ver)
+        if os.path.exists(cand):
+            multiprocessing.set_executable(cand)
+            return
+
+
 def _in_worker(fn, shared, task, threads):
     """Run ``fn(shared, task)`` in a Dask worker with ``threads`` numba threads."""
     if threads:
@@ -153,6 +174,7 @@ class Engine:
                                  "give the address of a running scheduler (tcp://host:8786)") from None
             self.workers = len(self.client.scheduler_info().get("workers", {}))
             return
+        _python_for_workers()
         n = o.workers if o.workers else o.default_workers()
         tpw = o.threads_per_worker or 1
         # each worker is a process: its numba threads, BLAS and Embree stay within its share

@@ -4,17 +4,17 @@
 <context>
     <name>ExportMissionsAlgorithm</name>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="195"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="186"/>
         <source>Export missions</source>
         <translation>导出任务</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="198"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="189"/>
         <source>Missions</source>
         <translation>任务</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="208"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="199"/>
         <source>Writes the mission files of planned flights: one folder per zone (one drone), one file per flight and format, for the drone&apos;s app or ground station.
 
 WAYPOINTS: the Waypoints layer of Plan trajectories for views or Plan flights per drone (PointZ with absolute heights, or a z_m field; zone, flight, sequence, action, heading_deg and pitch_deg), in any CRS. Each flight&apos;s first waypoint is its take-off point on the ground.
@@ -39,12 +39,12 @@ DRONE（P4RTK、M300、M350、M3E、QUAD）与 CAMERA（P1、FC6310R、PSDK102S�
 输出：MISSIONS，即文件夹；FILE_COUNT，写入的文件数量。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="236"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="227"/>
         <source>Waypoints (from Plan trajectories or Plan flights)</source>
         <translation>航点（来自“规划视角航线”或“按无人机规划航线”）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="247"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="238"/>
         <source>Cancelled: no files were written.</source>
         <translation>已取消：未写入任何文件。</translation>
     </message>
@@ -142,7 +142,7 @@ DRONE（P4RTK、M300、M350、M3E、QUAD）与 CAMERA（P1、FC6310R、PSDK102S�
         <translation>航线数量</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="368"/>
+        <location filename="../processing/algorithms/planflights.py" line="375"/>
         <source>{0} optimised views; {1} % of the evaluation points at level I.</source>
         <translation>{0} 个优化视角；{1} % 的评估点达到 I 级。</translation>
     </message>
@@ -155,17 +155,17 @@ DRONE（P4RTK、M300、M350、M3E、QUAD）与 CAMERA（P1、FC6310R、PSDK102S�
 <context>
     <name>FullPipelineAlgorithm</name>
     <message>
-        <location filename="../processing/algorithms/fullpipeline.py" line="29"/>
+        <location filename="../processing/algorithms/fullpipeline.py" line="31"/>
         <source>Plan flights and export missions</source>
         <translation>规划航线并导出任务</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/fullpipeline.py" line="32"/>
+        <location filename="../processing/algorithms/fullpipeline.py" line="34"/>
         <source>Flights</source>
         <translation>航线</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/fullpipeline.py" line="42"/>
+        <location filename="../processing/algorithms/fullpipeline.py" line="44"/>
         <source>Runs the whole OVP pipeline: plans the optimised views of a site, the zones, sub-zones and flights per drone and battery, as Plan flights per drone does, then writes the mission files of the flights, as Export missions does with its Waypoints.
 
 Site, camera, view, zone and flight parameters: the same as in Plan flights per drone (the site, MARGIN, MIN_AGL and the flight area FLIGHT_AREA and EXTENT_BUFFER; CAMERA, GSD or DISTANCE, OVERLAP, TH and the advanced view parameters; DRONES or your ZONES, DRONE, TAKEOFF, ENDURANCE_MIN, RESERVE_MIN, SPEED, PHOTO_INTERVAL, SHOT_TIME, SUBZONE_AREA), and so is its safety audit: a flight closer than the margin to an obstacle, below the minimum height above ground or outside the flight area stops the run with an error before anything is written.
@@ -186,7 +186,7 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
 运行时间：大部分用于视角规划（示例校园约 30 秒）。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/fullpipeline.py" line="80"/>
+        <location filename="../processing/algorithms/fullpipeline.py" line="82"/>
         <source>Cancelled: no outputs were written.</source>
         <translation>已取消：未写入任何输出。</translation>
     </message>
@@ -194,52 +194,52 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
 <context>
     <name>MissionParameters</name>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="99"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="77"/>
         <source>Mission formats (empty: every one the drone can fly)</source>
         <translation>任务格式（留空：无人机可飞行的所有格式）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="110"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="88"/>
         <source>Autopilot of the .plan and .waypoints files</source>
         <translation>.plan 与 .waypoints 文件的飞控</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="112"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="90"/>
         <source>Camera (the DJI WPML payload)</source>
         <translation>相机（DJI WPML 负载）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="113"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="91"/>
         <source>Heights in the mission files</source>
         <translation>任务文件中的高度</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="114"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="92"/>
         <source>Vertical datum of the site&apos;s heights</source>
         <translation>场地高度的垂直基准</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="116"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="94"/>
         <source>EGM96 geoid grid (.gtx or GeoTIFF; empty: the system&apos;s)</source>
         <translation>EGM96 大地水准面格网（.gtx 或 GeoTIFF；留空：系统自带）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="116"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="94"/>
         <source>Geoid grids (*.gtx *.tif *.tiff)</source>
         <translation>大地水准面格网 (*.gtx *.tif *.tiff)</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="127"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="105"/>
         <source>Mission folder</source>
         <translation>任务文件夹</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="130"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="108"/>
         <source>Number of mission files</source>
         <translation>任务文件数量</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="177"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="168"/>
         <source>{0} mission files ({1}) for {2} flights in {3}.</source>
         <translation>已在 {3} 中为 {2} 条航线写入 {0} 个任务文件（{1}）。</translation>
     </message>
@@ -431,27 +431,27 @@ GSD（米/像素）决定观测距离；DISTANCE（米）会覆盖它。观测�
         <translation>已取消：未写入任何输出。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="203"/>
+        <location filename="../processing/algorithms/planviews.py" line="205"/>
         <source>{0} optimised views of {1} initial views ({2}, GSD {3} cm at {4} m).</source>
         <translation>{1} 个初始视角中保留 {0} 个优化视角（{2}，{4} 米处 GSD 为 {3} 厘米）。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="210"/>
+        <location filename="../processing/algorithms/planviews.py" line="212"/>
         <source>{0} of {1} constraint points cannot be reconstructed even by all initial views; the optimiser ignored them.</source>
         <translation>{1} 个约束点中有 {0} 个即使使用全部初始视角也无法重建；优化器已忽略这些点。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="216"/>
+        <location filename="../processing/algorithms/planviews.py" line="218"/>
         <source>Coverage levels on {0} independent evaluation points (level I: h &gt;= {1}):</source>
         <translation>{0} 个独立评估点上的覆盖等级（I 级：h &gt;= {1}）：</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="224"/>
+        <location filename="../processing/algorithms/planviews.py" line="226"/>
         <source>Levels on the optimiser&apos;s {0} constraint points:</source>
         <translation>优化器 {0} 个约束点上的等级：</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="230"/>
+        <location filename="../processing/algorithms/planviews.py" line="232"/>
         <source>Timings (s): {0}.</source>
         <translation>耗时（秒）：{0}。</translation>
     </message>
@@ -735,97 +735,102 @@ VIEWS：“规划优化视角”或“按无人机规划航线”的优化视角
 <context>
     <name>ViewParameters</name>
     <message>
-        <location filename="../processing/view_params.py" line="128"/>
+        <location filename="../processing/view_params.py" line="129"/>
         <source>Camera</source>
         <translation>相机</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="129"/>
+        <location filename="../processing/view_params.py" line="130"/>
         <source>Ground sampling distance (m per pixel)</source>
         <translation>地面采样距离（米/像素）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="130"/>
+        <location filename="../processing/view_params.py" line="131"/>
         <source>Viewing distance (m; overrides the GSD)</source>
         <translation>观测距离（米；覆盖 GSD）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="133"/>
+        <location filename="../processing/view_params.py" line="134"/>
         <source>Image overlap (between 0 and 1)</source>
         <translation>影像重叠度（0 到 1 之间）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="134"/>
+        <location filename="../processing/view_params.py" line="135"/>
         <source>Reconstructability threshold TH</source>
         <translation>可重建性阈值 TH</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="135"/>
+        <location filename="../processing/view_params.py" line="136"/>
         <source>Farthest distance that counts (m; empty: twice the viewing distance)</source>
         <translation>计入的最远距离（米；留空：观测距离的两倍）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="139"/>
+        <location filename="../processing/view_params.py" line="140"/>
         <source>Random seed</source>
         <translation>随机种子</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="141"/>
+        <location filename="../processing/view_params.py" line="142"/>
         <source>Initial view spacing (fraction of the disk size)</source>
         <translation>初始视角间距（圆盘大小的比例）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="144"/>
+        <location filename="../processing/view_params.py" line="145"/>
         <source>Constraint point spacing (m)</source>
         <translation>约束点间距（米）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="145"/>
+        <location filename="../processing/view_params.py" line="146"/>
         <source>Evaluation point spacing (m)</source>
         <translation>评估点间距（米）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="146"/>
+        <location filename="../processing/view_params.py" line="147"/>
         <source>Ground sampled around the buildings (m)</source>
         <translation>建筑周围采样的地面范围（米）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="149"/>
+        <location filename="../processing/view_params.py" line="150"/>
         <source>Highest view above the ground (m)</source>
         <translation>视角离地最大高度（米）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="150"/>
-        <source>Memory the visibility may take (GB)</source>
-        <translation>可见性计算可占用的内存（GB）</translation>
+        <location filename="../processing/view_params.py" line="151"/>
+        <source>Memory budget of the run (GB; empty: 60 % of the RAM)</source>
+        <translation>本次运行的内存预算（GB；留空：内存的 60 %）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="154"/>
+        <location filename="../processing/view_params.py" line="155"/>
+        <source>Dask worker processes for the zones (empty: automatic; 0: in this process)</source>
+        <translation>规划各分区的 Dask 工作进程数（留空：自动；0：在本进程内）</translation>
+    </message>
+    <message>
+        <location filename="../processing/view_params.py" line="161"/>
         <source>Substitute better neighbouring views (step 2)</source>
         <translation>替换为更好的相邻视角（第 2 步）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="163"/>
+        <location filename="../processing/view_params.py" line="170"/>
         <source>Custom camera: focal length (mm)</source>
         <translation>自定义相机：焦距（毫米）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="164"/>
+        <location filename="../processing/view_params.py" line="171"/>
         <source>Custom camera: sensor width (mm)</source>
         <translation>自定义相机：传感器宽度（毫米）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="167"/>
+        <location filename="../processing/view_params.py" line="174"/>
         <source>Custom camera: sensor height (mm)</source>
         <translation>自定义相机：传感器高度（毫米）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="170"/>
+        <location filename="../processing/view_params.py" line="177"/>
         <source>Custom camera: image width (pixels)</source>
         <translation>自定义相机：图像宽度（像素）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="174"/>
+        <location filename="../processing/view_params.py" line="181"/>
         <source>Custom camera: image height (pixels)</source>
         <translation>自定义相机：图像高度（像素）</translation>
     </message>

@@ -642,7 +642,8 @@ CLI_FLAG_PARAMETERS: dict[str, str] = {
     "--evaluation-spacing": "EVALUATION_SPACING",
     "--ground-margin": "GROUND_MARGIN",
     "--max-agl": "MAX_AGL",
-    "--max-memory-gb": "MAX_MEMORY_GB",
+    "--memory-budget": "MEMORY_BUDGET",
+    "--workers": "WORKERS",
     "--no-substitution": "SUBSTITUTION=false",
     # zones and flights
     "--drones": "DRONES",

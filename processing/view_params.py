@@ -99,7 +99,8 @@ class ViewParameterNames:
     EVALUATION_SPACING = "EVALUATION_SPACING"
     GROUND_MARGIN = "GROUND_MARGIN"
     MAX_AGL = "MAX_AGL"
-    MAX_MEMORY_GB = "MAX_MEMORY_GB"
+    MEMORY_BUDGET = "MEMORY_BUDGET"
+    WORKERS = "WORKERS"
     SUBSTITUTION = "SUBSTITUTION"
 
 
@@ -148,7 +149,13 @@ class ViewParameters(ViewParameterNames):
             ),
             self._number(self.MAX_AGL, self.tr("Highest view above the ground (m)"), 200.0, 0.0),
             self._number(
-                self.MAX_MEMORY_GB, self.tr("Memory the visibility may take (GB)"), 8.0, 0.01
+                self.MEMORY_BUDGET, self.tr("Memory budget of the run (GB; empty: 60 % of the RAM)"),
+                None, 0.01, optional=True,
+            ),
+            self._number(
+                self.WORKERS,
+                self.tr("Dask worker processes for the zones (empty: automatic; 0: in this process)"),
+                None, 0, optional=True, integer=True,
             ),
         ]
         alg.addParameter(
@@ -200,6 +207,16 @@ class ViewParameters(ViewParameterNames):
             ),
         )
 
+    def engine(self, parameters, context):
+        """The core ``EngineOptions`` (where the zones are planned), checked before planning."""
+        from ..core.parallel import EngineOptions
+
+        text = (self.alg.parameterAsString(parameters, self.WORKERS, context) or "").strip()
+        workers = self.alg.parameterAsInt(parameters, self.WORKERS, context) if text else None
+        options = EngineOptions(workers=workers)
+        options.check()
+        return options
+
     def read(self, parameters, context):
         """The core ``ViewPlanOptions``, checked before any site is built."""
         from ..core.optimize import OptimizeOptions
@@ -221,7 +238,7 @@ class ViewParameters(ViewParameterNames):
             constraint_spacing=alg.parameterAsDouble(parameters, self.CONSTRAINT_SPACING, context),
             evaluation_spacing=alg.parameterAsDouble(parameters, self.EVALUATION_SPACING, context),
             ground_margin=alg.parameterAsDouble(parameters, self.GROUND_MARGIN, context),
-            max_memory_gb=alg.parameterAsDouble(parameters, self.MAX_MEMORY_GB, context),
+            max_memory_gb=optional_double(alg, parameters, self.MEMORY_BUDGET, context),
             views=ViewOptions(max_agl=alg.parameterAsDouble(parameters, self.MAX_AGL, context)),
             optimize=OptimizeOptions(
                 substitute=alg.parameterAsBoolean(parameters, self.SUBSTITUTION, context)

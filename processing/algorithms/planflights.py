@@ -348,6 +348,7 @@ class FlightParameters(FlightParameterNames):
 
         alg = self.alg
         view_options = ViewParameters(alg).read(parameters, context)
+        engine = ViewParameters(alg).engine(parameters, context)
         settings = self.settings(parameters, context)
         site_params = SiteParameters(alg)
         inputs, site_options = site_params.read(parameters, context, feedback)
@@ -367,7 +368,7 @@ class FlightParameters(FlightParameterNames):
         # views, flights, the safety audit (before anything is written) and the flown views'
         # levels: the pipeline the command line runs
         result = plan_site(site, view_options, options, progress=prog.sub(0.05, 1.0),
-                           log=self.audit_log(feedback))
+                           log=self.audit_log(feedback), engine_options=engine)
         plan, fplan = result.views, result.flights
         timings.update({k: v for k, v in result.timings.items() if k != "plan_views"})
         self.name_obstacles(site, fplan)

@@ -150,10 +150,12 @@ class PlanViewsAlgorithm(SiteParameterNames, ViewParameterNames, OvpAlgorithm):
         return self.guarded(parameters, context, feedback, self.tr("Cancelled: no outputs were written."))
 
     def _run(self, parameters, context, feedback):
-        from ...core.planviews import plan_views, points_layer
+        from ...core.pipeline import plan_site
+        from ...core.planviews import points_layer
         from ...core.site import build_site
 
         options = ViewParameters(self).read(parameters, context)
+        engine = ViewParameters(self).engine(parameters, context)
         site_params = SiteParameters(self)
         inputs, site_options = site_params.read(parameters, context, feedback)
         prog = qgis_io.progress_for(feedback)
@@ -162,7 +164,7 @@ class PlanViewsAlgorithm(SiteParameterNames, ViewParameterNames, OvpAlgorithm):
         )
         site_params.report_model(site.model, feedback)
         site_params.report_obstacles(site, feedback)
-        plan = plan_views(site, options, progress=prog.sub(0.1, 1.0))
+        plan = plan_site(site, options, None, progress=prog.sub(0.1, 1.0), engine_options=engine).views
         self._report(plan, feedback)
 
         feedback.setProgress(100)

@@ -175,7 +175,7 @@ def test_existing_output_folder(tmp_path, campus_files):
         (["--focal-mm", "0", "--sensor-mm", "36,24", "--image-px", "6000,4000"], "focal length must be > 0"),
         (["--camera", "X9"], "unknown camera 'X9'.*P1"),
         (["--focal-mm", "35"], "needs --focal-mm, --sensor-mm and --image-px together"),
-        (["--max-memory-gb", "0.001"], "view budget too large"),
+        (["--memory-budget", "0.001"], "--memory-budget 0.001 GB is too small: the site itself takes about .* GB; give a larger --memory-budget"),
     ],
     ids=["overlap", "gsd-inside-zone", "zero-focal", "unknown-camera", "partial-camera", "memory"],
 )

@@ -76,7 +76,7 @@ def test_parameters_share_the_site_parameters_of_roughmodel(plugin):
     view_params = {
         "CAMERA": "P1", "GSD": 0.01, "DISTANCE": None, "OVERLAP": 0.85, "TH": 3.0, "DMAX": None,
         "SEED": 0, "VIEW_SPACING": 0.5, "CONSTRAINT_SPACING": 2.0, "EVALUATION_SPACING": 1.5,
-        "GROUND_MARGIN": 20.0, "MAX_AGL": 200.0, "MAX_MEMORY_GB": 8.0, "SUBSTITUTION": True,
+        "GROUND_MARGIN": 20.0, "MAX_AGL": 200.0, "MEMORY_BUDGET": None, "WORKERS": None, "SUBSTITUTION": True,
         "FOCAL_MM": 35.0, "SENSOR_W_MM": 35.9, "SENSOR_H_MM": 24.0, "IMAGE_W_PX": 8192,
         "IMAGE_H_PX": 5460,
     }
@@ -85,11 +85,11 @@ def test_parameters_share_the_site_parameters_of_roughmodel(plugin):
     assert params["CAMERA"].options() == ["P1", "FC6310R", "PSDK102S", "IXM-RS150F", "M3E", "Custom"]
     assert params["CAMERA"].usesStaticStrings()
     optional = {n for n, p in params.items() if p.flags() & FLAG_OPTIONAL}
-    assert {"DISTANCE", "DMAX", "EVALUATION_POINTS", "REPORT"} <= optional
+    assert {"DISTANCE", "DMAX", "EVALUATION_POINTS", "REPORT", "MEMORY_BUDGET", "WORKERS"} <= optional
     assert not {"GSD", "OVERLAP", "TH", "VIEWS", "INITIAL_VIEWS", "MODEL_POINTS"} & optional
     advanced = {n for n, p in params.items() if p.flags() & FLAG_ADVANCED}
     assert {"VIEW_SPACING", "CONSTRAINT_SPACING", "EVALUATION_SPACING", "GROUND_MARGIN", "MAX_AGL",
-            "MAX_MEMORY_GB", "SUBSTITUTION", "FOCAL_MM", "SENSOR_W_MM", "SENSOR_H_MM",
+            "MEMORY_BUDGET", "WORKERS", "SUBSTITUTION", "FOCAL_MM", "SENSOR_W_MM", "SENSOR_H_MM",
             "IMAGE_W_PX", "IMAGE_H_PX"} <= advanced
     assert not {"CAMERA", "GSD", "DISTANCE", "OVERLAP", "TH", "DMAX", "SEED"} & advanced
     assert params["REPORT"].defaultFileExtension() == "json"
@@ -244,11 +244,10 @@ def test_error_gsd_and_dmax_name_their_parameters(tiny):
     assert _error({"INPUT": tiny, **FAST, "DMAX": 0}).startswith("DMAX must be > 0")
 
 
-def test_error_view_budget_names_the_parameters(tiny):
-    msg = _error({"INPUT": tiny, **FAST, "MAX_MEMORY_GB": 0.01, "CONSTRAINT_SPACING": 0.5})
-    assert "view budget too large" in msg
-    for name in ("GSD", "OVERLAP", "CONSTRAINT_SPACING", "MAX_MEMORY_GB"):
-        assert name in msg
+def test_error_memory_budget_names_the_parameter(tiny):
+    msg = _error({"INPUT": tiny, **FAST, "MEMORY_BUDGET": 0.01, "CONSTRAINT_SPACING": 0.5})
+    assert msg.startswith("MEMORY_BUDGET 0.01 GB is too small") and msg.endswith("give a larger MEMORY_BUDGET"), msg
+
 
 
 def test_error_no_site_input(plugin):

@@ -118,8 +118,9 @@ def test_parameter_names_replace_cli_flags():
     assert parameter_names("--gsd must be > 0 m/px, got 0.0") == "GSD must be > 0 m/px, got 0.0"
     assert parameter_names("change --gsd/--distance or --margin") == "change GSD/DISTANCE or MARGIN"
     assert parameter_names(
-        "use a coarser --gsd or --overlap, a larger --constraint-spacing, or raise --max-memory-gb"
-    ) == "use a coarser GSD or OVERLAP, a larger CONSTRAINT_SPACING, or raise MAX_MEMORY_GB"
+        "use a coarser --gsd or --overlap, a larger --constraint-spacing, or a larger --memory-budget"
+    ) == "use a coarser GSD or OVERLAP, a larger CONSTRAINT_SPACING, or a larger MEMORY_BUDGET"
+    assert parameter_names("--workers must be >= 0, got -1") == "WORKERS must be >= 0, got -1"
     assert parameter_names("--dmax must be > 0 m") == "DMAX must be > 0 m"
     # the obstacle model's notes and errors
     assert parameter_names(

@@ -237,7 +237,7 @@ def test_help_lists_planviews_parameters(qp):
     res = qp("help", "ovp:planviews")
     assert res.returncode == 0, res.stderr
     for name in ("INPUT", "HEIGHT_FIELD", "DSM", "MARGIN", "CAMERA", "GSD", "DISTANCE", "OVERLAP",
-                 "TH", "DMAX", "MAX_MEMORY_GB", "FOCAL_MM", "VIEWS", "INITIAL_VIEWS", "MODEL_POINTS",
+                 "TH", "DMAX", "MEMORY_BUDGET", "WORKERS", "FOCAL_MM", "VIEWS", "INITIAL_VIEWS", "MODEL_POINTS",
                  "EVALUATION_POINTS", "REPORT", "VIEW_COUNT", "LEVEL_I_PERCENT"):
         assert name in res.stdout, name
     assert "independent evaluation points" in res.stdout
@@ -271,6 +271,28 @@ def test_run_planviews_tiny_site(qp, tmp_path):
     assert results["LEVEL_I_PERCENT"] == doc["levels"]["I"]["percent"]
     assert "EVALUATION_POINTS" not in results or not results["EVALUATION_POINTS"]
     assert "Traceback" not in res.stderr
+
+
+def test_run_planviews_on_dask_workers_gives_the_in_process_plan(qp, tmp_path):
+    """WORKERS=2 starts Dask workers from qgis_process (not a Python executable) and gives the
+    plan that WORKERS=0 gives in QGIS's own process."""
+    pytest.importorskip("distributed")
+    src = _tiny_site_gpkg(tmp_path / "tiny_site.gpkg")
+    docs = {}
+    for workers in (0, 2):
+        report = tmp_path / f"report{workers}.json"
+        res = qp(
+            "--json", "run", "ovp:planviews", "--", f"INPUT={src}", "HEIGHT_FIELD=height", "CAMERA=P1",
+            *FAST_VIEWS, f"WORKERS={workers}", f"VIEWS={tmp_path / f'views{workers}.gpkg'}",
+            f"INITIAL_VIEWS={tmp_path / f'init{workers}.gpkg'}", f"MODEL_POINTS={tmp_path / f'mp{workers}.gpkg'}",
+            f"REPORT={report}",
+        )
+        assert res.returncode == 0, res.stderr
+        docs[workers] = json.loads(report.read_text(encoding="utf-8"))
+    assert docs[0]["engine"] == {"engine": "in-process"}
+    assert docs[2]["engine"]["engine"] == "dask" and docs[2]["engine"]["workers"] == 2
+    for key in ("counts", "levels", "levels_constraint"):
+        assert docs[0][key] == docs[2][key], key
 
 
 def _wgs84_area(path: Path, pad: float) -> list[tuple[float, float]]:
