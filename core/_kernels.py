@@ -31,6 +31,57 @@ def greedy_mis(order, indptr, nbr):
     return np.sort(keep[:k])
 
 
+@numba.njit(cache=True, nogil=True)
+def poisson_darts(P, N, order, radius, sorted_idx, cell_keys, cell_start, lo, ny, nz):
+    """Greedy Poisson-disk subset by dart throwing in ``order`` over a hash grid of cell size
+    ``radius``: a point is kept when no kept point on the same side of the surface (normals
+    at an acute angle) is within ``radius``; the same set as the greedy maximal independent
+    set of that conflict graph visited in ``order`` (:func:`greedy_mis`), without the graph.
+    ``sorted_idx`` lists the points by cell; ``cell_keys``/``cell_start`` give each occupied
+    cell's run.  Returns the kept indices, sorted."""
+    n = order.shape[0]
+    kept = np.zeros(n, dtype=np.bool_)
+    r2 = radius * radius
+    nk = cell_keys.shape[0]
+    for jj in range(n):
+        i = order[jj]
+        cx = np.int64(math.floor((P[i, 0] - lo[0]) / radius))
+        cy = np.int64(math.floor((P[i, 1] - lo[1]) / radius))
+        cz = np.int64(math.floor((P[i, 2] - lo[2]) / radius))
+        free = True
+        for dx in range(-1, 2):
+            if not free:
+                break
+            for dy in range(-1, 2):
+                if not free:
+                    break
+                for dz in range(-1, 2):
+                    x, y, z = cx + dx, cy + dy, cz + dz
+                    if y < 0 or y >= ny or z < 0 or z >= nz or x < 0:
+                        continue
+                    key = (x * ny + y) * nz + z
+                    c = np.searchsorted(cell_keys, key)
+                    if c >= nk or cell_keys[c] != key:
+                        continue
+                    for e in range(cell_start[c], cell_start[c + 1]):
+                        j = sorted_idx[e]
+                        if not kept[j]:
+                            continue
+                        ddx = P[i, 0] - P[j, 0]
+                        ddy = P[i, 1] - P[j, 1]
+                        ddz = P[i, 2] - P[j, 2]
+                        if ddx * ddx + ddy * ddy + ddz * ddz <= r2 and (
+                            N[i, 0] * N[j, 0] + N[i, 1] * N[j, 1] + N[i, 2] * N[j, 2] > 0.0
+                        ):
+                            free = False
+                            break
+                    if not free:
+                        break
+        if free:
+            kept[i] = True
+    return np.flatnonzero(kept)
+
+
 @numba.njit(cache=True, nogil=True, fastmath=True)
 def _frustum_view(v, P, N, pos, fwd, right, up, tx, ty, d_max, cos_max, cell_start, cell_pts, gx0, gy0, gcell, gnx, gny, out_p, out_d, out_r, out_c, k):
     """Pairs of view ``v`` with the points in its FOV, d_max and normal cone; fills from ``k``.

@@ -119,8 +119,19 @@ def _python_for_workers() -> None:
             return
 
 
-def _in_worker(fn, shared, task, threads):
-    """Run ``fn(shared, task)`` in a Dask worker with ``threads`` numba threads."""
+def _takes_progress(fn) -> bool:
+    """Whether ``fn(shared, task, progress)`` takes a progress callback (the planner's tasks do)."""
+    import inspect
+
+    try:
+        return len(inspect.signature(fn).parameters) >= 3
+    except (TypeError, ValueError):
+        return False
+
+
+def _in_worker(fn, shared, task, threads, topic=None, index=0):
+    """Run ``fn(shared, task[, progress])`` in a Dask worker with ``threads`` numba threads;
+    its progress goes to the client on the Dask queue ``topic``, at most twice a second."""
     if threads:
         try:
             import numba
@@ -128,7 +139,22 @@ def _in_worker(fn, shared, task, threads):
             numba.set_num_threads(max(1, min(int(threads), numba.config.NUMBA_NUM_THREADS)))
         except ImportError:  # pragma: no cover - numba is a soft dependency
             pass
-    return fn(shared, task)
+    if not _takes_progress(fn):
+        return fn(shared, task)
+    report = None
+    if topic:
+        from distributed import Queue
+
+        pub = Queue(topic)
+        last = [0.0]
+
+        def report(percent: float) -> None:
+            now = time.monotonic()
+            if now - last[0] >= 0.5:
+                last[0] = now
+                pub.put((index, float(percent) / 100.0))
+
+    return fn(shared, task, report)
 
 
 class Engine:
@@ -141,6 +167,7 @@ class Engine:
         self.client = None
         self.cluster = None
         self.workers = 0
+        self._calls = 0
 
     # ------------------------------------------------------------------ lifecycle
     def __enter__(self) -> Engine:
@@ -230,15 +257,22 @@ class Engine:
         if self.client is None:
             out = []
             done = 0.0
+            with_progress = _takes_progress(fn)
             for i, t in enumerate(tasks):
-                out.append(fn(shared, t, _TaskProgress(prog, done / total, (done + w[i]) / total)))
+                if with_progress:
+                    out.append(fn(shared, t, _TaskProgress(prog, done / total, (done + w[i]) / total)))
+                else:
+                    out.append(fn(shared, t))
+                    prog((done + w[i]) / total)
                 done += w[i]
             prog(1.0)
             return out
         return self._map_dask(fn, shared, tasks, w, total, prog, names)
 
     def _map_dask(self, fn, shared, tasks, w, total, prog, names) -> list:
-        from distributed import as_completed
+        import uuid
+
+        from distributed import Queue, as_completed
         from distributed.client import FutureCancelledError
 
         try:
@@ -249,10 +283,16 @@ class Engine:
         # shared inputs travel once to every worker, as data (no path only this machine has)
         shared_f = client.scatter(shared, broadcast=True, hash=False)
         threads = self.options.threads_per_worker or 1
-        futures = [client.submit(_in_worker, fn, shared_f, t, threads, pure=False, key=f"ovp-{i}-{id(self)}-{os.getpid()}")
+        self._calls += 1
+        run = f"ovp-{uuid.uuid4().hex[:12]}-{self._calls}"
+        # each task's progress comes back on this queue: the bar moves within a zone too
+        sub = Queue(run, client=client)
+        futures = [client.submit(_in_worker, fn, shared_f, t, threads, run, i, pure=False, key=f"{run}-{i}")
                    for i, t in enumerate(tasks)]
         index = {f.key: i for i, f in enumerate(futures)}
         results: list = [None] * len(tasks)
+        running = [0.0] * len(tasks)
+        finished = [False] * len(tasks)
         done = 0.0
         stop = threading.Event()
         try:
@@ -261,7 +301,14 @@ class Engine:
                 prog.check()
                 batch = pending.next_batch(block=False)
                 if not batch:
-                    time.sleep(0.05)
+                    moved = False
+                    time.sleep(0.2)
+                    for i, f in sub.get(batch=True):
+                        if not finished[i]:
+                            running[i] = max(running[i], min(1.0, f))
+                            moved = True
+                    if moved:
+                        prog((done + sum(w[k] * running[k] for k in range(len(tasks)) if not finished[k])) / total)
                     continue
                 for f in batch:
                     i = index[f.key]
@@ -275,7 +322,8 @@ class Engine:
                     except FutureCancelledError:
                         raise WorkerLost(f"{names[i]}: the Dask cluster cancelled it (its workers went away); rerun") from None
                     done += w[i]
-                    prog(done / total)
+                    finished[i] = True
+                    prog((done + sum(w[k] * running[k] for k in range(len(tasks)) if not finished[k])) / total)
         except (Cancelled, OvpError, KeyboardInterrupt):
             stop.set()
             client.cancel(futures)

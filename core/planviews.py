@@ -60,6 +60,10 @@ class ViewPlanOptions:
     #: a part's optimiser may also keep views made for model points this far (m) outside it
     #: (0: only its own; see :func:`plan_parts`)
     halo: float = 0.0
+    #: a zone with more visibility pairs than this (estimated before occlusion) is split into
+    #: parts planned on their own: the optimiser's time grows faster than a part's size, so
+    #: bounded parts keep the time linear in the site's area (None: zones are not split for it)
+    part_pairs: int | None = 20_000_000
     views: ViewOptions = field(default_factory=ViewOptions)
     optimize: OptimizeOptions | None = None
 
@@ -331,8 +335,9 @@ def _split_part(poly, xy: np.ndarray):
 
 
 def plan_parts(prep: _Prepared, zones: list, camera: Camera, allowance_gb: float, budget_text: str,
-               halo: float = 0.0) -> tuple[list[UnitTask], list[str], list]:
-    """The zones (plan polygons), split until each part's visibility fits ``allowance_gb``.
+               halo: float = 0.0, max_pairs: int | None = None) -> tuple[list[UnitTask], list[str], list]:
+    """The zones (plan polygons), split until each part's visibility fits ``allowance_gb`` and
+    (``max_pairs``) holds at most that many estimated pairs.
 
     Each constraint point belongs to exactly one part (:func:`owners`); a part's candidate
     views are the initial views made for the model points it holds (and, with ``halo`` > 0,
@@ -347,7 +352,8 @@ def plan_parts(prep: _Prepared, zones: list, camera: Camera, allowance_gb: float
         vids, pids = _members(poly, cp_xy, tgt_xy, halo)
         est = estimate_pairs(prep.init.subset(vids), prep.cp.subset(pids), camera, prep.d_max) if len(vids) else 0
         gb = est * _BYTES_PER_PAIR / 1e9
-        if gb > allowance_gb and len(vids) > _MIN_PART_VIEWS:
+        big = max_pairs is not None and est > max_pairs
+        if (gb > allowance_gb or big) and len(vids) > _MIN_PART_VIEWS:
             halves = _split_part(poly, cp_xy[pids])
             work[0:0] = [(f"{name}.{k + 1}", h) for k, h in enumerate(halves) if not h.is_empty]
             continue
@@ -493,7 +499,7 @@ def plan_views(site: Site, options: ViewPlanOptions, progress=None, zoning=None,
                 f"{budget_text} is too small: the site itself takes about {base:.2f} GB; give a larger --memory-budget"
             )
         t = time.perf_counter()
-        tasks, names, polys = plan_parts(prep, zones, cam, allowance, budget_text, opts.halo)
+        tasks, names, polys = plan_parts(prep, zones, cam, allowance, budget_text, opts.halo, opts.part_pairs)
         timings["parts"] = time.perf_counter() - t
         shared = UnitShared(site.model.vertices, site.model.faces, cam, params, opts.optimize)
         t = time.perf_counter()

@@ -206,6 +206,14 @@ def poisson_disk(pts: SurfacePoints, radius: float, rng: np.random.Generator) ->
     n = len(pts)
     if n == 0:
         return np.zeros(0, dtype=np.int64)
+    try:
+        from ._kernels import poisson_darts
+    except ImportError:  # numba missing: the conflict graph and the greedy loop below
+        poisson_darts = None
+    if poisson_darts is not None:
+        order = rng.permutation(n)
+        return _darts(poisson_darts, np.ascontiguousarray(pts.points, dtype=np.float64),
+                      np.ascontiguousarray(pts.normals, dtype=np.float64), order, float(radius))
     tree = cKDTree(pts.points)
     pairs = tree.query_pairs(radius, output_type="ndarray")
     if len(pairs):
@@ -221,6 +229,21 @@ def poisson_disk(pts: SurfacePoints, radius: float, rng: np.random.Generator) ->
     a, b = a[srt], b[srt]
     indptr = np.searchsorted(a, np.arange(n + 1))
     return _greedy_mis(order, indptr, b)
+
+
+def _darts(kernel, P: np.ndarray, N: np.ndarray, order: np.ndarray, radius: float) -> np.ndarray:
+    """The hash grid of cell size ``radius`` the dart-throwing kernel searches."""
+    lo = P.min(axis=0) - radius
+    cells = np.floor((P - lo) / radius).astype(np.int64)
+    ny = int(cells[:, 1].max()) + 2
+    nz = int(cells[:, 2].max()) + 2
+    key = (cells[:, 0] * ny + cells[:, 1]) * nz + cells[:, 2]
+    srt = np.argsort(key)  # the order within a cell does not matter
+    ks = key[srt]
+    cut = np.flatnonzero(ks[1:] != ks[:-1]) + 1
+    cell_keys = ks[np.concatenate([[0], cut])]
+    cell_start = np.concatenate([[0], cut, [len(ks)]]).astype(np.int64)
+    return kernel(P, N, order.astype(np.int64), radius, srt.astype(np.int64), cell_keys, cell_start, lo, ny, nz)
 
 
 def _greedy_mis(order: np.ndarray, indptr: np.ndarray, nbr: np.ndarray) -> np.ndarray:
