@@ -133,8 +133,13 @@ class SafeZone:
         reach the ground (a bridge, an overhang) whose dilated top is at or above the point.
         """
         p = np.atleast_2d(np.asarray(points, dtype=float))
-        ok = ~self.contains(p)
+        inside = self.below_min_agl(p) | self.outside_flyable(p)
+        if self.ceiling is not None:
+            inside |= self._ceiling_hit(p)
+        ok = ~inside
         if self._tree is not None and len(p):
+            # one query serves both: a prism the point is in, or one whose top is above it
+            # (inside needs z <= top, so "top >= z" covers both)
             pi, ti = self._tree.query(shapely.points(p[:, :2]), predicate="intersects")
             ok[pi[self.z_top[ti] >= p[pi, 2]]] = False
         return ok
