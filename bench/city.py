@@ -243,7 +243,7 @@ def main(argv=None) -> int:
     p.add_argument("extra", nargs=argparse.REMAINDER, help="more ovp plan flags after --")
     a = p.parse_args(argv)
     extra = [x for x in a.extra if x != "--"]
-    plan_args = ["--drones", str(a.drones), "--camera", "P1", "--gsd", "0.01", "--overlap", "0.85", "--margin", "10",
+    plan_args = ["--overwrite", "--drones", str(a.drones), "--camera", "P1", "--gsd", "0.01", "--overlap", "0.85", "--margin", "10",
                  "--formats", "all", "--workers", a.workers, *extra]
     work = a.keep or tempfile.mkdtemp(prefix="ovp-city-")
     os.makedirs(work, exist_ok=True)

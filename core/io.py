@@ -93,19 +93,46 @@ def write_raster(path: str, raster_data: np.ndarray, geotransform, crs_wkt: str,
         dst.write(data, 1)
 
 
+#: SQLite settings for writing a GeoPackage in bulk: no journal and no fsync per transaction.
+#: Safe here because every output is written into a temporary folder that replaces ``--out``
+#: only on success (:func:`atomic_output_dir`): a crash leaves nothing half-written behind.
+_BULK_SQLITE = {"OGR_SQLITE_SYNCHRONOUS": "OFF", "OGR_SQLITE_JOURNAL": "OFF", "OGR_SQLITE_CACHE": "1024"}
+
+
+@contextlib.contextmanager
+def _gdal_options(options: dict) -> Iterator[None]:
+    """GDAL config options for the writes inside, restored afterwards."""
+    import pyogrio
+
+    old = {k: pyogrio.get_gdal_config_option(k) for k in options}
+    pyogrio.set_gdal_config_options(options)
+    try:
+        yield
+    finally:
+        pyogrio.set_gdal_config_options(old)
+
+
 def write_layers(path: str, layers: dict[str, tuple[list, dict[str, list], str]]) -> None:
-    """GeoPackage layers: name -> (geometries, columns, CRS WKT)."""
+    """GeoPackage layers: name -> (geometries, columns, CRS WKT), written in bulk."""
     import geopandas as gpd
 
     try:  # vectorised writes: 8x faster than fiona's feature loop on 200k points
         import pyogrio  # noqa: F401
-
-        engine = "pyogrio"
     except ImportError:
-        engine = "fiona"
-    for name, (geoms, cols, crs) in layers.items():
-        df = gpd.GeoDataFrame(cols, geometry=list(geoms), crs=crs)
-        df.to_file(path, layer=name, driver="GPKG", engine=engine)
+        for name, (geoms, cols, crs) in layers.items():
+            gpd.GeoDataFrame(cols, geometry=list(geoms), crs=crs).to_file(path, layer=name, driver="GPKG", engine="fiona")
+        return
+    try:  # Arrow batches where pyarrow is there: another 1.4x on 400k points
+        import pyarrow  # noqa: F401
+
+        arrow = True
+    except ImportError:
+        arrow = False
+    with _gdal_options(_BULK_SQLITE):
+        for name, (geoms, cols, crs) in layers.items():
+            g = geoms if isinstance(geoms, np.ndarray) else np.asarray(list(geoms), dtype=object)
+            df = gpd.GeoDataFrame(cols, geometry=gpd.GeoSeries(g if len(g) else shapely.points(np.zeros((0, 2))), crs=crs))
+            pyogrio.write_dataframe(df, path, layer=name, driver="GPKG", use_arrow=arrow)
 
 
 def write_json(path: str, data) -> None:
