@@ -108,6 +108,9 @@ def add_view_arguments(p: argparse.ArgumentParser) -> None:
                         "installed and the site is large; 0 = plan the zones one after another in this process)")
     e.add_argument("--threads-per-worker", type=int, metavar="N", help="threads of each worker (default 1)")
     e.add_argument("--scheduler", metavar="ADDRESS", help="use a running Dask scheduler (tcp://host:8786) instead of a local cluster")
+    e.add_argument("--zone-halo", type=float, default=0.0, metavar="M",
+                   help="a zone's optimiser may also keep views made for model points up to M outside it (default 0: "
+                        "its own only; the next zones' views count for its border points once the zones are merged)")
     e.add_argument("--memory-budget", dest="memory_budget", type=float, metavar="GB",
                    help="memory the run may take (default 60 %% of the RAM); a zone whose visibility (estimated before "
                         "allocating) exceeds its share is split into smaller parts")
@@ -286,6 +289,7 @@ def plan_options_from_args(a: argparse.Namespace):
         evaluation_spacing=a.evaluation_spacing,
         ground_margin=a.ground_margin,
         max_memory_gb=a.memory_budget,
+        halo=a.zone_halo,
         views=ViewOptions(max_agl=a.max_agl),
         optimize=OptimizeOptions(substitute=not a.no_substitution),
     )
@@ -297,6 +301,8 @@ def engine_options_from_args(a: argparse.Namespace):
 
     if a.memory_budget is not None and not a.memory_budget > 0:
         raise InputError(f"--memory-budget must be > 0 GB, got {a.memory_budget:g}")
+    if not a.zone_halo >= 0:
+        raise InputError(f"--zone-halo must be >= 0 m, got {a.zone_halo:g}")
     opts = EngineOptions(workers=a.workers, threads_per_worker=a.threads_per_worker, scheduler=a.scheduler)
     opts.check()
     return opts

@@ -243,3 +243,28 @@ def test_engine_map_on_dask_keeps_task_order_and_uses_its_workers():
     assert got == [3 * i for i in range(20)]
     assert len(set(pids.values())) == 2 and os.getpid() not in pids.values()
     assert seen[-1] == 100.0
+
+
+@needs_dask
+def test_scheduler_address_uses_a_running_cluster(campus_files, serial_plan, tmp_path):
+    from distributed import LocalCluster
+
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
+        out = tmp_path / "remote"
+        p = _plan(campus_files, out, "--scheduler", cluster.scheduler_address)
+        assert p.returncode == 0, p.stderr
+    r = json.load(open(out / "report.json"))
+    assert r["engine"] == {"engine": "dask", "workers": 2, "threads_per_worker": 1, "scheduler": cluster.scheduler_address}
+    for f in _files(serial_plan / "missions"):
+        assert filecmp.cmp(serial_plan / "missions" / f, out / "missions" / f, shallow=False), f
+
+
+def test_a_scheduler_that_does_not_answer_is_one_line(campus_files, tmp_path):
+    if not have_dask():
+        pytest.skip("Dask distributed is not installed")
+    out = tmp_path / "out"
+    p = _plan(campus_files, out, "--scheduler", "tcp://127.0.0.1:9")
+    assert p.returncode == 1
+    lines = p.stderr.strip().splitlines()
+    assert len(lines) == 1 and "--scheduler 'tcp://127.0.0.1:9': no Dask scheduler answers there" in lines[0], p.stderr
+    assert not out.exists()
