@@ -159,8 +159,9 @@ def plan_zones(site: Site, views: Views, options: FlightPlanOptions, work: np.nd
     return make_zones(model.extent, xy, work, options.n_drones, footprints, zopts)
 
 
-def plan_flights(site: Site, views: Views, options: FlightPlanOptions, progress=None) -> FlightPlan:
-    """Zones, sub-zones, tours and flights for ``views`` over ``site``."""
+def plan_flights(site: Site, views: Views, options: FlightPlanOptions, progress=None, engine=None) -> FlightPlan:
+    """Zones, sub-zones, tours and flights for ``views`` over ``site``; the zones' tours and
+    flights run on ``engine`` (:class:`~.parallel.Engine`, default in-process)."""
     opts = options
     prog = as_progress(progress)
     if opts.n_drones < 1:
@@ -190,35 +191,30 @@ def plan_flights(site: Site, views: Views, options: FlightPlanOptions, progress=
         areas = {zid: polygons_only(a.intersection(fly)) for zid, a in areas.items()}
     routers = {zid: FlightArea(a) for zid, a in areas.items() if not a.is_empty}
     prog(0.1)
+    # each zone's take-off, tours and flights are independent of the other zones': one task each
+    shared = _ZoneShared(site, opts, pos, views.direction)
+    tasks = []
+    for zi, z in enumerate(zp.zones):
+        in_zone = np.nonzero(zp.view_zone == z.id)[0]
+        given = None
+        if opts.takeoffs:
+            given = opts.takeoffs[0] if len(opts.takeoffs) == 1 else opts.takeoffs[zi]
+        tasks.append(_ZoneTask(z, in_zone, zp.view_subzone[in_zone], zp.region, given, routers.get(z.id)))
+    if engine is None:
+        from .parallel import Engine, EngineOptions
+
+        engine = Engine(EngineOptions(workers=0))
+    done = engine.map(zone_flights, shared, tasks, [max(1.0, len(t.members)) for t in tasks], prog.sub(0.1, 1.0),
+                      [f"the flights of zone {t.zone.id}" for t in tasks])
     takeoffs: dict[int, np.ndarray] = {}
     flights: list[Flight] = []
     unreachable: list[int] = []
-    n_zone = len(zp.zones)
-    for zi, z in enumerate(zp.zones):
-        in_zone = np.nonzero(zp.view_zone == z.id)[0]
-        if opts.takeoffs:
-            given = opts.takeoffs[0] if len(opts.takeoffs) == 1 else opts.takeoffs[zi]
-            takeoffs[z.id] = validate_takeoff(zone, zp.region, given, what=f"take-off point of zone {z.id}")
-        else:
-            takeoffs[z.id] = _takeoff(zone, z, routers.get(z.id), pos[in_zone, :2])
-        router = routers.get(z.id)
-        if router is not None and not router.segments_inside(takeoffs[z.id], takeoffs[z.id])[0]:
-            # a take-off outside the zone's area: its flights route through all the data
-            # covers (they are then not kept apart from the other zones', and the report says so)
-            fly = flyable_area(zone)
-            if fly is not None:
-                routers[z.id] = fly
-        next_id = 1
-        for sz in z.subzones:
-            members = in_zone[zp.view_subzone[in_zone] == sz.id]
-            if len(members) == 0:
-                continue
-            order = members[_order_subzone(pos[members], views.direction[members], takeoffs[z.id], opts)]
-            fl = build_flights(pos, order, takeoffs[z.id], zone, opts.drone, opts.flight, z.id, sz.id, next_id,
-                               area=routers.get(z.id), skipped=unreachable)
-            flights.extend(fl)
-            next_id += len(fl)
-        prog(0.1 + 0.9 * (zi + 1) / n_zone)
+    for t, (takeoff, fl, router, skipped) in zip(tasks, done):
+        takeoffs[t.zone.id] = takeoff
+        flights.extend(fl)
+        unreachable.extend(skipped)
+        if router is not None:
+            routers[t.zone.id] = router
     report = {"zones": [_zone_report(site, z, [f for f in flights if f.zone == z.id], takeoffs[z.id], opts) for z in zp.zones]}
     sep = min_separation(flights)
     outside = [f for f in flights if f.zone in areas and not _path_inside(areas[f.zone], f.path)]
@@ -270,6 +266,61 @@ def zone_views(site: Site, views: Views, options: FlightPlanOptions) -> tuple[li
     out = Views(pos[keep], views.direction[keep], views.heading_deg[keep], views.pitch_deg[keep], views.target[keep],
                 dict(views.stats))
     return polys, out, stats
+
+
+@dataclass
+class _ZoneShared:
+    site: Site
+    options: FlightPlanOptions
+    position: np.ndarray
+    direction: np.ndarray
+
+
+@dataclass
+class _ZoneTask:
+    zone: object
+    members: np.ndarray
+    subzone: np.ndarray
+    region: object
+    takeoff: np.ndarray | None
+    router: FlightArea | None
+
+
+def zone_flights(shared: _ZoneShared, task: _ZoneTask, progress=None):
+    """One zone's take-off point, tours and flights (in a worker or in-process).
+
+    Returns ``(take-off (3,), flights, router, skipped views)``; ``router`` is the area its
+    flights route through when it is not the zone's flight area (a take-off outside it), else
+    None; the skipped views are those no flight can reach.
+    """
+    zone, opts, pos = shared.site.zone, shared.options, shared.position
+    z = task.zone
+    prog = as_progress(progress)
+    if task.takeoff is not None:
+        takeoff = validate_takeoff(zone, task.region, task.takeoff, what=f"take-off point of zone {z.id}")
+    else:
+        takeoff = _takeoff(zone, z, task.router, pos[task.members, :2])
+    router, changed = task.router, None
+    if router is not None and not router.segments_inside(takeoff, takeoff)[0]:
+        # a take-off outside the zone's area: its flights route through all the data covers
+        # (they are then not kept apart from the other zones', and the report says so)
+        fly = flyable_area(zone)
+        if fly is not None:
+            router = changed = fly
+    flights: list[Flight] = []
+    skipped: list[int] = []
+    next_id = 1
+    n_sub = max(1, len(z.subzones))
+    for k, sz in enumerate(z.subzones):
+        members = task.members[task.subzone == sz.id]
+        if len(members):
+            order = members[_order_subzone(pos[members], shared.direction[members], takeoff, opts)]
+            fl = build_flights(pos, order, takeoff, zone, opts.drone, opts.flight, z.id, sz.id, next_id, area=router,
+                               skipped=skipped)
+            flights.extend(fl)
+            next_id += len(fl)
+        prog((k + 1) / n_sub)
+    return takeoff, flights, changed, skipped
 
 
 def _takeoff(zone, z, area: FlightArea | None, view_xy: np.ndarray) -> np.ndarray:
