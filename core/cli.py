@@ -474,10 +474,11 @@ def _run_views(a: argparse.Namespace, site, options, bar, tmp: str, timings: dic
     result = plan_site(site, options, fopts, Progress(bar).sub(0.1, 1.0), engine_options=engine)
     plan, fplan = result.views, result.flights
     timings.update(result.timings)
-    report = write_site(site, tmp, timings)
+    # the view layers first: the largest layer goes fastest into a new file
     t = time.perf_counter()
     write_views(plan, site, tmp)
     timings["write_views"] = round(time.perf_counter() - t, 3)
+    report = write_site(site, tmp, timings)
     out = dict(plan.report)
     out["timings_s"] = {**plan.report["timings_s"], **timings}
     out["site"] = report
@@ -552,6 +553,9 @@ def _zone_lines(fplan) -> None:
         if not sep.get("guaranteed", True):
             sys.stderr.write("ovp: warning: the drones' paths are not kept 2 x margin apart (shared or border take-off "
                              "points); fly those zones one after the other\n")
+    if fplan.report.get("unreachable_views"):
+        sys.stderr.write(f"ovp: warning: {fplan.report['unreachable_views']} views no flight can reach (under an overhang "
+                         "with no open sky within reach) were left out\n")
     for z in fplan.report["zones"]:
         sys.stderr.write(
             f"zone {z['id']}: {z['area_m2'] / 1e6:.3f} km², {z['flights_count']} flights, "

@@ -609,12 +609,13 @@ def reevaluate(site: Site, plan: ViewPlan, views: Views, camera: Camera, engine=
     return dataclasses.replace(plan, views=views, h_model=h["model"], h_evaluation=h["evaluation"], report=report)
 
 
-def _points_z(model, xyz: np.ndarray) -> list:
+def _points_z(model, xyz: np.ndarray) -> np.ndarray:
     """PointZ geometries in the frame's projected CRS (absolute heights)."""
     import shapely
 
     ox, oy, oz = model.frame.origin
-    return list(shapely.points(xyz + np.array([ox, oy, oz])))
+    # an object array, not a list: the writer takes it as it is (a list costs 0.4 s per 400k)
+    return shapely.points(xyz + np.array([ox, oy, oz]))
 
 
 def views_layer(model, views: Views):
