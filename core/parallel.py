@@ -16,7 +16,6 @@ from __future__ import annotations
 import os
 import resource
 import sys
-import threading
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -294,7 +293,6 @@ class Engine:
         running = [0.0] * len(tasks)
         finished = [False] * len(tasks)
         done = 0.0
-        stop = threading.Event()
         try:
             pending = as_completed(futures, with_results=False)
             while not pending.is_empty():
@@ -325,7 +323,6 @@ class Engine:
                     finished[i] = True
                     prog((done + sum(w[k] * running[k] for k in range(len(tasks)) if not finished[k])) / total)
         except (Cancelled, OvpError, KeyboardInterrupt):
-            stop.set()
             client.cancel(futures)
             raise
         finally:
