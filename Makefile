@@ -4,7 +4,7 @@ PY := $(VENV)/bin/python
 OUT ?= demo_out
 export QT_QPA_PLATFORM := offscreen
 
-.PHONY: demo test test-core test-qgis lint setup setup-qgis i18n zip bench clean
+.PHONY: demo test test-core test-qgis lint setup setup-qgis i18n zip bench bench-city clean
 
 setup:
 	@tools/setup.sh
@@ -38,6 +38,11 @@ zip: i18n
 
 bench: setup
 	$(PY) bench/run.py
+
+# the 2.1 km² Qingdao-like district at three scales (about 10 min), and 1 vs 2 Dask workers
+bench-city: setup
+	$(PY) bench/city.py --scale 0.25 0.5 1
+	$(PY) bench/city.py --scale 0.25 --dask-speedup
 
 clean:
 	rm -rf $(VENV) $(OUT) dist build *.egg-info .pytest_cache .ruff_cache

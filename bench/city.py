@@ -240,6 +240,7 @@ def main(argv=None) -> int:
     p.add_argument("--seed", type=int, default=7, help="seed of the generated district")
     p.add_argument("--dask-speedup", action="store_true", help="1 vs 2 Dask workers on the same zones")
     p.add_argument("--keep", metavar="DIR", help="keep the outputs here")
+    p.add_argument("--repeat", type=int, default=1, metavar="N", help="runs per scale; the fastest is reported (default 1)")
     p.add_argument("extra", nargs=argparse.REMAINDER, help="more ovp plan flags after --")
     a = p.parse_args(argv)
     extra = [x for x in a.extra if x != "--"]
@@ -257,7 +258,10 @@ def main(argv=None) -> int:
         if a.dask_speedup:
             row = {"scale": s, **speedup(fp, [x for x in plan_args if x not in ("--workers", a.workers)])}
         else:
-            row = {"scale": s, **run(fp, os.path.join(work, f"out-{s:g}"), plan_args)}
+            # this machine's speed drifts by up to 30 %: the fastest of --repeat runs, all listed
+            runs = [run(fp, os.path.join(work, f"out-{s:g}"), plan_args) for _ in range(a.repeat)]
+            ok_runs = [r for r in runs if r["rc"] == 0] or runs
+            row = {"scale": s, **min(ok_runs, key=lambda r: r["wall_s"]), "walls_s": [r["wall_s"] for r in runs]}
         rows.append(row)
         print(json.dumps(row), flush=True)
     ok = [r for r in rows if r.get("rc", 0) == 0 and "wall_s" in r]
@@ -265,7 +269,7 @@ def main(argv=None) -> int:
         print(f"{'scale':>6} {'wall s':>8} {'x time':>7} {'peak MB':>8} {'x mem':>6}   (targets per doubling: time <= 2.2x, memory <= 2.0x)")
         prev = None
         for r in ok:
-            ratio_t = f"{r['wall_s'] / prev['wall_s'] / (r['scale'] / prev['scale']) ** 0 :.2f}" if prev else "-"
+            ratio_t = f"{r['wall_s'] / prev['wall_s']:.2f}" if prev else "-"
             ratio_m = f"{r['peak_rss_mb'] / prev['peak_rss_mb']:.2f}" if prev else "-"
             print(f"{r['scale']:>6g} {r['wall_s']:>8.1f} {ratio_t:>7} {r['peak_rss_mb']:>8} {ratio_m:>6}")
             prev = r
