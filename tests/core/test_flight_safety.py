@@ -234,8 +234,8 @@ def test_cli_run_with_a_violation_writes_nothing(campus_files, tmp_path, monkeyp
 
     real = plan_mod.plan_flights
 
-    def broken(site, views, options, progress=None):
-        fp = real(site, views, options, progress)
+    def broken(site, views, options, progress=None, **kw):
+        fp = real(site, views, options, progress, **kw)
         f = fp.flights[0]
         k = int(np.nonzero(f.kind == "view")[0][0])
         b = site.model.buildings[0]
