@@ -156,13 +156,14 @@ def test_views_farther_than_the_default_distance(plugin, tmp_path):
     assert msg.startswith("VIEWS: 4 of 4 views lie outside the flight area") and "view_id 1;" in msg
 
 
-def test_same_flights_as_planflights(site, views):
-    """ovp:planviews -> ovp:trajectories flies what ovp:planflights plans with the same settings:
+def test_same_flights_as_planflights(site):
+    """ovp:trajectories on ovp:planflights' views and zones flies what ovp:planflights flies:
     the same views per zone and sub-zone, about the same length.  (Not waypoint for waypoint:
     the views layer keeps headings to 0.001 degree, which can swap near-tied tour steps.)"""
-    ours = run({**site, "VIEWS": views, "DRONES": 2, "DRONE": "M3E", **temporary(SINKS)})
     theirs = run({**site, **FAST, "DRONES": 2, "DRONE": "M3E", **{k: "TEMPORARY_OUTPUT" for k in PLANFLIGHTS_SINKS}},
                  alg="ovp:planflights")
+    ours = run({**site, "VIEWS": theirs["VIEWS"], "ZONES": theirs["ZONES_OUT"], "DRONES": 2, "DRONE": "M3E",
+                **temporary(SINKS)})
 
     def per_subzone(res):
         sub = {(f["zone"], f["flight"]): f["subzone"] for f in res["FLIGHTS"].getFeatures()}

@@ -132,14 +132,14 @@ def test_three_drones(site, views, tmp_path):
     assert sum(1 for m in fb.infos if m.startswith("Zone ")) == 3
 
 
-def test_same_zones_as_planflights(site, views):
-    """ovp:planflights with the same view settings plans the same views, and its zones are the
-    ones ovp:zones makes from them."""
-    res = run({**site, "VIEWS": views, "DRONES": 2, "DRONE": "P4RTK", **temporary(SINKS)})
+def test_planflights_zones_are_kept_by_zones(site):
+    """ovp:planflights zones the site before it plans the views (each zone on its own); given
+    its views and its zones, ovp:zones keeps those zones as drawn, with the same sub-zones."""
     pf = run({**site, **FAST, "DRONES": 2, "DRONE": "P4RTK",
               **{k: "TEMPORARY_OUTPUT" for k in ("ZONES_OUT", "SUBZONES", "FLIGHTS", "WAYPOINTS", "VIEWS")}},
              alg="ovp:planflights")
-    assert pf["VIEWS"].featureCount() == views.featureCount()
+    res = run({**site, "VIEWS": pf["VIEWS"], "ZONES": pf["ZONES_OUT"], "DRONES": 2, "DRONE": "P4RTK",
+               **temporary(SINKS)})
     ours, theirs = _zones_by_id(res["ZONES_OUT"]), _zones_by_id(pf["ZONES_OUT"])
     assert sorted(ours) == sorted(theirs) == [1, 2]
     for zid in ours:
