@@ -298,7 +298,7 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
         <translation>航线</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="550"/>
+        <location filename="../processing/algorithms/planflights.py" line="552"/>
         <source>Cancelled: no outputs were written.</source>
         <translation>已取消：未写入任何输出。</translation>
     </message>
@@ -306,7 +306,7 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
         <location filename="../processing/algorithms/planflights.py" line="490"/>
         <source>Plans the flights that take the optimised views of a site (OVP), per drone and per battery.
 
-Site and view inputs: the same as in Plan optimised views (the site, the safety margin and minimum height above ground, the flight area FLIGHT_AREA and EXTENT_BUFFER, the camera, GSD or DISTANCE, OVERLAP, TH and the advanced view parameters); the views are planned first, as there. Flights stay inside the flight area.
+Site and view inputs: the same as in Plan optimised views (the site, the safety margin and minimum height above ground, the flight area FLIGHT_AREA and EXTENT_BUFFER, the camera, GSD or DISTANCE, OVERLAP, TH and the advanced view parameters); with several drones or ZONES the site is zoned first and each zone&apos;s views, tours and flights are planned on their own (advanced: WORKERS Dask worker processes, MEMORY_BUDGET). Flights stay inside the flight area.
 
 Zones: DRONES zones balanced by flight time (each view costs its shot plus the leg to its nearest neighbour), one per drone; or your own zone polygons (ZONES), which must not overlap and must cover every view (DRONES is then not used). Each zone is split into sub-zones of at most SUBZONE_AREA m2 of building footprint.
 
@@ -323,7 +323,7 @@ Outputs, in the site&apos;s projected metre CRS: Zones (zone, area_m2, drone, su
 Run time: the view planning takes most of it (about 30 s for the sample campus).</source>
         <translation>按无人机、按电池规划拍摄场地优化视角（OVP）的航线。
 
-场地与视角输入：与“规划优化视角”相同（场地、安全距离与最低离地高度、飞行区域 FLIGHT_AREA 与 EXTENT_BUFFER、相机、GSD 或 DISTANCE、OVERLAP、TH 以及高级视角参数）；先按同样方式规划视角。航线保持在飞行区域之内。
+场地与视角输入：与“规划优化视角”相同（场地、安全距离与最低离地高度、飞行区域 FLIGHT_AREA 与 EXTENT_BUFFER、相机、GSD 或 DISTANCE、OVERLAP、TH 以及高级视角参数）；多架无人机或给定 ZONES 时，先划分分区，再分别规划各分区的视角、巡游顺序与航线（高级参数：WORKERS 为 Dask 工作进程数，MEMORY_BUDGET 为内存预算）。航线保持在飞行区域之内。
 
 分区：按飞行时间均衡划分 DRONES 个分区（每个视角的耗时为拍照时间加到最近邻视角的航段），每架无人机一个；或使用自定义分区多边形（ZONES），它们不得重叠且必须覆盖所有视角（此时不使用 DRONES）。每个分区再划分为建筑占地面积不超过 SUBZONE_AREA 平方米的子分区。
 
