@@ -454,11 +454,12 @@ def write_views(plan, site, out: str) -> None:
     from .planviews import points_layer, views_layer
 
     model = site.model
+    # coordinates, not shapely points: the writer makes their WKB in bulk
     layers = {
-        "model_points": points_layer(model, plan.model_points, plan.h_model, plan.params.t_h),
-        "initial_views": views_layer(model, plan.initial),
-        "views": views_layer(model, plan.views),
-        "evaluation_points": points_layer(model, plan.evaluation, plan.h_evaluation, plan.params.t_h),
+        "model_points": points_layer(model, plan.model_points, plan.h_model, plan.params.t_h, xyz=True),
+        "initial_views": views_layer(model, plan.initial, xyz=True),
+        "views": views_layer(model, plan.views, xyz=True),
+        "evaluation_points": points_layer(model, plan.evaluation, plan.h_evaluation, plan.params.t_h, xyz=True),
     }
     write_layers(os.path.join(out, "site.gpkg"), {k: (v.geometries, v.columns, v.crs_wkt) for k, v in layers.items()})
 

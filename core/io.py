@@ -131,9 +131,37 @@ def write_layers(path: str, layers: dict[str, tuple[list, dict[str, list], str]]
     with _gdal_options(_BULK_SQLITE):
         # the largest layer first: into a new file it goes 20 % faster than into a full one
         for name, (geoms, cols, crs) in sorted(layers.items(), key=lambda kv: -len(kv[1][0])):
+            xyz = _as_xyz(geoms)
+            if xyz is not None and arrow and len(xyz):
+                _write_points_arrow(path, name, xyz, cols, crs)
+                continue
+            if xyz is not None:
+                geoms = shapely.points(xyz)
             g = geoms if isinstance(geoms, np.ndarray) else np.asarray(list(geoms), dtype=object)
             df = gpd.GeoDataFrame(cols, geometry=gpd.GeoSeries(g if len(g) else shapely.points(np.zeros((0, 2))), crs=crs))
             pyogrio.write_dataframe(df, path, layer=name, driver="GPKG", use_arrow=arrow)
+
+
+def _as_xyz(geoms) -> np.ndarray | None:
+    """``geoms`` as ``(n, 3)`` point coordinates, when it is given so (point layers in bulk)."""
+    if isinstance(geoms, np.ndarray) and geoms.dtype.kind == "f" and geoms.ndim == 2 and geoms.shape[1] == 3:
+        return geoms
+    return None
+
+
+def _write_points_arrow(path: str, name: str, xyz: np.ndarray, cols: dict, crs: str) -> None:
+    """A PointZ layer from coordinates: ISO WKB made in numpy and the columns as one Arrow
+    table, with no shapely object per point (10x faster to build for 400k points)."""
+    import pyarrow as pa
+    from pyogrio.raw import write_arrow
+
+    n = len(xyz)
+    rec = np.empty(n, dtype=[("order", "u1"), ("type", "<u4"), ("x", "<f8"), ("y", "<f8"), ("z", "<f8")])
+    rec["order"], rec["type"] = 1, 1001  # little endian, ISO Point Z
+    rec["x"], rec["y"], rec["z"] = xyz[:, 0], xyz[:, 1], xyz[:, 2]
+    wkb = pa.FixedSizeBinaryArray.from_buffers(pa.binary(rec.itemsize), n, [None, pa.py_buffer(rec.tobytes())])
+    table = pa.table({**{k: pa.array(np.asarray(v)) for k, v in cols.items()}, "geometry": wkb.cast(pa.binary())})
+    write_arrow(table, path, layer=name, driver="GPKG", geometry_name="geometry", geometry_type="Point Z", crs=crs)
 
 
 def write_json(path: str, data) -> None:

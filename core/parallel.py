@@ -207,11 +207,16 @@ class Engine:
         env = {"NUMBA_NUM_THREADS": str(tpw), "OMP_NUM_THREADS": str(tpw), "OPENBLAS_NUM_THREADS": str(tpw),
                "MKL_NUM_THREADS": str(tpw)}
         try:
-            self.cluster = LocalCluster(
-                n_workers=n, threads_per_worker=tpw, processes=True, dashboard_address=None,
-                silence_logs=logging.ERROR, memory_limit=0, env=env,
-            )
-            self.client = Client(self.cluster)
+            import warnings
+
+            with warnings.catch_warnings():
+                # the dashboard on a free port (":0"): never a "port 8787 is in use" line on stderr
+                warnings.simplefilter("ignore")
+                self.cluster = LocalCluster(
+                    n_workers=n, threads_per_worker=tpw, processes=True, dashboard_address=":0",
+                    silence_logs=logging.ERROR, memory_limit=0, env=env,
+                )
+                self.client = Client(self.cluster)
         except Exception as exc:  # a worker killed or out of memory while starting
             self.close()
             raise WorkerLost(f"the Dask workers did not start ({type(exc).__name__}: {exc}); rerun, or give "

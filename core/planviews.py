@@ -609,17 +609,20 @@ def reevaluate(site: Site, plan: ViewPlan, views: Views, camera: Camera, engine=
     return dataclasses.replace(plan, views=views, h_model=h["model"], h_evaluation=h["evaluation"], report=report)
 
 
-def _points_z(model, xyz: np.ndarray) -> np.ndarray:
-    """PointZ geometries in the frame's projected CRS (absolute heights)."""
+def _points_z(model, xyz: np.ndarray, coords: bool = False) -> np.ndarray:
+    """PointZ geometries in the frame's projected CRS (absolute heights), or with ``coords``
+    their ``(n, 3)`` coordinates."""
     import shapely
 
     ox, oy, oz = model.frame.origin
+    p = np.asarray(xyz, dtype=np.float64) + np.array([ox, oy, oz])
     # an object array, not a list: the writer takes it as it is (a list costs 0.4 s per 400k)
-    return shapely.points(xyz + np.array([ox, oy, oz]))
+    return p if coords else shapely.points(p)
 
 
-def views_layer(model, views: Views):
-    """Views as PointZ with ``heading_deg``, ``pitch_deg``, ``z_m`` and the model point aimed at."""
+def views_layer(model, views: Views, xyz: bool = False):
+    """Views as PointZ with ``heading_deg``, ``pitch_deg``, ``z_m`` and the model point aimed at;
+    ``xyz``: the geometries as ``(n, 3)`` coordinates (for :func:`~.io.write_layers`)."""
     from .site import Layer
 
     # columns as arrays: the layer is written in bulk
@@ -631,11 +634,12 @@ def views_layer(model, views: Views):
         "z_m": np.round(views.position[:, 2] + model.frame.origin[2], 3),
         "target": np.asarray(views.target, dtype=np.int64),
     }
-    return Layer(_points_z(model, views.position), cols, model.frame.crs.to_wkt())
+    return Layer(_points_z(model, views.position, xyz), cols, model.frame.crs.to_wkt())
 
 
-def points_layer(model, pts: SurfacePoints, h: np.ndarray, t_h: float):
-    """Surface points as PointZ with ``h``, ``level`` (I..VI) and ``surface``."""
+def points_layer(model, pts: SurfacePoints, h: np.ndarray, t_h: float, xyz: bool = False):
+    """Surface points as PointZ with ``h``, ``level`` (I..VI) and ``surface``; ``xyz`` as in
+    :func:`views_layer`."""
     from .evaluate import LEVELS
     from .site import Layer
 
@@ -646,7 +650,7 @@ def points_layer(model, pts: SurfacePoints, h: np.ndarray, t_h: float):
         "surface": np.asarray(SURFACES, dtype=object)[pts.surface],
         "building": np.asarray(pts.building, dtype=np.int64),
     }
-    return Layer(_points_z(model, pts.points), cols, model.frame.crs.to_wkt())
+    return Layer(_points_z(model, pts.points, xyz), cols, model.frame.crs.to_wkt())
 
 
 __all__ += ["views_layer", "points_layer"]

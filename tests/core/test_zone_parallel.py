@@ -249,7 +249,7 @@ def test_engine_map_on_dask_keeps_task_order_and_uses_its_workers():
 def test_scheduler_address_uses_a_running_cluster(campus_files, serial_plan, tmp_path):
     from distributed import LocalCluster
 
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0") as cluster:
         out = tmp_path / "remote"
         p = _plan(campus_files, out, "--scheduler", cluster.scheduler_address)
         assert p.returncode == 0, p.stderr
