@@ -464,7 +464,7 @@ def write_views(plan, site, out: str) -> None:
     write_layers(os.path.join(out, "site.gpkg"), {k: (v.geometries, v.columns, v.crs_wkt) for k, v in layers.items()})
 
 
-def _run_views(a: argparse.Namespace, site, options, bar, tmp: str, timings: dict, fopts=None, engine=None):
+def _run_views(site, options, bar, tmp: str, timings: dict, fopts=None, engine=None):
     """Plan the views (and with ``fopts`` the flights), write the site and view layers.
 
     Returns ``(report, view plan, flight plan or None)``; views the flight planner moved to keep
@@ -502,7 +502,7 @@ def cmd_views(a: argparse.Namespace) -> int:
         site = build_site(inputs, options_from_args(a), Progress(bar).sub(0.0, 0.1), options.resolved_distance())
         timings["rough_model"] = round(time.perf_counter() - t, 3)
         with atomic_output_dir(a.out, a.overwrite) as tmp:
-            report, plan, _ = _run_views(a, site, options, bar, tmp, timings, engine=engine)
+            report, plan, _ = _run_views(site, options, bar, tmp, timings, engine=engine)
             write_json(os.path.join(tmp, "report.json"), report)
     finally:
         bar.close()
@@ -529,7 +529,7 @@ def cmd_plan(a: argparse.Namespace) -> int:
         timings["rough_model"] = round(time.perf_counter() - t, 3)
         fopts = flight_options_from_args(a, site)
         with atomic_output_dir(a.out, a.overwrite) as tmp:
-            report, plan, fplan = _run_views(a, site, options, bar, tmp, timings, fopts, engine)
+            report, plan, fplan = _run_views(site, options, bar, tmp, timings, fopts, engine)
             write_flight_outputs(site, plan, fplan, fopts, tmp, margs, report, timings)
             write_json(os.path.join(tmp, "report.json"), report)
     finally:
@@ -658,7 +658,7 @@ def cmd_demo(a: argparse.Namespace) -> int:
             site.model.sources = {k: v.replace(tmp, final) if isinstance(v, str) else v for k, v in site.model.sources.items()}
             drone = drone_preset("M300")
             fopts = FlightPlanOptions(drone=drone, n_drones=2, flight=FlightOptions(**flight_limits(drone, "px4")))
-            report, plan, fplan = _run_views(a, site, ViewPlanOptions(camera=camera_preset("P1")), bar, tmp, timings, fopts)
+            report, plan, fplan = _run_views(site, ViewPlanOptions(camera=camera_preset("P1")), bar, tmp, timings, fopts)
             write_flight_outputs(site, plan, fplan, fopts, tmp, export_settings("M300", "P1"), report, timings)
             report["pipeline"] = ["sample", "rough_model", "safe_zone", "views", "zones", "tours", "flights"]
             write_json(os.path.join(tmp, "report.json"), report)

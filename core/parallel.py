@@ -264,7 +264,7 @@ class Engine:
             with_progress = _takes_progress(fn)
             for i, t in enumerate(tasks):
                 if with_progress:
-                    out.append(fn(shared, t, _TaskProgress(prog, done / total, (done + w[i]) / total)))
+                    out.append(fn(shared, t, prog.sub(done / total, (done + w[i]) / total)))
                 else:
                     out.append(fn(shared, t))
                     prog((done + w[i]) / total)
@@ -290,33 +290,34 @@ class Engine:
         self._calls += 1
         run = f"ovp-{uuid.uuid4().hex[:12]}-{self._calls}"
         # each task's progress comes back on this queue: the bar moves within a zone too
-        sub = Queue(run, client=client)
+        queue = Queue(run, client=client)
         futures = [client.submit(_in_worker, fn, shared_f, t, threads, run, i, pure=False, key=f"{run}-{i}")
                    for i, t in enumerate(tasks)]
-        index = {f.key: i for i, f in enumerate(futures)}
+        index = {fut.key: i for i, fut in enumerate(futures)}
         results: list = [None] * len(tasks)
-        running = [0.0] * len(tasks)
-        finished = [False] * len(tasks)
-        done = 0.0
+        # each task's share done (1 once its result is in; late progress messages never lower it)
+        share = [0.0] * len(tasks)
+
+        def report() -> None:
+            prog(sum(wi * si for wi, si in zip(w, share)) / total)
+
         try:
             pending = as_completed(futures, with_results=False)
             while not pending.is_empty():
                 prog.check()
                 batch = pending.next_batch(block=False)
                 if not batch:
-                    moved = False
                     time.sleep(0.2)
-                    for i, f in sub.get(batch=True):
-                        if not finished[i]:
-                            running[i] = max(running[i], min(1.0, f))
-                            moved = True
-                    if moved:
-                        prog((done + sum(w[k] * running[k] for k in range(len(tasks)) if not finished[k])) / total)
+                    news = queue.get(batch=True)
+                    for i, frac in news:
+                        share[i] = max(share[i], min(1.0, frac))
+                    if news:
+                        report()
                     continue
-                for f in batch:
-                    i = index[f.key]
+                for fut in batch:
+                    i = index[fut.key]
                     try:
-                        results[i] = f.result()
+                        results[i] = fut.result()
                     except KilledWorker:
                         raise WorkerLost(
                             f"{names[i]}: every Dask worker that ran it died (killed, or out of memory); "
@@ -324,22 +325,11 @@ class Engine:
                         ) from None
                     except FutureCancelledError:
                         raise WorkerLost(f"{names[i]}: the Dask cluster cancelled it (its workers went away); rerun") from None
-                    done += w[i]
-                    finished[i] = True
-                    prog((done + sum(w[k] * running[k] for k in range(len(tasks)) if not finished[k])) / total)
+                    share[i] = 1.0
+                    report()
         except (Cancelled, OvpError, KeyboardInterrupt):
             client.cancel(futures)
             raise
         finally:
             del shared_f
         return results
-
-
-class _TaskProgress:
-    """In-process progress of one task, as a 0..1 callback scoped to its share."""
-
-    def __init__(self, prog, a: float, b: float) -> None:
-        self.prog = prog.sub(a, b)
-
-    def __call__(self, f: float) -> None:
-        self.prog(f)

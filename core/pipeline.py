@@ -96,7 +96,7 @@ def plan_site(site, view_options, flight_options=None, progress=None,
 
         fopts = flight_options
         if zone_polys and fopts.user_zones is None:
-            fopts = dataclasses.replace(fopts, user_zones=list(zone_polys), zones_from_plan=True)
+            fopts = dataclasses.replace(fopts, user_zones=list(zone_polys))
         t = time.perf_counter()
         fplan = plan_flights(site, plan.views, fopts, prog.sub(0.9, 0.95), engine=engine)
         timings["flights"] = round(time.perf_counter() - t, 3)

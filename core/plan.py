@@ -61,9 +61,6 @@ class FlightPlanOptions:
     cluster: ClusterOptions = field(default_factory=ClusterOptions)
     #: user zone polygons (local plan coordinates), instead of automatic zones
     user_zones: list | None = None
-    #: ``user_zones`` are the zones the views were planned in (:func:`~.pipeline.plan_site`
-    #: zones the site on its initial views first), not the user's
-    zones_from_plan: bool = False
     #: take-off points per zone (local plan ``(2,)``); one for all zones, or one per zone
     takeoffs: list | None = None
     seed: int = 0
@@ -175,20 +172,7 @@ def plan_flights(site: Site, views: Views, options: FlightPlanOptions, progress=
     work = view_work(views, opts.drone, opts.flight)
     zp = plan_zones(site, views, opts, work)
     keep_apart = opts.separate and margin > 0 and len(zp.zones) > 1
-    pos = views.position
-    areas: dict[int, object] = {}
-    moves = _no_moves()
-    if keep_apart:
-        polys = flight_areas(zp, margin + _SEP_SLACK)
-        areas = {z.id: a for z, a in zip(zp.zones, polys)}
-        shift = 1.5 * margin if opts.max_view_shift is None else float(opts.max_view_shift)
-        pos, moves = _keep_views_apart(zp, areas, views, zone, shift, work)
-    fly = zone.flyable
-    if fly is not None:
-        # every flight stays inside the area the data covers: each zone's area is clipped to it
-        if not areas:
-            areas = {z.id: z.polygon for z in zp.zones}
-        areas = {zid: polygons_only(a.intersection(fly)) for zid, a in areas.items()}
+    pos, moves, areas = _separate(site, zp, views, opts, work, keep_apart)
     routers = {zid: FlightArea(a) for zid, a in areas.items() if not a.is_empty}
     prog(0.1)
     # each zone's take-off, tours and flights are independent of the other zones': one task each
@@ -246,16 +230,10 @@ def zone_views(site: Site, views: Views, options: FlightPlanOptions) -> tuple[li
     work = view_work(views, options.drone, options.flight)
     zp = plan_zones(site, views, options, work)
     polys = [z.polygon for z in zp.zones]
-    margin = float(site.zone.margin)
     stats = {"zones": len(polys), **_no_moves(), "dropped_views": 0}
-    if not (options.separate and margin > 0 and len(zp.zones) > 1):
+    if not (options.separate and site.zone.margin > 0 and len(zp.zones) > 1):
         return polys, views, stats
-    areas = {z.id: a for z, a in zip(zp.zones, flight_areas(zp, margin + _SEP_SLACK))}
-    fly = site.zone.flyable
-    if fly is not None:
-        areas = {zid: polygons_only(a.intersection(fly)) for zid, a in areas.items()}
-    shift = 1.5 * margin if options.max_view_shift is None else float(options.max_view_shift)
-    pos, moves = _keep_views_apart(zp, areas, views, site.zone, shift, work)
+    pos, moves, areas = _separate(site, zp, views, options, work, True)
     stats.update(moves)
     inside = np.zeros(len(views), dtype=bool)
     for a in areas.values():
@@ -266,6 +244,25 @@ def zone_views(site: Site, views: Views, options: FlightPlanOptions) -> tuple[li
     out = Views(pos[keep], views.direction[keep], views.heading_deg[keep], views.pitch_deg[keep], views.target[keep],
                 dict(views.stats))
     return polys, out, stats
+
+
+def _separate(site: Site, zp: ZonePlan, views: Views, opts: FlightPlanOptions, work: np.ndarray, keep_apart: bool):
+    """Each zone's area (its flight area when the drones are kept apart, else the zone) clipped
+    to the area the data covers, and the views moved into their zone's area (only when kept
+    apart): ``(positions (n, 3), move counts, {zone id: area})``; no areas without either."""
+    margin = float(site.zone.margin)
+    areas: dict[int, object] = {}
+    if keep_apart:
+        areas = {z.id: a for z, a in zip(zp.zones, flight_areas(zp, margin + _SEP_SLACK))}
+    fly = site.zone.flyable
+    if fly is not None:
+        # every flight stays inside the area the data covers: each zone's area is clipped to it
+        areas = {zid: polygons_only(a.intersection(fly)) for zid, a in (areas or {z.id: z.polygon for z in zp.zones}).items()}
+    if not keep_apart:
+        return views.position, _no_moves(), areas
+    shift = 1.5 * margin if opts.max_view_shift is None else float(opts.max_view_shift)
+    pos, moves = _keep_views_apart(zp, areas, views, site.zone, shift, work)
+    return pos, moves, areas
 
 
 @dataclass

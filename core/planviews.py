@@ -136,6 +136,8 @@ class _Prepared:
     init: Views
     est_pairs: int
     timings: dict
+    #: the ray-casting scene of the whole site, built once and shared with the parts run here
+    occluder: Occluder
 
 
 def _prepare(site: Site, opts: ViewPlanOptions, prog) -> _Prepared:
@@ -188,7 +190,7 @@ def _prepare(site: Site, opts: ViewPlanOptions, prog) -> _Prepared:
             "the maximum height or outside the gimbal range; change --gsd/--distance or --margin"
         )
     est = estimate_pairs(init, cp, cam, d_max, seed=int(seeds[3]))
-    return _Prepared(d, disk, d_max, params, mp, cp, ep, init, est, timings)
+    return _Prepared(d, disk, d_max, params, mp, cp, ep, init, est, timings, occ)
 
 
 @dataclass
@@ -202,16 +204,17 @@ class UnitShared:
     camera: Camera
     params: ReconParams
     optimize: OptimizeOptions | None = None
+    #: the scene, when this process has one already (built on first use otherwise)
+    scene: Occluder | None = field(default=None, repr=False, compare=False)
 
     def occluder(self) -> Occluder:
-        occ = self.__dict__.get("_occ")
-        if occ is None:
-            occ = self.__dict__["_occ"] = Occluder(self.vertices, self.faces)
-        return occ
+        if self.scene is None:
+            self.scene = Occluder(self.vertices, self.faces)
+        return self.scene
 
     def __getstate__(self):
         # the Embree scene stays behind: each worker builds its own once
-        return {k: v for k, v in self.__dict__.items() if k != "_occ"}
+        return {**self.__dict__, "scene": None}
 
 
 @dataclass
@@ -370,12 +373,9 @@ def plan_parts(prep: _Prepared, zones: list, camera: Camera, allowance_gb: float
     tasks = []
     for k, (name, poly) in enumerate(done):
         pids = np.flatnonzero(owner_p == k)
-        if halo > 0:
-            import shapely
-
-            vids = np.flatnonzero((owner_v == k) | shapely.intersects_xy(poly.buffer(halo), tgt_xy[:, 0], tgt_xy[:, 1]))
-        else:
-            vids = np.flatnonzero(owner_v == k)
+        vids = np.flatnonzero(owner_v == k)
+        if halo > 0:  # and the views made for model points within the halo
+            vids = np.union1d(vids, _members(poly, cp_xy, tgt_xy, halo)[0])
         tasks.append(UnitTask(name, vids, prep.init.subset(vids), pids, prep.cp.subset(pids)))
     return tasks, [n for n, _ in done], polys
 
@@ -501,7 +501,8 @@ def plan_views(site: Site, options: ViewPlanOptions, progress=None, zoning=None,
         t = time.perf_counter()
         tasks, names, polys = plan_parts(prep, zones, cam, allowance, budget_text, opts.halo, opts.part_pairs)
         timings["parts"] = time.perf_counter() - t
-        shared = UnitShared(site.model.vertices, site.model.faces, cam, params, opts.optimize)
+        # in-process parts reuse the scene of the initial views (workers build their own)
+        shared = UnitShared(site.model.vertices, site.model.faces, cam, params, opts.optimize, prep.occluder)
         t = time.perf_counter()
         results = engine.map(optimise_unit, shared, tasks, [max(1.0, len(x.view_ids)) for x in tasks],
                              prog.sub(0.12, 0.9), names)
@@ -533,7 +534,6 @@ def plan_views(site: Site, options: ViewPlanOptions, progress=None, zoning=None,
             "smaller --margin or a higher --max-agl"
         )
     prog(1.0)
-    vis_nnz = pairs
     parts = [
         {"part": n, "initial_views": len(tk.view_ids), "constraint_points": len(tk.point_ids), "views": len(r.kept),
          "visibility_pairs": r.pairs, "seconds": round(r.seconds["visibility"] + r.seconds["optimize"], 3),
@@ -558,7 +558,7 @@ def plan_views(site: Site, options: ViewPlanOptions, progress=None, zoning=None,
             "views": len(final),
             "constraint_points": len(cp),
             "evaluation_points": len(ep),
-            "visibility_pairs": int(vis_nnz),
+            "visibility_pairs": int(pairs),
             "estimated_pairs": int(prep.est_pairs),
             "excluded_constraint_points": int(res.excluded.sum()),
         },
