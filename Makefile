@@ -4,7 +4,7 @@ PY := $(VENV)/bin/python
 OUT ?= demo_out
 export QT_QPA_PLATFORM := offscreen
 
-.PHONY: demo test test-core test-qgis lint setup setup-qgis i18n zip bench bench-city clean
+.PHONY: demo test test-core test-qgis lint setup setup-qgis i18n zip bench bench-city bench-greedy clean
 
 setup:
 	@tools/setup.sh
@@ -43,6 +43,10 @@ bench: setup
 bench-city: setup
 	$(PY) bench/city.py --scale 0.25 0.5 1
 	$(PY) bench/city.py --scale 0.25 --dask-speedup
+
+# the planner's views against a plain literal greedy and its ablations (issue 13; a few minutes)
+bench-greedy: setup
+	$(PY) bench/greedy.py
 
 clean:
 	rm -rf $(VENV) $(OUT) dist build *.egg-info .pytest_cache .ruff_cache
