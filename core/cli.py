@@ -741,6 +741,9 @@ def build_parser() -> argparse.ArgumentParser:
     )
     add_output_arguments(d)
     d.set_defaults(func=cmd_demo)
+    from .cli_compare import add_parser as add_compare_parser  # ovp compare (core/report.py)
+
+    add_compare_parser(sub)
     return p
 
 
