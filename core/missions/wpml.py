@@ -56,7 +56,6 @@ import os
 import re
 import zipfile
 from dataclasses import dataclass, replace
-from xml.etree import ElementTree as ET
 from xml.sax.saxutils import escape
 
 import numpy as np
@@ -594,6 +593,8 @@ def _local(tag: str) -> str:
 
 
 def _child(el, name: str):
+    if el is None:
+        return None
     for c in el:
         if _local(c.tag) == name:
             return c
@@ -601,7 +602,7 @@ def _child(el, name: str):
 
 
 def _children(el, name: str) -> list:
-    return [c for c in el if _local(c.tag) == name]
+    return [] if el is None else [c for c in el if _local(c.tag) == name]
 
 
 def _text(el, name: str, path, default=None):
@@ -616,17 +617,12 @@ def _text(el, name: str, path, default=None):
 def _float(el, name: str, path, default=None) -> float:
     s = _text(el, name, path, None if default is None else str(default))
     try:
-        return float(s)
+        v = float(s)
     except ValueError:
         raise InputError(f"{path}: <wpml:{name}> {s!r} is not a number") from None
-
-
-@dataclass
-class _Shot:
-    heading: float | None
-    pitch: float | None
-    hold: float
-    suffix: str
+    if not math.isfinite(v):
+        raise InputError(f"{path}: <wpml:{name}> {s!r} is not finite")
+    return v
 
 
 @dataclass
@@ -636,13 +632,13 @@ class _Mark:
     lat: float
     h: float  # executeHeight (waylines) / height (template)
     ell: float | None  # template ellipsoidHeight
-    shots: list[_Shot]  # photos taken at the waypoint, in order
-    pitch: float | None  # gimbal pitch / hover left after the last photo (or of a waypoint without one)
-    hold: float
+    pm: object  # the Placemark element
+    speed: float  # waypointSpeed, m/s (autoFlightSpeed when absent)
 
 
 def _marks(folder, path, template: bool) -> list[_Mark]:
     out = []
+    speed0 = _float(folder, "autoFlightSpeed", path, 5.0)
     for pm in _children(folder, "Placemark"):
         pt = _child(pm, "Point")
         coords = _text(pt, "coordinates", path) if pt is not None else ""
@@ -650,90 +646,269 @@ def _marks(folder, path, template: bool) -> list[_Mark]:
             lon, lat = (float(v) for v in coords.replace(" ", "").split(",")[:2])
         except ValueError:
             raise InputError(f"{path}: placemark coordinates {coords!r} are not 'lon,lat'") from None
-        hp = _child(pm, "waypointHeadingParam")
-        mode = _text(hp, "waypointHeadingMode", path, "followWayline") if hp is not None else "followWayline"
-        heading = None
-        if hp is not None and _child(hp, "waypointHeadingAngle") is not None and mode in ("smoothTransition", "fixed", "manually"):
-            heading = _float(hp, "waypointHeadingAngle", path)
-        shots: list[_Shot] = []
-        pitch = gyaw = turn = None  # the gimbal keeps its pitch from one photo to the next
-        hold = 0.0
-        for grp in _children(pm, "actionGroup"):
-            for act in _children(grp, "action"):
-                func = _text(act, "actionActuatorFunc", path)
-                par = _child(act, "actionActuatorFuncParam")
-                if par is None:
-                    continue
-                if func == "rotateYaw":
-                    turn = _float(par, "aircraftHeading", path)
-                elif func == "gimbalRotate":
-                    if _text(par, "gimbalPitchRotateEnable", path, "0") == "1":
-                        pitch = _float(par, "gimbalPitchRotateAngle", path)
-                    if _text(par, "gimbalYawRotateEnable", path, "0") == "1":
-                        gyaw = _float(par, "gimbalYawRotateAngle", path)
-                elif func == "hover":
-                    hold += _float(par, "hoverTime", path)
-                elif func in ("takePhoto", "orientedShoot"):
-                    if func == "orientedShoot":
-                        pitch = _float(par, "gimbalPitchRotateAngle", path, pitch if pitch is not None else 0.0)
-                        turn = _float(par, "aircraftHeading", path, turn if turn is not None else 0.0)
-                    prev = shots[-1].heading if shots else heading
-                    h = turn if turn is not None else prev if prev is not None else gyaw
-                    shots.append(_Shot(h, pitch, hold, _text(par, "fileSuffix", path, "")))
-                    turn, gyaw, hold = None, None, 0.0
         if template:
             h, ell = _float(pm, "height", path), _float(pm, "ellipsoidHeight", path)
         else:
             h, ell = _float(pm, "executeHeight", path), None
-        out.append(_Mark(int(_float(pm, "index", path)), lon, lat, h, ell, shots, None if shots else pitch, hold))
+        out.append(_Mark(int(_float(pm, "index", path)), lon, lat, h, ell, pm, _float(pm, "waypointSpeed", path, speed0)))
     idx = [m.index for m in out]
     if idx != list(range(len(out))):
         raise InputError(f"{path}: waypoint indexes {idx[:8]}... are not 0, 1, 2, ... in order; not a valid DJI route")
     return out
 
 
-def read_kmz(path) -> Mission:
-    """The :class:`Mission` of a DJI WPML ``.kmz`` (waylines.wpml, cross-checked with template.kml).
+def _bearing(lat1: float, lon1: float, lat2: float, lon2: float) -> float | None:
+    """Initial bearing, degrees clockwise from north in [0, 360); None for (almost) the same point."""
+    p1, p2, dl = math.radians(lat1), math.radians(lat2), math.radians(lon2 - lon1)
+    x = math.sin(dl) * math.cos(p2)
+    y = math.cos(p1) * math.sin(p2) - math.sin(p1) * math.cos(p2) * math.cos(dl)
+    if math.hypot(x, y) * _EARTH_R < _DUP_M:
+        return None
+    return math.degrees(math.atan2(x, y)) % 360.0
 
-    Raises :class:`InputError` (one line) for a file that is not a KMZ, has no waylines.wpml,
-    non-contiguous indexes, terrain-following heights, or a template that disagrees with it.
+
+def _aircraft_headings(marks: list[_Mark], global_hp, path) -> list[float | None]:
+    """The aircraft heading on arrival at each waypoint, as its ``waypointHeadingParam`` sets it.
+
+    ``smoothTransition``/``fixed`` with an angle: that angle; ``towardPOI``: the bearing to the
+    point of interest; ``followWayline``: the bearing of the leg flown into the waypoint (the
+    first: of the leg out of it); ``manually`` (the pilot's stick): None.
+    """
+    out: list[float | None] = []
+    for k, m in enumerate(marks):
+        hp = _child(m.pm, "waypointHeadingParam")
+        if hp is None or _text(m.pm, "useGlobalHeadingParam", path, "0") == "1":
+            hp = global_hp if global_hp is not None else hp
+        mode = _text(hp, "waypointHeadingMode", path, "followWayline") if hp is not None else "followWayline"
+        if mode in ("smoothTransition", "fixed") and _child(hp, "waypointHeadingAngle") is not None:
+            out.append(_float(hp, "waypointHeadingAngle", path) % 360.0)
+        elif mode == "fixed":
+            out.append(out[-1] if out else None)  # keeps the heading it had
+        elif mode == "towardPOI":
+            poi = _text(hp, "waypointPoiPoint", path, "")
+            try:
+                plat, plon = (float(v) for v in poi.split(",")[:2])
+            except ValueError:
+                raise InputError(f"{path}: waypointPoiPoint {poi!r} is not 'lat,lon,alt'") from None
+            out.append(_bearing(m.lat, m.lon, plat, plon))
+        elif mode == "manually":
+            out.append(None)
+        else:  # followWayline: facing along the route
+            a, b = (marks[k - 1], m) if k > 0 else (m, marks[k + 1] if len(marks) > 1 else m)
+            out.append(_bearing(a.lat, a.lon, b.lat, b.lon))
+    return out
+
+
+@dataclass
+class _Group:
+    start: int
+    end: int
+    trigger: str
+    param: float
+    actions: list  # (actionActuatorFunc, actionActuatorFuncParam element)
+
+
+def _groups(marks: list[_Mark], path) -> list[_Group]:
+    out = []
+    for m in marks:
+        for grp in _children(m.pm, "actionGroup"):
+            trig = _child(grp, "actionTrigger")
+            kind = _text(trig, "actionTriggerType", path, "reachPoint")
+            if kind not in ("reachPoint", "betweenAdjacentPoints", "multipleTiming", "multipleDistance"):
+                raise InputError(f"{path}: actionTriggerType {kind!r} at waypoint {m.index} is not read "
+                                 "(reachPoint, betweenAdjacentPoints, multipleTiming, multipleDistance)")
+            param = _float(trig, "actionTriggerParam", path, 0.0)
+            if kind in ("multipleTiming", "multipleDistance") and param <= 0:
+                raise InputError(f"{path}: {kind} action group at waypoint {m.index} has actionTriggerParam {param:g}; "
+                                 "it must be > 0 (seconds or metres)")
+            start = int(_float(grp, "actionGroupStartIndex", path, m.index))
+            end = int(_float(grp, "actionGroupEndIndex", path, start))
+            if not 0 <= start <= end < len(marks):
+                raise InputError(f"{path}: action group indexes {start}..{end} are outside the {len(marks)} waypoints")
+            acts = [(_text(a, "actionActuatorFunc", path), _child(a, "actionActuatorFuncParam"))
+                    for a in _children(grp, "action")]
+            out.append(_Group(start, end, kind, param, acts))
+    return out
+
+
+@dataclass
+class _Shot:
+    heading: float | None
+    pitch: float | None
+    hold: float
+    suffix: str
+    t: float = 0.0  # position on the leg out of the waypoint (0 = at it, 1 = at the next one)
+    interval: bool = False
+
+
+class _Gimbal:
+    """What the aircraft and gimbal hold while the route is flown: the pitch persists from one
+    waypoint to the next until an action changes it; a gimbal yaw (north-based, or relative to
+    the aircraft) holds for the shots of the waypoint that set it."""
+
+    def __init__(self) -> None:
+        self.pitch: float | None = None
+        self.heading: float | None = None  # aircraft
+        self.gyaw: float | None = None  # camera heading from the gimbal, degrees from north
+        self.hold = 0.0
+
+    def run(self, acts, path, shots: list[_Shot], t: float = 0.0, interval: bool = False) -> None:
+        for func, par in acts:
+            if par is None:
+                continue
+            if func == "rotateYaw":
+                self.heading = _float(par, "aircraftHeading", path) % 360.0
+                self.gyaw = None
+            elif func in ("gimbalRotate", "gimbalEvenlyRotate"):
+                if func == "gimbalEvenlyRotate" or _text(par, "gimbalPitchRotateEnable", path, "0") == "1":
+                    self.pitch = _float(par, "gimbalPitchRotateAngle", path)
+                if _text(par, "gimbalYawRotateEnable", path, "0") == "1":
+                    yaw = _float(par, "gimbalYawRotateAngle", path)
+                    base = _text(par, "gimbalHeadingYawBase", path, "north")
+                    if base == "aircraft":
+                        self.gyaw = None if self.heading is None else (self.heading + yaw) % 360.0
+                    else:
+                        self.gyaw = yaw % 360.0
+            elif func == "hover":
+                self.hold += _float(par, "hoverTime", path)
+            elif func in ("takePhoto", "orientedShoot"):
+                if func == "orientedShoot":
+                    self.pitch = _float(par, "gimbalPitchRotateAngle", path, self.pitch if self.pitch is not None else 0.0)
+                    if _child(par, "aircraftHeading") is not None:
+                        self.heading = _float(par, "aircraftHeading", path) % 360.0
+                        self.gyaw = None
+                head = self.gyaw if self.gyaw is not None else self.heading
+                shots.append(_Shot(head, self.pitch, self.hold, _text(par, "fileSuffix", path, ""), t, interval))
+                self.hold = 0.0
+
+
+def _shots(marks: list[_Mark], headings: list[float | None], path) -> tuple[list[list[_Shot]], list[float | None]]:
+    """Per waypoint, the photos taken at it and along the leg out of it (in order), and the gimbal
+    pitch held at each waypoint.
+
+    ``reachPoint`` groups run at every waypoint of their index range; ``betweenAdjacentPoints``
+    groups once at their start (a ``gimbalEvenlyRotate`` reaches its pitch at the next
+    waypoint); ``multipleDistance``/``multipleTiming`` groups fire at their start waypoint and
+    then every ``actionTriggerParam`` metres (seconds at the leg's ``waypointSpeed``) of 3D path
+    up to their end waypoint.
+    """
+    groups = _groups(marks, path)
+    state = _Gimbal()
+    per: list[list[_Shot]] = []
+    pitch: list[float | None] = []
+    since: dict[int, float] = {}  # interval group -> metres flown since its last photo
+    lat = np.array([m.lat for m in marks])
+    lon = np.array([m.lon for m in marks])
+    h = np.array([m.h for m in marks], dtype=float)
+    _, legs = _steps(lat, lon, h) if len(marks) > 1 else (None, np.zeros(0))
+    for k, m in enumerate(marks):
+        state.heading, state.gyaw, state.hold = headings[k], None, 0.0
+        shots: list[_Shot] = []
+        for g in groups:
+            if g.trigger == "reachPoint" and g.start <= k <= g.end or g.trigger == "betweenAdjacentPoints" and g.start == k:
+                state.run(g.actions, path, shots)
+        for gi, g in enumerate(groups):
+            if g.trigger in ("multipleTiming", "multipleDistance") and g.start <= k <= g.end:
+                if k == g.start:
+                    state.run(g.actions, path, shots, 0.0, True)
+                    since[gi] = 0.0
+                if k == g.end or k >= len(legs):
+                    continue
+                step = g.param if g.trigger == "multipleDistance" else g.param * m.speed
+                leg = float(legs[k])
+                # photo positions on this leg: where the distance since the last one reaches a step
+                ds = np.arange(step - since[gi], leg + 1e-9, step) if leg > 0 else np.zeros(0)
+                head = _bearing(m.lat, m.lon, marks[k + 1].lat, marks[k + 1].lon) if headings[k] is None else headings[k]
+                for d in ds:
+                    state.heading, state.gyaw = head, None
+                    state.run(g.actions, path, shots, float(d / leg), True)
+                since[gi] = leg - float(ds[-1]) if len(ds) else since[gi] + leg
+        shots.sort(key=lambda s: s.t)  # stable: a waypoint's own shots first, then along the leg
+        per.append(shots)
+        pitch.append(state.pitch)
+    return per, pitch
+
+
+def _payload_name(cfg, drone_name: str, path) -> str | None:
+    """Our camera preset for the file's ``payloadEnumValue`` when exactly one preset has it
+    (the M3E's integrated camera for an M3E without payloadInfo), else None."""
+    pinfo = _child(cfg, "payloadInfo")
+    enum = int(_float(pinfo, "payloadEnumValue", path, -1)) if pinfo is not None else -1
+    names = [k for k, v in WPML_PAYLOADS.items() if v is not None and v.enum == enum]
+    if len(names) == 1:
+        return names[0]
+    if enum == -1 and drone_name == "M3E":
+        return "M3E"
+    return None
+
+
+def read_kmz(path, entries: dict[str, bytes] | None = None) -> Mission:
+    """The :class:`Mission` of a DJI WPML ``.kmz`` (waylines.wpml; template.kml optional, cross-checked).
+
+    ``waylines.wpml`` alone is enough; when ``template.kml`` is there too, its templateId, height
+    mode, waypoint positions and heights must agree with it.  The KMZ is read through
+    :func:`~.safe.open_kmz` and its XML through :func:`~.safe.parse_xml` (no DTD, no zip-slip,
+    at most ``MAX_KMZ_BYTES``); ``entries`` are its already-read entries.
+
+    Raises :class:`InputError` (one line) for a file that is not a KMZ, has no waylines.wpml or
+    no waypoint in it, non-contiguous indexes, terrain-following heights, or a template that
+    disagrees with it.
 
     Restored: waypoint positions; heights relative to the take-off (and for absolute files the
-    EGM96 datum, each item's geoid height and the take-off ground from ``takeOffRefPoint``);
-    views (``takePhoto``/``orientedShoot``, one view item per photo) with heading (``rotateYaw``,
-    else the waypoint heading, else the gimbal yaw), gimbal pitch and hover.  The ground
-    take-off and landing items are rebuilt at the take-off point; the first/last waypoints above it
-    become ``climb``/``return``, every other waypoint without a photo ``transit`` (detours are not
-    told apart; headings of non-view waypoints are dropped).  Zone and flight come from the photos'
-    ``fileSuffix`` written by :func:`kmz_bytes` (``z<zone>f<flight>v<k>``), else 0.
+    datum, each item's geoid height and the take-off ground from ``takeOffRefPoint``); one
+    ``view`` item per photo (``takePhoto``/``orientedShoot``) of ``reachPoint`` and
+    ``betweenAdjacentPoints`` groups, and of ``multipleDistance``/``multipleTiming`` groups
+    expanded along the legs (see :func:`_shots`), each with the camera heading in force (a
+    north-based gimbal yaw, else ``rotateYaw``/``orientedShoot`` aircraft heading, else the
+    waypoint's heading mode), the gimbal pitch in force (it persists from waypoint to
+    waypoint) and the hover.  The ground take-off and landing items are rebuilt at the
+    take-off point; the first/last waypoints above it become ``climb``/``return``, every other
+    waypoint without a photo ``transit`` (detours are not told apart; headings of non-view
+    waypoints are dropped).  Zone and flight come from the photos' ``fileSuffix`` written by
+    :func:`kmz_bytes` (``z<zone>f<flight>v<k>``), else 0.  ``stats``: ``format`` "wpml",
+    ``home_declared`` (a ``takeOffRefPoint``), ``payload`` (our camera preset, when the
+    payload enum names one), ``interval_photos``.
     """
-    try:
-        with zipfile.ZipFile(os.fspath(path)) as zf:
-            names = set(zf.namelist())
-            if WAYLINES not in names:
-                raise InputError(f"{path}: no {WAYLINES} in the KMZ; not a DJI WPML mission")
-            wl_root = ET.fromstring(zf.read(WAYLINES))
-            tpl_root = ET.fromstring(zf.read(TEMPLATE)) if TEMPLATE in names else None
-    except (OSError, zipfile.BadZipFile, ET.ParseError) as exc:
-        raise InputError(f"cannot read DJI KMZ {path}: {exc}") from None
+    from .safe import open_kmz, parse_xml
+
+    if entries is None:
+        entries = open_kmz(path)
+    if WAYLINES not in entries:
+        raise InputError(f"{path}: no {WAYLINES} in the KMZ; not a DJI WPML mission")
+    wl_root = parse_xml(entries[WAYLINES], f"{path}: {WAYLINES}")
+    tpl_root = parse_xml(entries[TEMPLATE], f"{path}: {TEMPLATE}") if TEMPLATE in entries else None
     doc = _child(wl_root, "Document")
     folders = _children(doc, "Folder") if doc is not None else []
     if not folders:
-        raise InputError(f"{path}: waylines.wpml has no wayline Folder")
+        raise InputError(f"{path}: waylines.wpml has no wayline Folder; not a DJI WPML mission")
     folder = folders[0]
     mode = _text(folder, "executeHeightMode", path)
     if mode not in ("relativeToStartPoint", "WGS84"):
         raise InputError(f"{path}: executeHeightMode {mode!r} is not relativeToStartPoint or WGS84 (terrain following is not read)")
     marks = _marks(folder, path, template=False)
     if len(marks) < 1:
-        raise InputError(f"{path}: the wayline has no waypoint")
+        raise InputError(f"{path}: the wayline has no waypoint; not a mission")
     cfg = _child(doc, "missionConfig")
     speed = _float(folder, "autoFlightSpeed", path)
-    drone_enum = int(_float(_child(cfg, "droneInfo"), "droneEnumValue", path, -1)) if cfg is not None and _child(cfg, "droneInfo") is not None else -1
+    dinfo = _child(cfg, "droneInfo")
+    drone_enum = int(_float(dinfo, "droneEnumValue", path, -1)) if dinfo is not None else -1
     drone_name = next((k for k, v in WPML_DRONES.items() if v is not None and v.enum == drone_enum), "")
 
+    def ref_point(c):
+        rp = _child(c, "takeOffRefPoint")
+        if rp is None or not (rp.text or "").strip():
+            return None
+        try:
+            r = tuple(float(v) for v in rp.text.strip().split(","))
+        except ValueError:
+            raise InputError(f"{path}: takeOffRefPoint {rp.text!r} is not 'lat,lon,height'") from None
+        if len(r) != 3:
+            raise InputError(f"{path}: takeOffRefPoint {rp.text!r} is not 'lat,lon,height'")
+        return r
+
     tmarks = None
-    ref = None
+    ref = ref_point(cfg)
+    global_hp = None
     if tpl_root is not None:
         tdoc = _child(tpl_root, "Document")
         tfolder = _child(tdoc, "Folder") if tdoc is not None else None
@@ -751,43 +926,50 @@ def read_kmz(path) -> Mission:
             same_h = abs(a.h - (b.h if mode == "relativeToStartPoint" else b.ell)) < 2e-3
             if abs(a.lat - b.lat) > 1e-7 or abs(a.lon - b.lon) > 1e-7 or not same_h:
                 raise InputError(f"{path}: template.kml and waylines.wpml disagree at waypoint {a.index}")
-        tcfg = _child(tdoc, "missionConfig")
-        rp = _child(tcfg, "takeOffRefPoint") if tcfg is not None else None
-        if rp is not None and rp.text:
-            try:
-                ref = tuple(float(v) for v in rp.text.strip().split(","))
-            except ValueError:
-                raise InputError(f"{path}: takeOffRefPoint {rp.text!r} is not 'lat,lon,height'") from None
-            if len(ref) != 3:
-                raise InputError(f"{path}: takeOffRefPoint {rp.text!r} is not 'lat,lon,height'")
+        ref = ref_point(_child(tdoc, "missionConfig")) or ref
+        global_hp = _child(tfolder, "globalWaypointHeadingParam")
 
     lat0, lon0 = (ref[0], ref[1]) if ref is not None else (marks[0].lat, marks[0].lon)
     if mode == "relativeToStartPoint":
         rel = [m.h for m in marks]
         geoid = [None] * len(marks)
         height_ref, datum, ground, n0 = "relative", ("wgs84" if ref is not None else None), (ref[2] if ref else 0.0), None
-    else:
-        if tmarks is None or ref is None:
-            raise InputError(f"{path}: ellipsoidal heights need template.kml with takeOffRefPoint to be made relative")
+    elif tmarks is not None and ref is not None:
         geoid = [t.ell - t.h for t in tmarks]
         near = int(np.argmin([_horizontal(lat0, lon0, m.lat, m.lon) for m in marks]))
         n0 = geoid[near]  # the climb point is straight above the take-off: same geoid height
         ground = ref[2] - n0
         rel = [t.h - ground for t in tmarks]
         height_ref, datum = "egm96", "egm96"
+    elif ref is not None:
+        # waylines only: ellipsoidal execute heights above the ellipsoidal take-off ground
+        rel = [m.h - ref[2] for m in marks]
+        geoid = [None] * len(marks)
+        height_ref, datum, ground, n0 = "wgs84", "wgs84", ref[2], None
+    else:
+        raise InputError(f"{path}: ellipsoidal (WGS84) heights need a takeOffRefPoint to be made relative to the take-off")
+    shots, pitches = _shots(marks, _aircraft_headings(marks, global_hp, path), path)
     items = [MissionItem("takeoff", lat0, lon0, 0.0, geoid_n=n0)]
     last = len(marks) - 1
     for k, m in enumerate(marks):
         above = _horizontal(lat0, lon0, m.lat, m.lon) < _ABOVE_M
-        for sh in m.shots:
-            items.append(MissionItem("view", m.lat, m.lon, rel[k], None if sh.heading is None else sh.heading % 360.0,
-                                     sh.pitch, True, sh.hold, geoid[k]))
-        if not m.shots:
+        if not any(sh.t == 0.0 for sh in shots[k]):
             action = "climb" if k == 0 and above else "return" if k == last and above else "transit"
-            items.append(MissionItem(action, m.lat, m.lon, rel[k], None, m.pitch, False, m.hold, geoid[k]))
+            items.append(MissionItem(action, m.lat, m.lon, rel[k], None, pitches[k], False, 0.0, geoid[k]))
+        for sh in shots[k]:
+            nxt = marks[min(k + 1, last)]
+            t = sh.t
+            g = geoid[k] if geoid[k] is None else geoid[k] + t * (geoid[min(k + 1, last)] - geoid[k])
+            items.append(MissionItem("view", m.lat + t * (nxt.lat - m.lat), m.lon + t * (nxt.lon - m.lon),
+                                     rel[k] + t * (rel[min(k + 1, last)] - rel[k]),
+                                     None if sh.heading is None else sh.heading % 360.0, sh.pitch, True, sh.hold, g))
     items.append(MissionItem("land", lat0, lon0, 0.0, geoid_n=n0))
-    ids = {_SUFFIX.match(sh.suffix).groups()[:2] for m in marks for sh in m.shots if _SUFFIX.match(sh.suffix)}
+    ids = {_SUFFIX.match(sh.suffix).groups()[:2] for s in shots for sh in s if _SUFFIX.match(sh.suffix)}
     zone, flight = (int(v) for v in ids.pop()) if len(ids) == 1 else (0, 0)
+    stats = {"format": "wpml", "source": str(path), "home_declared": ref is not None,
+             "interval_photos": sum(sh.interval for s in shots for sh in s)}
+    payload = _payload_name(cfg, drone_name, path)
+    if payload is not None:
+        stats["payload"] = payload
     return Mission(zone, flight, items, height_ref, (lat0, lon0, float(ground)), speed, drone_name,
-                   vertical_datum=datum, takeoff_geoid_n=n0)
-
+                   stats=stats, vertical_datum=datum, takeoff_geoid_n=n0)

@@ -1,0 +1,126 @@
+"""Safe reading of untrusted mission inputs: XML without DTDs, KMZ (ZIP) without zip-slip or bombs.
+
+Mission files come from other people's tools, so every XML and KMZ reader goes through here:
+
+* :func:`parse_xml` refuses any document type declaration or entity declaration *before* the
+  parser sees the bytes (billion laughs, external ``SYSTEM`` entities reading local files): a
+  mission file never needs one, so nothing is resolved, ever;
+* :func:`open_kmz` reads a ZIP's entries into memory (nothing is extracted to disk), refusing
+  absolute names and names with ``..`` (zip-slip), and more than :data:`MAX_KMZ_BYTES` of
+  uncompressed data, checked on the declared sizes and again while reading, so a header that
+  lies about its size cannot exhaust memory;
+* :func:`read_limited` reads a plain file up to the same limit.
+
+Every refusal is an :class:`~ovp_planner.core.errors.InputError` of one line naming the file.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import zipfile
+from xml.etree import ElementTree as ET
+
+from ..errors import InputError
+
+__all__ = ["MAX_KMZ_BYTES", "MAX_FILE_BYTES", "parse_xml", "open_kmz", "read_limited"]
+
+#: most uncompressed bytes read from one KMZ (all entries together); real DJI exports are < 1 MB
+MAX_KMZ_BYTES = 100 * 1024 * 1024
+#: most bytes read from one plain mission file (KML, .plan, .waypoints)
+MAX_FILE_BYTES = 100 * 1024 * 1024
+_CHUNK = 1 << 16
+# "<!DOCTYPE" and "<!ENTITY" in any case, with any whitespace after "<!"
+_DECL = re.compile(r"<!\s*(doctype|entity)", re.IGNORECASE)
+_BOMS = (("utf-32", (b"\xff\xfe\x00\x00", b"\x00\x00\xfe\xff")), ("utf-16", (b"\xff\xfe", b"\xfe\xff")))
+
+
+def _text_for_scan(data: bytes) -> str:
+    """``data`` as text for the declaration scan: UTF-16/32 by their BOM (or NUL pattern),
+    everything else byte-wise (ASCII markup reads the same in UTF-8 and the Latin encodings)."""
+    for enc, boms in _BOMS:
+        if data.startswith(boms):
+            return data.decode(enc, errors="replace")
+    if data[:2] in (b"<\x00", b"\x00<"):
+        return data.decode("utf-16-le" if data[0:1] == b"<" else "utf-16-be", errors="replace")
+    return data.decode("latin-1")
+
+
+def parse_xml(data: bytes, what) -> ET.Element:
+    """The root element of the XML document ``data``; ``what`` names it in errors (file, entry).
+
+    Raises
+    ------
+    InputError
+        the document declares a DTD or an entity (refused before parsing: nothing is resolved),
+        or it is not well-formed XML
+    """
+    if _DECL.search(_text_for_scan(data)):
+        raise InputError(f"{what}: the XML declares a DTD or an entity (<!DOCTYPE/<!ENTITY); refused unread, "
+                         "mission files never need one: export the mission again without it")
+    try:
+        return ET.fromstring(data)
+    except ET.ParseError as exc:
+        raise InputError(f"{what} is not well-formed XML: {exc}") from None
+
+
+def read_limited(path, what=None, limit: int = MAX_FILE_BYTES) -> bytes:
+    """The bytes of the file ``path``, refusing a file larger than ``limit``."""
+    what = what or path
+    try:
+        with open(os.fspath(path), "rb") as fh:
+            data = fh.read(limit + 1)
+    except OSError as exc:
+        raise InputError(f"cannot read mission file {what}: {exc.strerror or exc}") from None
+    if len(data) > limit:
+        raise InputError(f"{what}: larger than {limit // 2**20} MB; not a mission file")
+    return data
+
+
+def _unsafe_name(name: str) -> bool:
+    """An entry name that would leave the folder it is extracted to (absolute, drive, ``..``)."""
+    n = name.replace("\\", "/")
+    return n.startswith("/") or re.match(r"^[A-Za-z]:", n) is not None or ".." in n.split("/")
+
+
+def open_kmz(path, limit: int = MAX_KMZ_BYTES) -> dict[str, bytes]:
+    """The entries of the KMZ (ZIP) ``path`` as ``name -> bytes``, read into memory only.
+
+    Parameters
+    ----------
+    path : path-like
+    limit : int
+        most uncompressed bytes of all entries together (default :data:`MAX_KMZ_BYTES`)
+
+    Raises
+    ------
+    InputError
+        not a ZIP; an entry name that is absolute or contains ``..``; more than ``limit``
+        uncompressed bytes, declared or actually read
+    """
+    try:
+        with zipfile.ZipFile(os.fspath(path)) as zf:
+            infos = [i for i in zf.infolist() if not i.is_dir()]
+            bad = next((i.filename for i in zf.infolist() if _unsafe_name(i.filename)), None)
+            if bad is not None:
+                raise InputError(f"{path}: KMZ entry {bad!r} is an absolute path or contains '..' (zip-slip); refused")
+            declared = sum(i.file_size for i in infos)
+            if declared > limit:
+                raise InputError(f"{path}: KMZ entries declare {declared / 2**20:.0f} MB uncompressed, "
+                                 f"more than the {limit // 2**20} MB limit; not a mission")
+            out: dict[str, bytes] = {}
+            total = 0
+            for info in infos:
+                parts = []
+                with zf.open(info) as fh:
+                    # read in chunks and stop at the limit: the declared sizes may lie
+                    while chunk := fh.read(_CHUNK):
+                        total += len(chunk)
+                        if total > limit:
+                            raise InputError(f"{path}: KMZ entries hold more than the {limit // 2**20} MB limit "
+                                             "uncompressed; not a mission")
+                        parts.append(chunk)
+                out[info.filename] = b"".join(parts)
+            return out
+    except (OSError, zipfile.BadZipFile, zipfile.LargeZipFile, EOFError, RuntimeError, NotImplementedError) as exc:
+        raise InputError(f"cannot read KMZ {path}: {exc}") from None
