@@ -741,6 +741,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     add_output_arguments(d)
     d.set_defaults(func=cmd_demo)
+    __import__(f"{__package__}.cli_evaluate", fromlist=["add_parser"]).add_parser(sub)  # ovp evaluate (core/score.py)
     from .cli_compare import add_parser as add_compare_parser  # ovp compare (core/report.py)
 
     add_compare_parser(sub)

@@ -1,0 +1,259 @@
+"""``ovp evaluate``: score any camera poses or mission files against a site's rough model.
+
+The site flags and the camera flags are those of ``ovp views`` (:mod:`.cli`); the work is
+:mod:`.score`'s.  Outputs go to ``--out`` atomically, with the layer names of ``ovp plan`` where
+they apply, so that ``ovp compare`` reads a plan and an evaluation alike.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+
+__all__ = ["add_parser", "cmd_evaluate", "EXIT_UNSAFE"]
+
+#: exit status of an evaluation whose audit failed, with --fail-unsafe
+EXIT_UNSAFE = 3
+
+_DESCRIPTION = (
+    "Score camera poses against a site's rough model: the photos of mission files (--mission: DJI "
+    "WPML .kmz, QGroundControl .plan, QGC WPL .waypoints, OVP KML; a file or a folder such as the one "
+    "ovp plan wrote, one file per flight) or a views layer (--views GPKG). Coverage is measured as "
+    "ovp views measures it, on the same independent evaluation points for the same site and --seed "
+    "(levels I-VI by roof, facade, ground, elevated); holes are the connected groups of points below "
+    "level I. Missions are audited for safety (every leg sampled every 0.5 m against the obstacle "
+    "model, the home height against the site's ground, the home on open ground, waypoints inside the "
+    "data). The camera is the mission's DJI payload where the KMZ names one, else --camera/custom. "
+    "A mission far from the site is refused. Writes OUT/report.json and OUT/site.gpkg (layers "
+    "evaluation_points, views, flights, buildings, holes). Exit status: 0 when evaluated, even if the "
+    "audit found problems (its line is printed); with --fail-unsafe an unsafe mission exits 3; bad "
+    "input exits 1 and writes nothing. The planning-only flags of the view group (--view-spacing, "
+    "--constraint-spacing, --no-substitution, the zone flags) have no effect here."
+)
+
+
+def add_parser(subparsers) -> argparse.ArgumentParser:
+    """Register ``ovp evaluate`` on the ``ovp`` subparsers."""
+    from .cli import add_output_arguments, add_site_arguments, add_view_arguments
+
+    e = subparsers.add_parser("evaluate", help="score any mission files or camera poses against a site (coverage, holes, safety)",
+                              description=_DESCRIPTION)
+    add_site_arguments(e)
+    add_view_arguments(e)
+    g = e.add_argument_group("poses to evaluate (one of)")
+    src = g.add_mutually_exclusive_group(required=True)
+    src.add_argument("--mission", action="append", metavar="FILE|DIR",
+                     help="mission file (.kmz, .plan, .waypoints, .kml) or a folder of them; repeatable")
+    src.add_argument("--views", metavar="GPKG", help="a views layer (PointZ + heading_deg, pitch_deg) as ovp views/plan write it")
+    g.add_argument("--views-layer", default="views", metavar="NAME", help="layer of --views (default views)")
+    h = e.add_argument_group("mission heights and safety")
+    h.add_argument("--vertical-datum", choices=("egm96", "wgs84"),
+                   help="datum of the site's heights (default: from a compound or 3D input CRS, else taken as the missions')")
+    h.add_argument("--geoid", metavar="PATH",
+                   help="EGM96 geoid grid for missions whose absolute heights are in another datum than the site's "
+                        "(default /usr/share/proj/egm96_15.gtx)")
+    h.add_argument("--home-tolerance", type=float, default=2.0, metavar="M",
+                   help="a declared home height further than M from the site's ground at home is flagged (default 2)")
+    h.add_argument("--fail-unsafe", action="store_true", help="exit with status 3 when the audit finds a problem")
+    add_output_arguments(e)
+    e.set_defaults(func=cmd_evaluate)
+    return e
+
+
+def _geoid(path):
+    """The EGM96 grid: the one given (an unreadable one is an error), else the default when installed."""
+    from .errors import InputError
+    from .missions.geoid import find_geoid
+
+    if path:
+        return find_geoid(path)
+    try:
+        return find_geoid(None)
+    except InputError:
+        return None
+
+
+def cmd_evaluate(a: argparse.Namespace) -> int:
+    from .cli import _Bar, options_from_args, plan_options_from_args, site_from_args
+    from .errors import InputError
+    from .evaluate import format_level_table
+    from .io import atomic_output_dir, check_output_dir, read_footprints, write_json
+    from .missions.export import site_vertical_datum
+    from .progress import Progress
+    from .score import (
+        ScoreOptions,
+        audit_missions,
+        camera_of_missions,
+        check_near_site,
+        coverage_holes,
+        evaluate_views,
+        evaluation_sample,
+        holes_summary,
+        mission_flights,
+        mission_statistics,
+        read_mission_files,
+        views_from_layer,
+        views_from_missions,
+    )
+    from .site import build_site
+
+    check_output_dir(a.out, a.overwrite)
+    if not a.home_tolerance >= 0:
+        raise InputError(f"--home-tolerance must be >= 0 m, got {a.home_tolerance:g}")
+    sopts = ScoreOptions(home_tolerance_m=a.home_tolerance)
+    vopts = plan_options_from_args(a)
+    missions = []
+    if a.mission:
+        for path in a.mission:
+            missions += read_mission_files(path)
+    elif not os.path.isfile(a.views):
+        raise InputError(f"--views {a.views!r} does not exist; give the site.gpkg of ovp views or ovp plan")
+    camera, camera_from = camera_of_missions(missions, vopts.camera)
+    if camera_from == "mission" and a.camera and a.camera.upper() != camera.name.upper():
+        sys.stderr.write(f"ovp: note: the missions' DJI payload is {camera.name}; --camera {a.camera} is not used\n")
+    import dataclasses
+
+    vopts = dataclasses.replace(vopts, camera=camera)
+    d = vopts.resolved_distance()
+    d_max = float(a.dmax) if a.dmax is not None else 2.0 * d
+    timings: dict[str, float] = {}
+    bar = _Bar(a.quiet, "evaluate")
+    try:
+        t = time.perf_counter()
+        inputs = site_from_args(a)
+        datum = a.vertical_datum or site_vertical_datum(inputs)
+        geoid = _geoid(a.geoid)
+        site = build_site(inputs, options_from_args(a), Progress(bar).sub(0.0, 0.1), d)
+        timings["rough_model"] = round(time.perf_counter() - t, 3)
+        model = site.model
+        t = time.perf_counter()
+        flights = None
+        if missions:
+            views, info = views_from_missions(missions, site, camera, datum, geoid)
+            flights = mission_flights(missions, site, datum, geoid)
+            names = [p["mission"] for p in info["missions"]]
+            owner, paths = info["mission_of_view"], [f.path for f in flights]
+        else:
+            views = views_from_layer(read_footprints(a.views, a.views_layer), model.frame)
+            info, names, owner, paths = {}, [os.path.basename(a.views)], None, None
+        points = evaluation_sample(site, vopts.evaluation_spacing, vopts.seed, vopts.ground_margin)
+        check_near_site(site, views, owner, names, d_max, points, paths, sopts)
+        timings["read_poses"] = round(time.perf_counter() - t, 3)
+        t = time.perf_counter()
+        ev = evaluate_views(site, views, camera, vopts.t_h, d_max, points=points, progress=Progress(bar).sub(0.1, 0.9))
+        timings["evaluate"] = round(time.perf_counter() - t, 3)
+        t = time.perf_counter()
+        holes = coverage_holes(points, ev["h"], vopts.t_h, vopts.evaluation_spacing, model, sopts)
+        timings["holes"] = round(time.perf_counter() - t, 3)
+        audit = stats = None
+        if missions:
+            t = time.perf_counter()
+            audit = audit_missions(site, missions, flights, datum, geoid, sopts)
+            stats = mission_statistics(missions, paths)
+            timings["audit"] = round(time.perf_counter() - t, 3)
+        else:
+            inside = int(site.zone.contains(views.position).sum())
+            audit = {"ok": inside == 0, "views_in_safe_zone": inside,
+                     "reasons": [f"{inside} views inside the safe-flying zone"] if inside else [],
+                     "note": "poses only: no paths to audit (give --mission for the flights' audit)"}
+        report = {
+            "command": "evaluate",
+            "levels": ev["levels"],
+            "levels_by_surface": ev["levels_by_surface"],
+            "t_h": ev["t_h"],
+            "d_max_m": ev["d_max_m"],
+            "camera": camera.name,
+            "camera_from": camera_from,
+            "gsd_m": round(float(camera.gsd_at(d)), 5),
+            "distance_m": round(d, 3),
+            "seed": vopts.seed,
+            "evaluation_spacing_m": vopts.evaluation_spacing,
+            "counts": {"views": len(views), "evaluation_points": len(points), "missions": len(missions),
+                       "views_without_heading": info.get("no_heading", 0), "views_without_pitch": info.get("no_pitch", 0),
+                       "views_outside_gimbal_range": info.get("outside_gimbal", 0)},
+            "statistics": stats,
+            "audit": audit,
+            "holes": holes_summary(holes, model.frame.origin[2]),
+            "sources": {"missions": [m.stats.get("source") for m in missions] if missions else None,
+                        "views": os.path.abspath(a.views) if a.views else None, "site": model.sources,
+                        "vertical_datum": datum, "geoid": getattr(geoid, "path", None)},
+            "timings_s": timings,
+        }
+        with atomic_output_dir(a.out, a.overwrite) as tmp:
+            _write_layers(site, tmp, ev, views, holes, missions, flights, stats, owner, names, vopts.t_h)
+            write_json(os.path.join(tmp, "report.json"), report)
+    finally:
+        bar.close()
+    if not a.quiet:
+        lines = [f"evaluated {len(views)} views ({camera.name}, d_max {d_max:.1f} m, t_h {vopts.t_h:g}) on "
+                 f"{len(points)} evaluation points:",
+                 format_level_table({**ev["levels"], "by_group": ev["levels_by_surface"]}),
+                 f"holes below level I: {len(holes)} ({sum(x.n_points for x in holes)} points)"]
+        if stats is not None:
+            lines.append(f"missions: {stats['missions']}, {stats['photos']} photos, {stats['path_length_m'] / 1000:.2f} km, "
+                         f"{stats['flight_time_min']:.0f} min")
+        lines.append(f"wrote {a.out}")
+        sys.stderr.write("\n".join(lines) + "\n")
+    _audit_lines(audit)
+    if a.fail_unsafe and not audit["ok"]:
+        return EXIT_UNSAFE
+    return 0
+
+
+def _audit_lines(audit: dict) -> None:
+    """The audit's line (as ``ovp plan`` prints it) and one line per problem."""
+    from .audit import audit_line
+
+    if "samples" in audit:
+        sys.stderr.write(audit_line(audit) + "\n")
+    for r in audit.get("reasons", []):
+        sys.stderr.write(f"ovp: unsafe: {r}\n")
+
+
+def _write_layers(site, out, ev, views, holes, missions, flights, stats, owner, names, t_h) -> None:
+    """site.gpkg: ``evaluation_points``, ``views``, ``buildings``, ``holes`` and (missions) ``flights``."""
+    import numpy as np
+    import shapely
+
+    from .io import write_layers
+    from .planviews import points_layer, views_layer
+    from .site import _absolute, buildings_layer
+
+    model = site.model
+    crs = model.frame.crs.to_wkt()
+    ep = points_layer(model, ev["points"], ev["h"], t_h, xyz=True)
+    vl = views_layer(model, views, xyz=True)
+    vl.columns["mission"] = np.asarray([names[i] for i in owner] if owner is not None else [names[0]] * len(views),
+                                       dtype=object)
+    bl = buildings_layer(model)
+    oz = model.frame.origin[2]
+    hc = {"surface": [], "points": [], "z_min": [], "z_max": [], "building": [], "area_m2": [],
+          **{f"level_{name}": [] for name in ("I", "II", "III", "IV", "V", "VI")}}
+    for x in holes:
+        hc["surface"].append(x.surface)
+        hc["points"].append(x.n_points)
+        hc["z_min"].append(round(x.z_min + oz, 3))
+        hc["z_max"].append(round(x.z_max + oz, 3))
+        hc["building"].append(model.buildings[x.building].id if x.building >= 0 else "")
+        hc["area_m2"].append(round(float(x.polygon.area), 1))
+        for name, c in x.level_counts.items():
+            hc[f"level_{name}"].append(c)
+    hgeoms = [_absolute(model, x.polygon) for x in holes]
+    layers = {
+        "evaluation_points": (ep.geometries, ep.columns, ep.crs_wkt),
+        "views": (vl.geometries, vl.columns, vl.crs_wkt),
+        "buildings": (bl.geometries, bl.columns, bl.crs_wkt),
+        "holes": (hgeoms if hgeoms else np.asarray([], dtype=object), hc, crs),
+    }
+    if flights:
+        o = np.asarray(model.frame.origin, dtype=float)
+        fg = [shapely.LineString(np.asarray(f.path, dtype=float) + o) for f in flights]
+        per = stats["per_mission"]
+        fc = {"mission": [p["mission"] for p in per], "format": [m.stats.get("format") for m in missions],
+              "zone": [int(m.zone) for m in missions], "flight": [int(m.flight) for m in missions],
+              "drone": [m.drone_name for m in missions], "length_m": [p["path_length_m"] for p in per],
+              "time_min": [p["flight_time_min"] for p in per], "views": [p["photos"] for p in per]}
+        layers["flights"] = (fg, fc, crs)
+    write_layers(os.path.join(out, "site.gpkg"), layers)
