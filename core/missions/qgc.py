@@ -326,19 +326,53 @@ def _item_dict(command, frame, params) -> dict:
     return {"command": int(command), "frame": int(frame), "params": p, "lat": p[4], "lon": p[5], "alt": p[6]}
 
 
-def read_plan(path) -> list[dict]:
-    """The SimpleItems of a ``.plan`` file as dicts ``command, frame, params (NaN for null), lat, lon, alt``."""
+def _plan_document(path) -> dict:
+    from .safe import read_limited
+
     try:
-        with open(os.fspath(path), encoding="utf-8") as fh:
-            data = json.load(fh)
-        items = data["mission"]["items"]
-    except (OSError, ValueError, KeyError, TypeError) as exc:
+        data = json.loads(read_limited(path).decode("utf-8"))
+        if not isinstance(data, dict) or not isinstance(data["mission"], dict) or not isinstance(data["mission"]["items"], list):
+            raise TypeError("no mission items list")
+    except (ValueError, KeyError, TypeError) as exc:
         raise InputError(f"cannot read QGC plan {path}: {exc}") from None
+    return data
+
+
+#: ComplexItems whose generated mission items QGC stores in ``TransectStyleComplexItem.Items``
+TRANSECT_ITEMS = ("survey", "CorridorScan")
+
+
+def _simple(it, path, where: str) -> dict:
+    if not isinstance(it, dict) or it.get("type") != "SimpleItem":
+        raise InputError(f"{path}: {where} is not a SimpleItem")
+    params = it.get("params")
+    if not isinstance(params, list) or len(params) != 7 or not all(v is None or isinstance(v, (int, float)) for v in params):
+        raise InputError(f"{path}: {where}: params must be 7 numbers or null")
+    if not isinstance(it.get("command"), int) or not isinstance(it.get("frame"), int):
+        raise InputError(f"{path}: {where}: command and frame must be integers")
+    return _item_dict(it["command"], it["frame"], params)
+
+
+def read_plan(path) -> list[dict]:
+    """The mission items of a ``.plan`` file as dicts ``command, frame, params (NaN for null), lat, lon, alt``.
+
+    SimpleItems as they are; survey and corridor-scan ComplexItems as the mission items QGC
+    generated and stored in them (``TransectStyleComplexItem.Items``).  A ComplexItem stored
+    without its items (QGC's StructureScan) is refused: what it flies is only known to QGC.
+    """
     out = []
-    for n, it in enumerate(items, start=1):
-        if it.get("type") != "SimpleItem":
-            raise InputError(f"{path}: item {n} is a {it.get('type')} (only SimpleItems are read)")
-        out.append(_item_dict(it["command"], it["frame"], it["params"]))
+    for n, it in enumerate(_plan_document(path)["mission"]["items"], start=1):
+        kind = it.get("type") if isinstance(it, dict) else None
+        if kind == "ComplexItem":
+            ctype = it.get("complexItemType")
+            sub = (it.get("TransectStyleComplexItem") or {}).get("Items") if ctype in TRANSECT_ITEMS else None
+            if not isinstance(sub, list):
+                raise InputError(f"{path}: item {n} is a {ctype!r} ComplexItem stored without its mission items "
+                                 f"(only {', '.join(TRANSECT_ITEMS)} store them): QGroundControl generates its waypoints "
+                                 "on the fly, so the file does not say what is flown; not read")
+            out += [_simple(s, path, f"item {n} ({ctype}) sub-item {j}") for j, s in enumerate(sub, start=1)]
+        else:
+            out.append(_simple(it, path, f"item {n}"))
     return out
 
 
@@ -395,63 +429,212 @@ def read_wpl(path, include_home: bool = False) -> list[dict]:
 
 
 # -- read back into the mission model ---------------------------------------------------------
-def _mission_from_raw(raw: list[dict], home: tuple[float, float, float], path, zone: int = 0, flight: int = 0) -> Mission:
+#: cruise speed of a WPL file, which has none (PX4 MPC_XY_CRUISE default), until a DO_CHANGE_SPEED
+DEFAULT_SPEED_M_S = 5.0
+_REL_FRAMES = {REL, mavlink.MAV_FRAME_GLOBAL_RELATIVE_ALT_INT}
+_ABS_FRAMES = {GLOBAL, mavlink.MAV_FRAME_GLOBAL_INT}
+_NAV_POINTS = POSITIONAL - {mavlink.MAV_CMD_DO_SET_ROI_LOCATION}
+
+
+def _nan(v) -> bool:
+    return v is None or math.isnan(v)
+
+
+class _Camera:
+    """Camera, gimbal and yaw state while a MAVLink mission is flown (see :func:`_mission_from_raw`)."""
+
+    def __init__(self, ardupilot: bool | None) -> None:
+        self.ardupilot = ardupilot
+        self.pitch: float | None = None  # gimbal pitch: persists until the next gimbal command
+        self.gyaw: float | None = None  # gimbal yaw locked to north
+        self.grel: float | None = None  # gimbal yaw relative to the vehicle
+        self.vyaw: float | None = None  # vehicle yaw at the current waypoint
+        self.pending: float | None = None  # CONDITION_YAW since the last waypoint
+        self.step: float | None = None  # interval trigger: metres between photos
+        self.count: int = 0  # photos left of a counted time capture (0 = until stopped)
+        self.flat = False  # distance trigger: horizontal metres (PX4 camera_trigger), else 3D
+        self.since = 0.0
+
+    def heading(self) -> float | None:
+        if self.gyaw is not None:
+            return self.gyaw % 360.0
+        if self.grel not in (None, 0.0):
+            return None if self.vyaw is None else (self.vyaw + self.grel) % 360.0
+        return None if self.vyaw is None else self.vyaw % 360.0
+
+
+def _mission_from_raw(raw: list[dict], home: tuple[float, float, float], path, zone: int = 0, flight: int = 0,
+                      *, firmware: int | None = None, speed: float = DEFAULT_SPEED_M_S, fmt: str = "plan",
+                      home_declared: bool = True) -> Mission:
     """A :class:`Mission` from MAVLink items (as :func:`read_plan` / :func:`read_wpl` give them).
 
-    MAVLink does not say why a waypoint is there: a waypoint followed by a capture command is a
-    ``view``, the last plain waypoint above home before the landing is the ``return``, the other
-    plain waypoints are ``transit``.
+    Command semantics (PX4 and ArduPilot as they fly them):
+
+    * ``DO_GIMBAL_MANAGER_PITCHYAW`` (p1 pitch, p2 yaw, NaN = unchanged; yaw from north with
+      ``GIMBAL_MANAGER_FLAGS_YAW_LOCK``, else from the vehicle) and ``DO_MOUNT_CONTROL`` (p1
+      pitch, p3 yaw from the vehicle, only in ``MAV_MOUNT_MODE_MAVLINK_TARGETING``: other mount
+      modes such as RETRACT do not point it) hold for every following photo until changed.
+    * Vehicle yaw at a waypoint: PX4 (``firmwareType`` 12) the waypoint's p4 (NaN = the
+      autopilot's choice, None); ArduPilot a ``CONDITION_YAW`` (p4 0 absolute, 1 relative with
+      p3 direction) issued since the waypoint before: ArduCopter returns to its default yaw
+      (``WP_YAW_BEHAVIOR``) when the next waypoint starts, so it holds for the photos at that
+      waypoint only.  A file without ``firmwareType`` (WPL) is read as ArduPilot when it has a
+      ``CONDITION_YAW``, else its non-zero p4 is the yaw (Mission Planner writes p4 = 0).  A
+      photo's heading is the north-locked gimbal yaw, else the vehicle yaw (plus a vehicle-relative
+      gimbal yaw).
+    * Photos: ``DO_DIGICAM_CONTROL`` (p5 = 1), ``IMAGE_START_CAPTURE`` (p2 = 0: p3 photos here;
+      p2 > 0 s: one here, then one every p2 seconds at the mission speed along the following
+      legs, p3 of them or until ``IMAGE_STOP_CAPTURE``), ``DO_SET_CAM_TRIGG_DIST`` (p3 = 1: one
+      here; p1 > 0: one every p1 horizontal metres along the following legs until p1 = 0).
+      ``DO_CHANGE_SPEED`` p2 sets the speed of later time intervals.  Holds are not flown through
+      (an interval capture hovering at a waypoint adds no photos).
+    * Positions: ``NAV_TAKEOFF`` (a ``takeoff`` at home and a ``climb``), the waypoints, loiters
+      and ``NAV_LAND``; ``NAV_RETURN_TO_LAUNCH`` returns at the current height above home and
+      lands there.  A waypoint with a photo is a ``view``, the last plain waypoint above home
+      before the landing is the ``return``, other plain waypoints ``transit``.
+
+    Heights: relative frames as they are, AMSL frames minus the home altitude (``egm96``);
+    terrain frames and missions mixing relative and AMSL heights are refused.
     """
     from .model import MissionItem
 
     lat0, lon0, h_home = (float(v) for v in home)
     frames = {it["frame"] for it in raw if it["command"] in POSITIONAL}
-    if frames - {REL, GLOBAL}:
-        raise InputError(f"{path}: positional frames {sorted(frames - {REL, GLOBAL})} are not read (relative or AMSL only)")
-    if len(frames) > 1:
+    unknown = frames - _REL_FRAMES - _ABS_FRAMES
+    if unknown:
+        raise InputError(f"{path}: positional frames {sorted(unknown)} are not read (relative or AMSL only)")
+    if frames & _REL_FRAMES and frames & _ABS_FRAMES:
         raise InputError(f"{path}: mixes relative and AMSL waypoints; give a mission in one height reference")
-    absolute = frames == {GLOBAL}
+    absolute = bool(frames) and frames <= _ABS_FRAMES
     base = h_home if absolute else 0.0
+    if firmware == mavlink.MAV_AUTOPILOT_ARDUPILOTMEGA:
+        ardupilot = True
+    elif firmware == mavlink.MAV_AUTOPILOT_PX4:
+        ardupilot = False
+    else:
+        ardupilot = any(it["command"] == mavlink.MAV_CMD_CONDITION_YAW for it in raw) or None
+    cam = _Camera(ardupilot)
     items: list[MissionItem] = []
-    pitch = yaw = None
-    captures = (mavlink.MAV_CMD_IMAGE_START_CAPTURE, mavlink.MAV_CMD_DO_DIGICAM_CONTROL)
+    interval = 0
+
+    def shoot_here(n: int = 1) -> None:
+        for _ in range(n):
+            if not items:
+                items.append(MissionItem("takeoff", lat0, lon0, 0.0))
+            last = items[-1]
+            if last.action in ("transit", "climb") and not last.photo:
+                last.action, last.photo = "view", True
+                last.heading_deg, last.gimbal_pitch_deg = cam.heading(), cam.pitch
+            else:
+                items.append(MissionItem("view", last.lat, last.lon, last.height, cam.heading(), cam.pitch, True, 0.0))
+
+    def fly_to(lat: float, lon: float, h: float) -> None:
+        """The interval photos on the leg from the last item to (lat, lon, h)."""
+        nonlocal interval
+        if cam.step is None or not items:
+            return
+        a = items[-1]
+        dx = math.radians(lon - a.lon) * 6371008.8 * math.cos(math.radians(0.5 * (lat + a.lat)))
+        dy = math.radians(lat - a.lat) * 6371008.8
+        leg = math.hypot(dx, dy) if cam.flat else math.sqrt(dx * dx + dy * dy + (h - a.height) ** 2)
+        if leg <= 0:
+            return
+        ds = np.arange(cam.step - cam.since, leg + 1e-9, cam.step)
+        if cam.count:
+            ds = ds[:cam.count]
+        head = cam.heading()
+        for t in ds / leg:
+            items.append(MissionItem("view", a.lat + t * (lat - a.lat), a.lon + t * (lon - a.lon), a.height + t * (h - a.height),
+                                     head, cam.pitch, True, 0.0))
+        interval += len(ds)
+        cam.since = leg - float(ds[-1]) if len(ds) else cam.since + leg
+        if cam.count:
+            cam.count -= len(ds)
+            if cam.count <= 0:
+                cam.step, cam.count = None, 0
+
     for it in raw:
         cmd, p = it["command"], it["params"]
-        if cmd == mavlink.MAV_CMD_NAV_TAKEOFF:
-            items.append(MissionItem("takeoff", lat0, lon0, 0.0))
-            items.append(MissionItem("climb", float(p[4]), float(p[5]), float(p[6]) - base))
-        elif cmd == mavlink.MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW or cmd == mavlink.MAV_CMD_DO_MOUNT_CONTROL:
-            pitch = float(p[0])
-            if cmd == mavlink.MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW and not math.isnan(p[1]):
-                yaw = float(p[1])
+        if cmd in _NAV_POINTS or cmd == mavlink.MAV_CMD_NAV_RETURN_TO_LAUNCH:
+            if cmd == mavlink.MAV_CMD_NAV_RETURN_TO_LAUNCH:
+                lat, lon, h = lat0, lon0, (items[-1].height if items else 0.0)
+            else:
+                lat = lat0 if _nan(p[4]) or (p[4] == 0 and p[5] == 0) else float(p[4])
+                lon = lon0 if _nan(p[5]) or (p[4] == 0 and p[5] == 0) else float(p[5])
+                h = (items[-1].height if items else 0.0) if _nan(p[6]) else float(p[6]) - base
+            if cmd == mavlink.MAV_CMD_NAV_TAKEOFF:
+                items.append(MissionItem("takeoff", lat0, lon0, 0.0))
+                fly_to(lat, lon, h)
+                items.append(MissionItem("climb", lat, lon, h))
+                continue
+            if ardupilot or _nan(p[3]) or (ardupilot is None and p[3] == 0.0):
+                cam.vyaw = cam.pending if ardupilot else None
+            else:
+                cam.vyaw = float(p[3]) % 360.0
+            cam.pending = None
+            fly_to(lat, lon, h)
+            if cmd == mavlink.MAV_CMD_NAV_LAND:
+                if items and items[-1].action == "transit" and _metres(lat0, lon0, items[-1].lat, items[-1].lon) < _SAME_POINT_M:
+                    items[-1].action = "return"
+                items.append(MissionItem("land", lat, lon, h))
+            elif cmd == mavlink.MAV_CMD_NAV_RETURN_TO_LAUNCH:
+                items.append(MissionItem("return", lat, lon, h))
+                items.append(MissionItem("land", lat0, lon0, 0.0))
+            else:
+                hold = float(p[0]) if cmd == mavlink.MAV_CMD_NAV_WAYPOINT and not _nan(p[0]) else 0.0
+                items.append(MissionItem("transit", lat, lon, h, None, None, False, hold))
+        elif cmd == mavlink.MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW:
+            if not _nan(p[0]):
+                cam.pitch = float(p[0])
+            if not _nan(p[1]):
+                lock = int(0 if _nan(p[4]) else p[4]) & mavlink.GIMBAL_MANAGER_FLAGS_YAW_LOCK
+                cam.gyaw, cam.grel = (float(p[1]), None) if lock else (None, float(p[1]))
+        elif cmd == mavlink.MAV_CMD_DO_MOUNT_CONTROL:
+            if not _nan(p[6]) and int(p[6]) == mavlink.MAV_MOUNT_MODE_MAVLINK_TARGETING:
+                cam.pitch = float(p[0])
+                cam.gyaw, cam.grel = None, (None if _nan(p[2]) else float(p[2]))
         elif cmd == mavlink.MAV_CMD_CONDITION_YAW:
-            yaw = float(p[0])
-        elif cmd == mavlink.MAV_CMD_NAV_WAYPOINT:
-            head = float(p[3]) if not math.isnan(p[3]) and p[3] != 0.0 else yaw
-            items.append(MissionItem("transit", float(p[4]), float(p[5]), float(p[6]) - base,
-                                     None if head is None else head % 360.0, pitch, False, float(p[0])))
-            pitch = yaw = None
-        elif cmd in captures and items and items[-1].action == "transit":
-            items[-1].action, items[-1].photo = "view", True
-        elif cmd in captures and items and items[-1].action == "view":
-            # a further shot from the same station, with the gimbal/yaw set since the last one
-            last = items[-1]
-            items.append(MissionItem("view", last.lat, last.lon, last.height,
-                                     (yaw % 360.0) if yaw is not None else last.heading_deg,
-                                     pitch if pitch is not None else last.gimbal_pitch_deg, True, 0.0))
-            pitch = yaw = None
-        elif cmd == mavlink.MAV_CMD_NAV_LAND:
-            if items and items[-1].action == "transit" and _metres(lat0, lon0, items[-1].lat, items[-1].lon) < _SAME_POINT_M:
-                items[-1].action = "return"
-            items.append(MissionItem("land", float(p[4]), float(p[5]), float(p[6]) - base))
+            if _nan(p[3]) or p[3] == 0:
+                cam.vyaw = float(p[0]) % 360.0
+            elif cam.vyaw is not None:
+                cam.vyaw = (cam.vyaw + (-1.0 if p[2] == -1 else 1.0) * float(p[0])) % 360.0
+            cam.pending = cam.vyaw
+        elif cmd == mavlink.MAV_CMD_DO_CHANGE_SPEED:
+            if not _nan(p[1]) and p[1] > 0:
+                speed = float(p[1])
+        elif cmd == mavlink.MAV_CMD_DO_DIGICAM_CONTROL:
+            if not _nan(p[4]) and p[4] == 1:
+                shoot_here()
+        elif cmd == mavlink.MAV_CMD_IMAGE_START_CAPTURE:
+            every = 0.0 if _nan(p[1]) else float(p[1])
+            count = 0 if _nan(p[2]) else int(p[2])
+            if every > 0:
+                shoot_here()
+                interval += 1
+                cam.step, cam.count, cam.flat, cam.since = every * speed, max(count - 1, 0), False, 0.0
+                if count == 1:
+                    cam.step = None
+            else:
+                shoot_here(max(count, 1))
+        elif cmd == mavlink.MAV_CMD_IMAGE_STOP_CAPTURE:
+            cam.step, cam.count = None, 0
+        elif cmd == mavlink.MAV_CMD_DO_SET_CAM_TRIGG_DIST:
+            dist = 0.0 if _nan(p[0]) else float(p[0])
+            if not _nan(p[2]) and p[2] == 1:
+                shoot_here()
+                interval += dist > 0
+            cam.step, cam.count, cam.flat, cam.since = (dist if dist > 0 else None), 0, True, 0.0
     for it in items:
         if it.action != "view":  # heading/pitch only mean something where a photo is taken
             it.heading_deg = it.gimbal_pitch_deg = None
             it.hold_s = 0.0 if it.action != "transit" else it.hold_s
-    if len(items) < 2:
-        raise InputError(f"{path}: no take-off and landing found; not a mission written by a planner")
-    return Mission(zone, flight, items, "egm96" if absolute else "relative", (lat0, lon0, h_home),
-                   vertical_datum="egm96" if absolute else None)
+    if not any(it.action not in ("takeoff", "land") for it in items):
+        raise InputError(f"{path}: no waypoint; not a mission")
+    if items[0].action != "takeoff":  # the vehicle starts at home
+        items.insert(0, MissionItem("takeoff", lat0, lon0, 0.0))
+    stats = {"format": fmt, "source": str(path), "home_declared": bool(home_declared), "interval_photos": int(interval)}
+    return Mission(zone, flight, items, "egm96" if absolute else "relative", (lat0, lon0, h_home), float(speed),
+                   stats=stats, vertical_datum="egm96" if absolute else None)
 
 
 def _ids_from_path(path) -> tuple[int, int]:
@@ -463,23 +646,35 @@ def _ids_from_path(path) -> tuple[int, int]:
 
 
 def read_plan_mission(path) -> Mission:
-    """A ``.plan`` file back into the mission model (zone/flight ids from ``zone_<k>/flight_<j>``)."""
-    try:
-        with open(os.fspath(path), encoding="utf-8") as fh:
-            home = json.load(fh)["mission"]["plannedHomePosition"]
-    except (OSError, ValueError, KeyError, TypeError) as exc:
-        raise InputError(f"cannot read QGC plan {path}: {exc}") from None
-    m = _mission_from_raw(read_plan(path), tuple(home), path, *_ids_from_path(path))
-    return m
+    """A ``.plan`` file back into the mission model (zone/flight ids from ``zone_<k>/flight_<j>``).
+
+    Items as :func:`read_plan` gives them, read as :func:`_mission_from_raw` says; home is
+    ``plannedHomePosition`` [lat, lon, AMSL]; the speed ``hoverSpeed`` (``cruiseSpeed`` for
+    fixed wings).
+    """
+    data = _plan_document(path)
+    m = data["mission"]
+    home = m.get("plannedHomePosition")
+    declared = isinstance(home, list) and len(home) == 3 and all(isinstance(v, (int, float)) for v in home)
+    if not declared:
+        raise InputError(f"{path}: plannedHomePosition is not [lat, lon, AMSL]; save the plan again from QGroundControl")
+    fixed_wing = m.get("vehicleType") == mavlink.MAV_TYPE_FIXED_WING
+    speed = m.get("cruiseSpeed" if fixed_wing else "hoverSpeed") or m.get("cruiseSpeed") or DEFAULT_SPEED_M_S
+    if not isinstance(speed, (int, float)) or not speed > 0:
+        speed = DEFAULT_SPEED_M_S
+    return _mission_from_raw(read_plan(path), tuple(home), path, *_ids_from_path(path), firmware=m.get("firmwareType"),
+                             speed=float(speed), fmt="plan", home_declared=True)
 
 
 def read_wpl_mission(path) -> Mission:
-    """A ``QGC WPL 110`` file back into the mission model (line 0 is home)."""
+    """A ``QGC WPL 110`` file back into the mission model (line 0 is home; same semantics as
+    :func:`_mission_from_raw`, at :data:`DEFAULT_SPEED_M_S` until a ``DO_CHANGE_SPEED``)."""
     rows = read_wpl(path, include_home=True)
     if not rows:
         raise InputError(f"{path}: no waypoints")
     h = rows[0]
-    return _mission_from_raw(rows[1:], (h["lat"], h["lon"], h["alt"]), path, *_ids_from_path(path))
+    return _mission_from_raw(rows[1:], (h["lat"], h["lon"], h["alt"]), path, *_ids_from_path(path),
+                             fmt="wpl", home_declared=True)
 
 
 # -- validation -----------------------------------------------------------------------------
