@@ -44,7 +44,7 @@ import xml.etree.ElementTree as ET
 from ..errors import InputError, OutputError
 from .model import ACTIONS, HEIGHT_REFS, Mission, MissionItem
 
-__all__ = ["KML_NS", "kml_document", "write_kml", "read_kml"]
+__all__ = ["KML_NS", "kml_document", "write_kml", "read_kml", "read_foreign_kml"]
 
 KML_NS = "http://www.opengis.net/kml/2.2"
 _K = "{" + KML_NS + "}"
@@ -409,21 +409,148 @@ def _mission(folder: ET.Element, path) -> Mission:
                    takeoff_geoid_n=meta.opt("takeoff_geoid_n"))
 
 
-def read_kml(path) -> list[Mission]:
-    """The missions of a KML file written by :func:`write_kml`, in file order.
+def read_kml(path, data: bytes | None = None) -> list[Mission]:
+    """The missions of a KML file, in file order: ours (:func:`write_kml`) or a foreign one.
 
-    Positions and altitudes come from the Point geometries (an edited point moves its waypoint);
-    everything else from the ExtendedData.  Heights are restored above the take-off ground.
+    Ours (folders with ``ExtendedData`` ``ovp_kml``): positions and altitudes come from the Point
+    geometries (an edited point moves its waypoint); everything else from the ExtendedData.
+    Heights are restored above the take-off ground.  Any other KML is read by
+    :func:`read_foreign_kml`.  The XML goes through :func:`~.safe.parse_xml` (no DTD or entity);
+    ``data`` are the file's bytes when already read (a KMZ's ``doc.kml``).
     """
-    try:
-        root = ET.parse(os.fspath(path)).getroot()
-    except OSError as exc:
-        raise InputError(f"cannot read KML file {path}: {exc.strerror}") from None
-    except ET.ParseError as exc:
-        raise InputError(f"KML file {path} is not well-formed XML: {exc}") from None
-    if root.tag != _K + "kml":
+    from .safe import parse_xml, read_limited
+
+    root = parse_xml(read_limited(path) if data is None else data, f"KML file {path}")
+    if root.tag.rsplit("}", 1)[-1] != "kml":
         raise InputError(f"{path}: the root element is {root.tag!r}, not KML 2.2 <kml xmlns=\"{KML_NS}\">")
+    if root.tag != _K + "kml":
+        return [read_foreign_kml(path, root)]
     folders = [f for f in root.iter(_K + "Folder") if "ovp_kml" in _data(f)]
     if not folders:
-        raise InputError(f"{path}: no OVP Planner mission folders; read only KML written by OVP Planner")
-    return [_mission(f, path) for f in folders]
+        return [read_foreign_kml(path, root)]
+    out = [_mission(f, path) for f in folders]
+    for m in out:
+        m.stats.update({"format": "kml", "source": str(path), "home_declared": True, "interval_photos": 0})
+    return out
+
+
+# -- foreign KML ------------------------------------------------------------------------------
+def _loc(e: ET.Element) -> str:
+    return e.tag.rsplit("}", 1)[-1]
+
+
+def _sub_local(e: ET.Element | None, name: str) -> ET.Element | None:
+    return None if e is None else next((c for c in e if _loc(c) == name), None)
+
+
+def _sub_text(e: ET.Element | None, name: str) -> str | None:
+    c = _sub_local(e, name)
+    return None if c is None or c.text is None else c.text.strip()
+
+
+def _sub_num(e: ET.Element | None, name: str, path) -> float | None:
+    s = _sub_text(e, name)
+    if s in (None, ""):
+        return None
+    try:
+        v = float(s)
+    except ValueError:
+        raise InputError(f"{path}: <{name}> {s!r} is not a number") from None
+    if not math.isfinite(v):
+        raise InputError(f"{path}: <{name}> {s!r} is not finite")
+    return v
+
+
+def _marked_photo(pm: ET.Element) -> bool:
+    """ExtendedData ``Data``/``SimpleData`` named photo (true/1) or action (view/photo)."""
+    for d in pm.iter():
+        if _loc(d) not in ("Data", "SimpleData"):
+            continue
+        name = (d.get("name") or "").lower()
+        value = (_sub_text(d, "value") if _loc(d) == "Data" else (d.text or "").strip()) or ""
+        if name == "photo" and value.lower() in ("true", "1", "yes") or name == "action" and value.lower() in ("view", "photo"):
+            return True
+    return False
+
+
+def _coords(e: ET.Element, path, where: str) -> list[tuple[float, float, float]]:
+    text = _sub_text(e, "coordinates") or ""
+    out = []
+    for tok in text.split():
+        parts = tok.split(",")
+        try:
+            v = [float(x) for x in parts]
+        except ValueError:
+            raise InputError(f"{path}: {where}: coordinates {tok!r} are not 'lon,lat[,alt]'") from None
+        if len(v) not in (2, 3) or not all(math.isfinite(x) for x in v):
+            raise InputError(f"{path}: {where}: coordinates {tok!r} are not 'lon,lat[,alt]'")
+        out.append((v[0], v[1], v[2] if len(v) == 3 else 0.0))
+    if not out:
+        raise InputError(f"{path}: {where} has no coordinates")
+    return out
+
+
+def _mode(e: ET.Element | None) -> str:
+    return _sub_text(e, "altitudeMode") or "clampToGround"
+
+
+def read_foreign_kml(path, root: ET.Element) -> Mission:
+    """One :class:`Mission` from a KML another tool wrote (Google Earth, Litchi-like exports).
+
+    Read, in document order:
+
+    * every ``Placemark`` with a ``Point`` is a waypoint; it is a photo (``view``) when it has a
+      ``Camera`` or ``LookAt`` with a ``heading`` or ``tilt`` (heading clockwise from north,
+      gimbal pitch = tilt − 90: tilt 0 looks straight down), or when its ``ExtendedData`` marks
+      it (``photo`` = true/1, or ``action`` = view/photo); other Points are ``transit``;
+    * a ``Placemark`` with a ``Camera`` and no ``Point`` is a photo at the Camera's position;
+    * only when there is no such placemark, the vertices of the ``LineString`` paths are
+      ``transit`` waypoints (a path alone has no photos).
+
+    Heights: ``relativeToGround`` altitudes are read as heights above the take-off ground (the
+    ground is taken as flat); ``absolute`` altitudes as EGM96 heights above sea level (the mission's
+    take-off ground is then 0 m, ``vertical_datum`` egm96); ``clampToGround`` (KML's default) is
+    on the ground.  A file mixing relative and absolute altitudes is refused.  The take-off is the
+    first waypoint's position (``stats["home_declared"]`` False); there is no landing item.
+    """
+    rows = []  # (lon, lat, alt, mode, heading, pitch, photo)
+    for pm in (e for e in root.iter() if _loc(e) == "Placemark"):
+        pt = _sub_local(pm, "Point")
+        view = _sub_local(pm, "Camera")
+        if view is None:
+            view = _sub_local(pm, "LookAt")
+        heading = _sub_num(view, "heading", path)
+        tilt = _sub_num(view, "tilt", path)
+        photo = (heading is not None or tilt is not None) or _marked_photo(pm)
+        pitch = None if tilt is None else tilt - 90.0
+        if pt is not None:
+            lon, lat, alt = _coords(pt, path, "a Point")[0]
+            rows.append((lon, lat, alt, _mode(pt), heading, pitch, photo))
+        elif view is not None and _loc(view) == "Camera" and photo:
+            lon, lat, alt = (_sub_num(view, k, path) for k in ("longitude", "latitude", "altitude"))
+            if lon is None or lat is None:
+                raise InputError(f"{path}: a Camera without longitude/latitude")
+            rows.append((lon, lat, alt or 0.0, _mode(view), heading, pitch, True))
+    if not rows:
+        for line in (e for e in root.iter() if _loc(e) == "LineString"):
+            rows += [(lo, la, a, _mode(line), None, None, False) for lo, la, a in _coords(line, path, "a LineString")]
+    if not rows:
+        raise InputError(f"{path}: no OVP Planner mission folders, no Point placemark and no LineString path; not a mission KML")
+    modes = {"relative" if r[3] in ("relativeToGround", "relativeToSeaFloor", "clampToGround", "clampToSeaFloor")
+             else "absolute" if r[3] == "absolute" else r[3] for r in rows}
+    unknown = modes - {"relative", "absolute"}
+    if unknown:
+        raise InputError(f"{path}: altitudeMode {sorted(unknown)[0]!r} is not read (relativeToGround, absolute, clampToGround)")
+    if len(modes) > 1:
+        raise InputError(f"{path}: mixes relativeToGround and absolute altitudes; give the waypoints in one altitude mode")
+    absolute = modes == {"absolute"}
+    items = [MissionItem("takeoff", rows[0][1], rows[0][0], 0.0)]
+    for lon, lat, alt, mode, heading, pitch, photo in rows:
+        h = 0.0 if mode.startswith("clampTo") else float(alt)
+        items.append(MissionItem("view" if photo else "transit", lat, lon, h,
+                                 None if heading is None or not photo else heading % 360.0,
+                                 pitch if photo else None, photo))
+    zone, flight = 0, 0
+    return Mission(zone, flight, items, "egm96" if absolute else "relative", (rows[0][1], rows[0][0], 0.0),
+                   stats={"format": "kml", "source": str(path), "home_declared": False, "interval_photos": 0},
+                   vertical_datum="egm96" if absolute else None)
