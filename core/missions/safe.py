@@ -83,14 +83,14 @@ def _unsafe_name(name: str) -> bool:
     return n.startswith("/") or re.match(r"^[A-Za-z]:", n) is not None or ".." in n.split("/")
 
 
-def open_kmz(path, limit: int = MAX_KMZ_BYTES) -> dict[str, bytes]:
+def open_kmz(path, limit: int | None = None) -> dict[str, bytes]:
     """The entries of the KMZ (ZIP) ``path`` as ``name -> bytes``, read into memory only.
 
     Parameters
     ----------
     path : path-like
-    limit : int
-        most uncompressed bytes of all entries together (default :data:`MAX_KMZ_BYTES`)
+    limit : int or None
+        most uncompressed bytes of all entries together (None: :data:`MAX_KMZ_BYTES`)
 
     Raises
     ------
@@ -98,6 +98,7 @@ def open_kmz(path, limit: int = MAX_KMZ_BYTES) -> dict[str, bytes]:
         not a ZIP; an entry name that is absolute or contains ``..``; more than ``limit``
         uncompressed bytes, declared or actually read
     """
+    limit = MAX_KMZ_BYTES if limit is None else int(limit)
     try:
         with zipfile.ZipFile(os.fspath(path)) as zf:
             infos = [i for i in zf.infolist() if not i.is_dir()]
