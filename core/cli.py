@@ -722,6 +722,7 @@ def build_parser() -> argparse.ArgumentParser:
     add_flight_arguments(pl)
     add_output_arguments(pl)
     pl.set_defaults(func=cmd_plan)
+    __import__(f"{__package__}.cli_baseline", fromlist=["add_parser"]).add_parser(sub)
 
     s = sub.add_parser(
         "sample", help="write the embedded sample campus",

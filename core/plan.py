@@ -70,6 +70,9 @@ class FlightPlanOptions:
     #: border needs margin, one in the corner of two borders up to 1.41 x margin); a view that
     #: no zone's area takes within it gets a second search of its own zone's within twice that
     max_view_shift: float | None = None
+    #: fly each sub-zone's views in the order given (a lawn-mower grid's lines, ``ovp
+    #: baseline``) instead of clusters and tours
+    keep_order: bool = False
 
 
 @dataclass
@@ -311,7 +314,8 @@ def zone_flights(shared: _ZoneShared, task: _ZoneTask, progress=None):
     for k, sz in enumerate(z.subzones):
         members = task.members[task.subzone == sz.id]
         if len(members):
-            order = members[_order_subzone(pos[members], shared.direction[members], takeoff, opts)]
+            order = members if opts.keep_order else \
+                members[_order_subzone(pos[members], shared.direction[members], takeoff, opts)]
             fl = build_flights(pos, order, takeoff, zone, opts.drone, opts.flight, z.id, sz.id, next_id, area=router,
                                skipped=skipped)
             flights.extend(fl)
