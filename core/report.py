@@ -209,7 +209,8 @@ def _same_points(plans: list[PlanData]) -> bool:
     for p in plans[1:]:
         if len(p.xyz) != len(ref):
             return False
-        if len(ref) and not np.allclose(ref[key], p.xyz[np.lexsort(np.round(p.xyz, 2).T[::-1])], atol=0.02):
+        # rtol 0: projected coordinates are ~1e6 m, where a relative tolerance is metres
+        if len(ref) and not np.allclose(ref[key], p.xyz[np.lexsort(np.round(p.xyz, 2).T[::-1])], rtol=0.0, atol=0.02):
             return False
     return True
 
