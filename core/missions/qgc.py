@@ -539,7 +539,7 @@ def _mission_from_raw(raw: list[dict], home: tuple[float, float, float], path, z
         leg = math.hypot(dx, dy) if cam.flat else math.sqrt(dx * dx + dy * dy + (h - a.height) ** 2)
         if leg <= 0:
             return
-        ds = np.arange(cam.step - cam.since, leg + 1e-9, cam.step)
+        ds = np.arange(cam.step - cam.since, leg + 1e-3, cam.step)  # 1 mm: a photo due at the waypoint is kept
         if cam.count:
             ds = ds[:cam.count]
         head = cam.heading()

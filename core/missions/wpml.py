@@ -817,7 +817,7 @@ def _shots(marks: list[_Mark], headings: list[float | None], path) -> tuple[list
                 step = g.param if g.trigger == "multipleDistance" else g.param * m.speed
                 leg = float(legs[k])
                 # photo positions on this leg: where the distance since the last one reaches a step
-                ds = np.arange(step - since[gi], leg + 1e-9, step) if leg > 0 else np.zeros(0)
+                ds = np.arange(step - since[gi], leg + 1e-3, step) if leg > 0 else np.zeros(0)  # 1 mm: keep one due at the waypoint
                 head = _bearing(m.lat, m.lon, marks[k + 1].lat, marks[k + 1].lon) if headings[k] is None else headings[k]
                 for d in ds:
                     state.heading, state.gyaw = head, None
