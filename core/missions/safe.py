@@ -73,7 +73,7 @@ def read_limited(path, what=None, limit: int = MAX_FILE_BYTES) -> bytes:
     except OSError as exc:
         raise InputError(f"cannot read mission file {what}: {exc.strerror or exc}") from None
     if len(data) > limit:
-        raise InputError(f"{what}: larger than {limit // 2**20} MB; not a mission file")
+        raise InputError(f"{what}: larger than {limit / 2**20:.3g} MB; not a mission file")
     return data
 
 
@@ -108,17 +108,17 @@ def open_kmz(path, limit: int | None = None) -> dict[str, bytes]:
             declared = sum(i.file_size for i in infos)
             if declared > limit:
                 raise InputError(f"{path}: KMZ entries declare {declared / 2**20:.0f} MB uncompressed, "
-                                 f"more than the {limit // 2**20} MB limit; not a mission")
+                                 f"more than the {limit / 2**20:.3g} MB limit; not a mission")
             out: dict[str, bytes] = {}
             total = 0
             for info in infos:
                 parts = []
-                with zf.open(info) as fh:
+                with zf.open(info.filename) as fh:
                     # read in chunks and stop at the limit: the declared sizes may lie
                     while chunk := fh.read(_CHUNK):
                         total += len(chunk)
                         if total > limit:
-                            raise InputError(f"{path}: KMZ entries hold more than the {limit // 2**20} MB limit "
+                            raise InputError(f"{path}: KMZ entries hold more than the {limit / 2**20:.3g} MB limit "
                                              "uncompressed; not a mission")
                         parts.append(chunk)
                 out[info.filename] = b"".join(parts)
