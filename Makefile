@@ -4,7 +4,7 @@ PY := $(VENV)/bin/python
 OUT ?= demo_out
 export QT_QPA_PLATFORM := offscreen
 
-.PHONY: demo test test-core test-qgis lint setup setup-qgis i18n zip bench bench-city bench-greedy clean
+.PHONY: demo test test-core test-qgis lint setup setup-qgis i18n zip bench bench-city bench-greedy docs-report clean
 
 setup:
 	@tools/setup.sh
@@ -22,8 +22,10 @@ test: setup-qgis i18n lint test-core test-qgis
 lint: setup
 	$(VENV)/bin/ruff check .
 
+# As root (CI), setup-qgis installs chromium, and the report's browser test must not skip.
 test-core: setup
-	$(VENV)/bin/pytest -p no:pytest_qgis tests/core
+	@if [ "$$(id -u)" = 0 ]; then export OVP_REQUIRE_BROWSER=1; fi; \
+	  $(VENV)/bin/pytest -p no:pytest_qgis tests/core
 
 test-qgis: setup
 	@if [ "$$(id -u)" = 0 ] || $(PY) -c 'import qgis.core' 2>/dev/null; then \
@@ -47,6 +49,22 @@ bench-city: setup
 # the planner's views against a plain literal greedy and its ablations (issue 13; a few minutes)
 bench-greedy: setup
 	$(PY) bench/greedy.py
+
+# The committed example of `ovp compare` (docs/example_report/): the sample campus planned by OVP
+# at optimiser t_h 2, 3 and 4 and flown as the oblique baseline grid, all shown at t_h 3
+# (about 10 min on 2 cores).
+DOCS_TMP ?= build/docs_report
+DOCS_SITE = --footprints $(DOCS_TMP)/campus/campus.geojson --dtm $(DOCS_TMP)/campus/campus_dtm.tif --drones 2 --drone M300 -q --overwrite
+docs-report: setup
+	$(VENV)/bin/ovp sample --out $(DOCS_TMP)/campus -q --overwrite
+	for th in 2 3 4; do \
+	  $(VENV)/bin/ovp plan $(DOCS_SITE) --th $$th --out $(DOCS_TMP)/ovp_th$$th || exit 1; done
+	$(VENV)/bin/ovp baseline $(DOCS_SITE) --th 3 --out $(DOCS_TMP)/oblique
+	$(VENV)/bin/ovp compare --plans $(DOCS_TMP)/ovp_th2 $(DOCS_TMP)/ovp_th3 $(DOCS_TMP)/ovp_th4 $(DOCS_TMP)/oblique \
+	  --names "OVP:OVP t_h 2,OVP:OVP t_h 3,OVP:OVP t_h 4,oblique grid:oblique" --th 3 \
+	  --out $(DOCS_TMP)/report --overwrite
+	rm -rf docs/example_report && mkdir -p docs/example_report
+	cp -r $(DOCS_TMP)/report/report.html $(DOCS_TMP)/report/figures docs/example_report/
 
 clean:
 	rm -rf $(VENV) $(OUT) dist build *.egg-info .pytest_cache .ruff_cache

@@ -26,6 +26,10 @@ fi
 if [ "$want_qgis" = 1 ] && ! [ -x /usr/lib/qt5/bin/lrelease ] && ! command -v lrelease >/dev/null 2>&1; then
   apt_pkgs+=(qttools5-dev-tools)
 fi
+# headless browser for the `ovp compare` report test (tests/core/test_report_browser.py)
+if [ "$want_qgis" = 1 ] && ! command -v chromium >/dev/null 2>&1 && ! command -v chromium-headless-shell >/dev/null 2>&1; then
+  apt_pkgs+=(chromium)
+fi
 if [ ${#apt_pkgs[@]} -gt 0 ]; then
   if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
     echo "setup: apt-get install ${apt_pkgs[*]}" >&2
