@@ -15,7 +15,6 @@ heights, moved into the model's vertical datum with the EGM96 geoid where the da
 from __future__ import annotations
 
 import os
-import re
 from dataclasses import dataclass
 from typing import NamedTuple
 
@@ -33,8 +32,6 @@ from .viewpoints import Views, camera_axes
 __all__ = [
     "ScoreOptions",
     "Hole",
-    "MISSION_EXTENSIONS",
-    "mission_files",
     "read_mission_files",
     "mission_name",
     "views_from_missions",
@@ -49,12 +46,6 @@ __all__ = [
     "audit_missions",
     "camera_of_missions",
 ]
-
-#: mission files ``ovp evaluate`` reads, in the order one of a flight's files is preferred
-MISSION_EXTENSIONS = (".kmz", ".plan", ".waypoints", ".kml")
-#: KML files that repeat the flights of a folder (a zone's drone, the whole site)
-_AGGREGATE_KML = re.compile(r"^(zone_\d+|site)\.kml$")
-
 
 @dataclass(frozen=True)
 class ScoreOptions:
@@ -102,102 +93,17 @@ class Hole(NamedTuple):
 # reading
 
 
-def mission_files(path) -> list[str]:
-    """The mission files of ``path``: the file itself, or every mission file under a folder,
-    one file per flight (``.kmz`` before ``.plan``, ``.waypoints`` and ``.kml`` of the same
-    name), without the KML files that repeat a folder's flights (``zone_<k>.kml``, ``site.kml``)."""
-    path = os.fspath(path)
-    if os.path.isfile(path):
-        if not path.lower().endswith(MISSION_EXTENSIONS):
-            raise InputError(f"--mission {path!r} is not a mission file ({', '.join(MISSION_EXTENSIONS)}); "
-                             "give a .kmz, .plan, .waypoints or .kml file or a folder of them")
-        return [path]
-    if not os.path.isdir(path):
-        raise InputError(f"--mission {path!r} does not exist; give a mission file or a folder of them")
-    best: dict[tuple[str, str], str] = {}
-    rank = {ext: k for k, ext in enumerate(MISSION_EXTENSIONS)}
-    for root, dirs, files in os.walk(path):
-        dirs.sort()
-        for f in files:
-            stem, ext = os.path.splitext(f)
-            ext = ext.lower()
-            if ext not in rank:
-                continue
-            key = (root, stem)
-            if key not in best or rank[ext] < rank[os.path.splitext(best[key])[1].lower()]:
-                best[key] = os.path.join(root, f)
-    found = sorted(best.values())
-    single = [p for p in found if not _AGGREGATE_KML.match(os.path.basename(p))]
-    found = single or found
-    if not found:
-        raise InputError(f"--mission {path!r} holds no mission file ({', '.join(MISSION_EXTENSIONS)}); "
-                         "give the folder ovp plan wrote or a mission file")
-    return found
-
-
 def read_mission_files(path) -> list:
-    """The :class:`~.missions.model.Mission` s of a mission file or folder, with
-    ``stats["source"]`` (the file), ``stats["format"]``, ``stats["payload"]`` (camera preset
-    from the DJI enums, or None) and ``stats["home_declared"]`` (whether the file states the
-    take-off ground height ``takeoff[2]``)."""
-    try:
-        from .missions.read import read_missions
-    except ImportError:
-        read_missions = None
-    out = []
-    if read_missions is not None:
-        out = list(read_missions(path))
-        for m in out:
-            m.stats.setdefault("source", os.fspath(path))
-    else:
-        for f in mission_files(path):
-            out += _read_one(f)
+    """The :class:`~.missions.model.Mission` s of a mission file or folder
+    (:func:`~.missions.read.read_missions`: format by content, one file per flight), each with
+    ``stats["source"]``, ``stats["format"]``, ``stats["home_declared"]`` (the file states the
+    take-off point and its ground height ``takeoff[2]``) and, for DJI files, ``stats["payload"]``."""
+    from .missions.read import read_missions
+
+    out = list(read_missions(path))
     if not out:
-        raise InputError(f"--mission {os.fspath(path)!r}: no mission in it")
+        raise InputError(f"--mission {os.fspath(path)!r}: no mission in it; give a mission file or the folder ovp plan wrote")
     return out
-
-
-def _read_one(path: str) -> list:
-    """One mission file through the readers of :mod:`.missions` (until ``missions.read``)."""
-    from .missions.kml import read_kml
-    from .missions.qgc import read_plan_mission, read_wpl_mission
-    from .missions.wpml import read_kmz
-
-    ext = os.path.splitext(path)[1].lower()
-    if ext == ".kmz":
-        ms, fmt = [read_kmz(path)], "wpml"
-    elif ext == ".plan":
-        ms, fmt = [read_plan_mission(path)], "plan"
-    elif ext == ".waypoints":
-        ms, fmt = [read_wpl_mission(path)], "wpl"
-    else:
-        ms, fmt = read_kml(path), "kml"
-    payload = _kmz_payload(path) if fmt == "wpml" else None
-    for m in ms:
-        m.stats["source"] = path
-        m.stats["format"] = fmt
-        m.stats["payload"] = payload
-        # a relative KMZ states its take-off ground only with a takeOffRefPoint (then its datum is set)
-        m.stats["home_declared"] = fmt != "wpml" or m.height_ref != "relative" or m.vertical_datum is not None
-    return ms
-
-
-def _kmz_payload(path: str) -> str | None:
-    """The camera preset of a KMZ's ``payloadEnumValue``, when exactly one preset has it."""
-    import zipfile
-
-    from .missions.wpml import WPML_PAYLOADS
-
-    try:
-        with zipfile.ZipFile(path) as zf:
-            text = b"".join(zf.read(n) for n in zf.namelist() if n.endswith((".wpml", ".kml"))).decode("utf-8", "replace")
-    except (OSError, zipfile.BadZipFile):
-        return None
-    found = re.search(r"payloadEnumValue>\s*(\d+)\s*<", text)
-    if not found:
-        return None
-    names = [k for k, v in WPML_PAYLOADS.items() if v is not None and v.enum == int(found.group(1))]
-    return names[0] if len(names) == 1 else None
 
 
 def mission_name(m) -> str:
@@ -659,9 +565,11 @@ def audit_missions(site, missions, flights: list | None = None, vertical_datum: 
                 if abs(off) > opts.home_tolerance_m:
                     reasons.append(f"{name}: its home is declared at {dec:.1f} m but the site's ground there is "
                                    f"{ground + oz:.1f} m ({off:+.1f} m): its relative heights refer to another take-off point")
-        clear = bool(_column_clear(zone, t[None], opts.open_ground_height_m)[0])
+        # a file that does not say where it takes off (a foreign KML, a KMZ without
+        # takeOffRefPoint) starts at its first waypoint: no home to check there
+        clear = bool(_column_clear(zone, t[None], opts.open_ground_height_m)[0]) if declared is not None else None
         entry["home_open_ground"] = clear
-        if not clear:
+        if clear is False:
             reasons.append(f"{name}: its home is not on open ground (inside, on or within {zone.margin:g} m of a "
                            "building or another obstacle); take off from open ground")
         air = ~np.isin(np.asarray(f.kind), ("takeoff", "land"))

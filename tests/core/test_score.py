@@ -22,7 +22,6 @@ from ovp_planner.core.score import (
     coverage_holes,
     evaluate_views,
     evaluation_sample,
-    mission_files,
     mission_flights,
     mission_statistics,
     read_mission_files,
@@ -91,13 +90,12 @@ def test_evaluation_points_are_the_plans(planned, points):
     assert ev["levels"] == result.views.report["levels"]
 
 
-def test_a_folder_reads_one_file_per_flight(planned):
+def test_a_folder_reads_one_mission_per_flight(planned):
+    """ovp plan's folder holds every flight in four formats (and zone/site KMLs): each flight once."""
     out = planned[3]
-    files = mission_files(out)
-    assert all(f.endswith(".kmz") for f in files)
-    assert len(files) == len(list(out.glob("zone_*/flight_*.kmz")))
     ms = read_mission_files(out)
-    assert {m.stats["payload"] for m in ms} == {"P1"}
+    assert sorted((m.zone, m.flight) for m in ms) == sorted((f.zone, f.id) for f in planned[2].flights.flights)
+    assert {m.stats["payload"] for m in ms} == {"P1"}  # from the KMZ's payload enum
 
 
 def test_own_missions_pass_the_audit(planned):
@@ -105,11 +103,12 @@ def test_own_missions_pass_the_audit(planned):
     ms = read_mission_files(out)
     a = audit_missions(site, ms)
     assert a["ok"], a["reasons"]
-    assert all(e["home_open_ground"] for e in a["missions"])
+    # a relative KMZ over a site of unknown datum has no takeOffRefPoint: no home to check
+    assert all(e["home_open_ground"] is None for e in a["missions"])
     ms_plan = [m for f in sorted(out.glob("zone_*/flight_*.plan")) for m in read_mission_files(f)]
     a = audit_missions(site, ms_plan)
     assert a["ok"], a["reasons"]
-    assert all(abs(e["home_offset_m"]) < 0.01 for e in a["missions"])
+    assert all(abs(e["home_offset_m"]) < 0.01 and e["home_open_ground"] for e in a["missions"])
 
 
 def _plan_mission(planned):
