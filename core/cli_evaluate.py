@@ -240,6 +240,9 @@ def _write_layers(site, out, ev, views, holes, missions, flights, stats, owner, 
         hc["area_m2"].append(round(float(x.polygon.area), 1))
         for name, c in x.level_counts.items():
             hc[f"level_{name}"].append(c)
+    # typed columns: an empty holes layer keeps its schema
+    types = {"surface": object, "building": object, "z_min": float, "z_max": float, "area_m2": float}
+    hc = {k: np.asarray(v, dtype=types.get(k, np.int64)) for k, v in hc.items()}
     hgeoms = [_absolute(model, x.polygon) for x in holes]
     layers = {
         "evaluation_points": (ep.geometries, ep.columns, ep.crs_wkt),
