@@ -526,9 +526,10 @@ td.l,th.l{text-align:left}
 .lv{display:inline-block;width:.9em;height:.9em;margin-right:.3em;vertical-align:middle}
 .warn{background:#fff3cd;border:1px solid #e0c36a;padding:.5em 1em;margin:1em 0}
 .note{color:#666;font-size:.85em}
-figure{display:inline-block;margin:.5em 1em .5em 0;vertical-align:top}
+figure{display:inline-block;margin:.5em 1em .5em 0;vertical-align:top;max-width:calc(50% - 1.5em)}
+figure.wide{display:block;max-width:100%}
 figure img{max-width:100%;border:1px solid #ddd}
-figcaption{font-size:.8em;color:#444;max-width:640px}
+figcaption{font-size:.8em;color:#444}
 """
 
 # Registered in <head>, before any image starts loading: counts failed loads and script errors,
@@ -557,9 +558,10 @@ def _num(x, fmt="{:,.0f}") -> str:
     return "–" if x is None else fmt.format(x)
 
 
-def _figure(rel_cap) -> str:
+def _figure(rel_cap, wide: bool = False) -> str:
     rel, cap = rel_cap
-    return f'<figure><img src="{_esc(rel)}" alt="{_esc(cap)}"><figcaption>{_esc(cap)}</figcaption></figure>'
+    cls = ' class="wide"' if wide else ""
+    return f'<figure{cls}><img src="{_esc(rel)}" alt="{_esc(cap)}"><figcaption>{_esc(cap)}</figcaption></figure>'
 
 
 def _level_head() -> str:
@@ -686,7 +688,7 @@ def write_report(plans: list[PlanData], out_dir: str, options: ReportOptions | N
         sec.append('<p class="note">No facade point below level I in any plan (or no facade points): no elevations.</p>')
     for b in worst:
         fig = facade_elevation(plans, lvls, b, out_dir, opts)
-        sec.append(_figure(fig) if fig else f'<p class="note">Building {b}: no footprint in any buildings layer, elevation left out.</p>')
+        sec.append(_figure(fig, wide=True) if fig else f'<p class="note">Building {b}: no footprint in any buildings layer, elevation left out.</p>')
 
     sec.append("<h2>3. Zones and flights</h2>")
     for i, p in enumerate(plans):
@@ -697,7 +699,7 @@ def write_report(plans: list[PlanData], out_dir: str, options: ReportOptions | N
     sec.extend(_zones_html(p) for p in plans)
 
     sec.append("<h2>5. Histograms of h</h2>")
-    sec.append(_figure(h_histograms(plans, t_h, out_dir, opts)))
+    sec.append(_figure(h_histograms(plans, t_h, out_dir, opts), wide=True))
 
     sec.append("<h2>6. Trade-off: level I against photos</h2>")
     fig = tradeoff_curve(plans, tables, out_dir, opts, t_h)
