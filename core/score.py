@@ -367,7 +367,11 @@ def check_near_site(site, views: Views, view_mission: np.ndarray | None, names: 
             km = float(extent.distance(box)) / 1000.0
             if km == 0.0:  # above or beside it: how far its photos are from the model
                 km = float(np.median(dist[mine])) / 1000.0
-            raise InputError(f"mission {name} is {km:.1f} km from the site's extent; give the site it was planned for")
+            raise InputError(_far_message(name, km))
+
+
+def _far_message(name: str, km: float) -> str:
+    return f"mission {name} is {km:.1f} km from the site's extent; give the site it was planned for"
 
 
 def coverage_holes(points: SurfacePoints, h: np.ndarray, t_h: float, spacing: float = 1.5, model=None,
@@ -538,11 +542,15 @@ def audit_missions(site, missions, flights: list | None = None, vertical_datum: 
     opts = options or ScoreOptions()
     flights = flights if flights is not None else mission_flights(missions, site, vertical_datum, geoid)
     zone, model = site.zone, site.model
-    safety = audit_flights(zone, flights, opts.audit_step_m)
     obs = site.obstacles
     extent = obs.extent if obs is not None else model.extent
     oz = model.frame.origin[2]
     reasons, per = [], []
+    for m, f in zip(missions, flights):  # planned elsewhere: refused before sampling its paths
+        box = shapely.box(*f.path[:, :2].min(axis=0), *f.path[:, :2].max(axis=0))
+        if not box.intersects(model.extent):
+            raise InputError(_far_message(mission_name(m), float(model.extent.distance(box)) / 1000.0))
+    safety = audit_flights(zone, flights, opts.audit_step_m)
     for m, f, pf in zip(missions, flights, safety["per_flight"]):
         name = mission_name(m)
         pf["mission"] = name

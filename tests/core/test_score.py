@@ -197,6 +197,8 @@ def test_a_mission_far_from_the_site_is_refused(planned, points):
     paths = [f.path for f in mission_flights([m], site)]
     with pytest.raises(InputError, match=r"mission flight_1\.plan is 5\.\d km from the site's extent; give the site"):
         check_near_site(site, views, info["mission_of_view"], ["flight_1.plan"], D_MAX, points, paths)
+    with pytest.raises(InputError, match=r"mission flight_1\.plan is 5\.\d km from the site's extent"):
+        audit_missions(site, [m])
 
 
 def test_statistics(planned):
