@@ -105,9 +105,35 @@ _OPTIONAL_LAYERS = ("buildings", "zones", "flights", "views", "holes")
 
 def _kind_of(report: dict) -> str:
     """The family of a plan for the trade-off curve, from what its report carries."""
-    if "baseline" in report:
+    if "baseline" in report or report.get("command") == "baseline":
         return "oblique baseline"
+    if report.get("command") == "evaluate":
+        return "evaluated missions"
     return "OVP"
+
+
+def _zones_of(report: dict) -> tuple[list, str]:
+    """Per-zone statistics (Table 7) of a report, and where they come from.
+
+    ``ovp plan`` / ``baseline`` write ``zones``; ``ovp evaluate`` writes ``statistics`` with one
+    entry per mission, summed here per zone (no area: the missions do not carry it).
+    """
+    zones = report.get("zones")
+    if isinstance(zones, list) and zones:
+        return [z for z in zones if isinstance(z, dict)], "zones"
+    stats = report.get("statistics")
+    per = stats.get("per_mission") if isinstance(stats, dict) else None
+    if not isinstance(per, list) or not per:
+        return [], ""
+    by_zone: dict = {}
+    for m in (m for m in per if isinstance(m, dict)):
+        z = by_zone.setdefault(m.get("zone", 1), {"id": m.get("zone", 1), "trajectory_length_m": 0.0,
+                                                  "flights_count": 0, "planned_time_min": 0.0, "view_images": 0})
+        z["trajectory_length_m"] += float(m.get("path_length_m") or 0.0)
+        z["planned_time_min"] += float(m.get("flight_time_min") or 0.0)
+        z["view_images"] += int(m.get("photos") or 0)
+        z["flights_count"] += 1
+    return [by_zone[k] for k in sorted(by_zone, key=str)], "statistics"
 
 
 def load_plan(path: str, name: str | None = None) -> PlanData:
@@ -183,7 +209,7 @@ def load_plan(path: str, name: str | None = None) -> PlanData:
 
 def _zone_totals(report: dict) -> dict:
     """Photos, flight time, path length and images of a plan (None where its report has none)."""
-    zones = report.get("zones") if isinstance(report.get("zones"), list) else None
+    zones = _zones_of(report)[0]
     counts = report.get("counts") if isinstance(report.get("counts"), dict) else {}
 
     def zsum(key):
@@ -192,7 +218,8 @@ def _zone_totals(report: dict) -> dict:
         vals = [z.get(key) for z in zones if isinstance(z, dict) and isinstance(z.get(key), (int, float))]
         return float(sum(vals)) if vals else None
 
-    photos = counts.get("views")
+    # a baseline counts each head of a penta camera: its photos, not its stations
+    photos = counts.get("photos", counts.get("views"))
     return {
         "photos": int(photos) if isinstance(photos, (int, float)) else None,
         "flights": zsum("flights_count"),
@@ -610,10 +637,10 @@ _TABLE7 = (
 
 
 def _zones_html(plan: PlanData) -> str:
-    zones = plan.report.get("zones")
-    if not isinstance(zones, list) or not zones:
+    zones, source = _zones_of(plan.report)
+    if not zones:
         return f'<p class="note">{_esc(plan.name)}: no zones in report.json (no flights planned).</p>'
-    zones = [z for z in zones if isinstance(z, dict)]
+    note = ' <span class="note">(summed from the missions\' statistics)</span>' if source == "statistics" else ""
     head = "<tr><th class='l'>metric</th>" + "".join(f"<th>zone {_esc(z.get('id', i + 1))}</th>" for i, z in enumerate(zones)) + "<th>total</th></tr>"
     rows = []
     for label, key, fmt in _TABLE7:
@@ -621,7 +648,7 @@ def _zones_html(plan: PlanData) -> str:
         known = [v for v in vals if v is not None]
         total = sum(known) if known else None
         rows.append(f"<tr><td class='l'>{label}</td>" + "".join(f"<td>{_num(v, fmt)}</td>" for v in vals) + f"<td>{_num(total, fmt)}</td></tr>")
-    return f"<h3>{_esc(plan.name)}</h3><table>{head}{''.join(rows)}</table>"
+    return f"<h3>{_esc(plan.name)}{note}</h3><table>{head}{''.join(rows)}</table>"
 
 
 def _extent(plans) -> tuple | None:

@@ -175,3 +175,23 @@ def test_existing_out_needs_overwrite(plans, tmp_path, capsys):
     assert (out / "keep.txt").read_text() == "mine"
     assert _compare(["--plans", plans["a"], "--out", str(out), "--overwrite"], capsys)[0] == 0
     assert (out / "report.html").is_file() and not (out / "keep.txt").exists()
+
+
+def test_evaluate_folder_statistics_per_zone(tmp_path):
+    """An ``ovp evaluate`` folder has no zones, only the missions' statistics: Table 7 sums them
+    per zone, and the plan is drawn as its own family."""
+    per = [{"mission": "m1", "zone": 1, "flight": 1, "photos": 40, "path_length_m": 1000.0, "flight_time_min": 10.0},
+           {"mission": "m2", "zone": 1, "flight": 2, "photos": 30, "path_length_m": 500.25, "flight_time_min": 7.5},
+           {"mission": "m3", "zone": 2, "flight": 1, "photos": 5, "path_length_m": 100.0, "flight_time_min": 1.0}]
+    extra = {"command": "evaluate", "statistics": {"missions": 3, "photos": 75, "per_mission": per}}
+    ev = load_plan(write_plan(str(tmp_path / "ev"), flights=False, holes=True, photos=75, report_extra=extra))
+    assert ev.kind == "evaluated missions"
+    out = tmp_path / "r"
+    out.mkdir()
+    page = open(write_report([ev], str(out), ReportOptions(facade_buildings=0))).read()
+    assert "summed from the missions" in page
+    # zone 1: two missions, 1,500.25 m, 17.5 min, 70 photos; zone 2: one mission; the totals
+    assert "<td>1,500</td><td>100</td><td>1,600</td>" in page
+    assert "<td>17.5</td><td>1.0</td><td>18.5</td>" in page
+    assert "<td>70</td><td>5</td><td>75</td>" in page
+    assert "holes outlined" in page
