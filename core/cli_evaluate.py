@@ -79,23 +79,15 @@ def cmd_evaluate(a: argparse.Namespace) -> int:
     from .cli import _Bar, options_from_args, plan_options_from_args, site_from_args
     from .errors import InputError
     from .evaluate import format_level_table
-    from .io import atomic_output_dir, check_output_dir, read_footprints, write_json
+    from .io import atomic_output_dir, check_output_dir, read_footprints, write_json, write_layers
     from .missions.export import site_vertical_datum
     from .progress import Progress
     from .score import (
         ScoreOptions,
-        audit_missions,
         camera_of_missions,
-        check_near_site,
-        coverage_holes,
-        evaluate_views,
-        evaluation_sample,
-        holes_summary,
-        mission_flights,
-        mission_statistics,
         read_mission_files,
+        score_poses,
         views_from_layer,
-        views_from_missions,
     )
     from .site import build_site
 
@@ -127,69 +119,30 @@ def cmd_evaluate(a: argparse.Namespace) -> int:
         geoid = _geoid(a.geoid)
         site = build_site(inputs, options_from_args(a), Progress(bar).sub(0.0, 0.1), d)
         timings["rough_model"] = round(time.perf_counter() - t, 3)
-        model = site.model
-        t = time.perf_counter()
-        flights = None
-        if missions:
-            views, info = views_from_missions(missions, site, camera, datum, geoid)
-            flights = mission_flights(missions, site, datum, geoid)
-            names = [p["mission"] for p in info["missions"]]
-            owner, paths = info["mission_of_view"], [f.path for f in flights]
-        else:
-            views = views_from_layer(read_footprints(a.views, a.views_layer), model.frame)
-            info, names, owner, paths = {}, [os.path.basename(a.views)], None, None
-        points = evaluation_sample(site, vopts.evaluation_spacing, vopts.seed, vopts.ground_margin)
-        check_near_site(site, views, owner, names, d_max, points, paths, sopts)
-        timings["read_poses"] = round(time.perf_counter() - t, 3)
-        t = time.perf_counter()
-        ev = evaluate_views(site, views, camera, vopts.t_h, d_max, points=points, progress=Progress(bar).sub(0.1, 0.9))
-        timings["evaluate"] = round(time.perf_counter() - t, 3)
-        t = time.perf_counter()
-        holes = coverage_holes(points, ev["h"], vopts.t_h, vopts.evaluation_spacing, model, sopts)
-        timings["holes"] = round(time.perf_counter() - t, 3)
-        audit = stats = None
-        if missions:
-            t = time.perf_counter()
-            audit = audit_missions(site, missions, flights, datum, geoid, sopts)
-            stats = mission_statistics(missions, paths)
-            timings["audit"] = round(time.perf_counter() - t, 3)
-        else:
-            inside = int(site.zone.contains(views.position).sum())
-            audit = {"ok": inside == 0, "views_in_safe_zone": inside,
-                     "reasons": [f"{inside} views inside the safe-flying zone"] if inside else [],
-                     "note": "poses only: no paths to audit (give --mission for the flights' audit)"}
-        report = {
-            "command": "evaluate",
-            "levels": ev["levels"],
-            "levels_by_surface": ev["levels_by_surface"],
-            "t_h": ev["t_h"],
-            "d_max_m": ev["d_max_m"],
-            "camera": camera.name,
-            "camera_from": camera_from,
-            "gsd_m": round(float(camera.gsd_at(d)), 5),
-            "distance_m": round(d, 3),
-            "seed": vopts.seed,
-            "evaluation_spacing_m": vopts.evaluation_spacing,
-            "counts": {"views": len(views), "evaluation_points": len(points), "missions": len(missions),
-                       "views_without_heading": info.get("no_heading", 0), "views_without_pitch": info.get("no_pitch", 0),
-                       "views_outside_gimbal_range": info.get("outside_gimbal", 0)},
-            "statistics": stats,
-            "audit": audit,
-            "holes": holes_summary(holes, model.frame.origin[2]),
-            "sources": {"missions": [m.stats.get("source") for m in missions] if missions else None,
-                        "views": os.path.abspath(a.views) if a.views else None, "site": model.sources,
-                        "vertical_datum": datum, "geoid": getattr(geoid, "path", None)},
-            "timings_s": timings,
-        }
+        views = None
+        if not missions:
+            views = views_from_layer(read_footprints(a.views, a.views_layer), site.model.frame)
+        result = score_poses(site, camera, vopts.t_h, d_max, missions=missions or None, views=views,
+                             views_name=os.path.basename(a.views or ""), distance=d, spacing=vopts.evaluation_spacing,
+                             seed=vopts.seed, ground_margin=vopts.ground_margin, vertical_datum=datum, geoid=geoid,
+                             options=sopts, progress=Progress(bar).sub(0.1, 1.0))
+        report = result.report
+        report["camera_from"] = camera_from
+        report["timings_s"] = {**timings, **report["timings_s"]}
+        report["sources"] = {"missions": [m.stats.get("source") for m in missions] if missions else None,
+                             "views": os.path.abspath(a.views) if a.views else None, "site": site.model.sources,
+                             "vertical_datum": datum, "geoid": getattr(geoid, "path", None)}
         with atomic_output_dir(a.out, a.overwrite) as tmp:
-            _write_layers(site, tmp, ev, views, holes, missions, flights, stats, owner, names, vopts.t_h)
+            write_layers(os.path.join(tmp, "site.gpkg"),
+                         {k: (v.geometries, v.columns, v.crs_wkt) for k, v in result.layers.items()})
             write_json(os.path.join(tmp, "report.json"), report)
     finally:
         bar.close()
+    audit, stats, holes = report["audit"], report["statistics"], result.holes
     if not a.quiet:
-        lines = [f"evaluated {len(views)} views ({camera.name}, d_max {d_max:.1f} m, t_h {vopts.t_h:g}) on "
-                 f"{len(points)} evaluation points:",
-                 format_level_table({**ev["levels"], "by_group": ev["levels_by_surface"]}),
+        lines = [f"evaluated {len(result.views)} views ({camera.name}, d_max {d_max:.1f} m, t_h {vopts.t_h:g}) on "
+                 f"{len(result.points)} evaluation points:",
+                 format_level_table({**report["levels"], "by_group": report["levels_by_surface"]}),
                  f"holes below level I: {len(holes)} ({sum(x.n_points for x in holes)} points)"]
         if stats is not None:
             lines.append(f"missions: {stats['missions']}, {stats['photos']} photos, {stats['path_length_m'] / 1000:.2f} km, "
@@ -210,53 +163,3 @@ def _audit_lines(audit: dict) -> None:
         sys.stderr.write(audit_line(audit) + "\n")
     for r in audit.get("reasons", []):
         sys.stderr.write(f"ovp: unsafe: {r}\n")
-
-
-def _write_layers(site, out, ev, views, holes, missions, flights, stats, owner, names, t_h) -> None:
-    """site.gpkg: ``evaluation_points``, ``views``, ``buildings``, ``holes`` and (missions) ``flights``."""
-    import numpy as np
-    import shapely
-
-    from .io import write_layers
-    from .planviews import points_layer, views_layer
-    from .site import _absolute, buildings_layer
-
-    model = site.model
-    crs = model.frame.crs.to_wkt()
-    ep = points_layer(model, ev["points"], ev["h"], t_h, xyz=True)
-    vl = views_layer(model, views, xyz=True)
-    vl.columns["mission"] = np.asarray([names[i] for i in owner] if owner is not None else [names[0]] * len(views),
-                                       dtype=object)
-    bl = buildings_layer(model)
-    oz = model.frame.origin[2]
-    hc = {"surface": [], "points": [], "z_min": [], "z_max": [], "building": [], "area_m2": [],
-          **{f"level_{name}": [] for name in ("I", "II", "III", "IV", "V", "VI")}}
-    for x in holes:
-        hc["surface"].append(x.surface)
-        hc["points"].append(x.n_points)
-        hc["z_min"].append(round(x.z_min + oz, 3))
-        hc["z_max"].append(round(x.z_max + oz, 3))
-        hc["building"].append(model.buildings[x.building].id if x.building >= 0 else "")
-        hc["area_m2"].append(round(float(x.polygon.area), 1))
-        for name, c in x.level_counts.items():
-            hc[f"level_{name}"].append(c)
-    # typed columns: an empty holes layer keeps its schema
-    types = {"surface": object, "building": object, "z_min": float, "z_max": float, "area_m2": float}
-    hc = {k: np.asarray(v, dtype=types.get(k, np.int64)) for k, v in hc.items()}
-    hgeoms = [_absolute(model, x.polygon) for x in holes]
-    layers = {
-        "evaluation_points": (ep.geometries, ep.columns, ep.crs_wkt),
-        "views": (vl.geometries, vl.columns, vl.crs_wkt),
-        "buildings": (bl.geometries, bl.columns, bl.crs_wkt),
-        "holes": (hgeoms if hgeoms else np.asarray([], dtype=object), hc, crs),
-    }
-    if flights:
-        o = np.asarray(model.frame.origin, dtype=float)
-        fg = [shapely.LineString(np.asarray(f.path, dtype=float) + o) for f in flights]
-        per = stats["per_mission"]
-        fc = {"mission": [p["mission"] for p in per], "format": [m.stats.get("format") for m in missions],
-              "zone": [int(m.zone) for m in missions], "flight": [int(m.flight) for m in missions],
-              "drone": [m.drone_name for m in missions], "length_m": [p["path_length_m"] for p in per],
-              "time_min": [p["flight_time_min"] for p in per], "views": [p["photos"] for p in per]}
-        layers["flights"] = (fg, fc, crs)
-    write_layers(os.path.join(out, "site.gpkg"), layers)

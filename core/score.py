@@ -45,6 +45,9 @@ __all__ = [
     "mission_statistics",
     "audit_missions",
     "camera_of_missions",
+    "Evaluation",
+    "score_poses",
+    "evaluation_layers",
 ]
 
 @dataclass(frozen=True)
@@ -601,3 +604,148 @@ def audit_missions(site, missions, flights: list | None = None, vertical_datum: 
     safety["home_tolerance_m"] = opts.home_tolerance_m
     return safety
 
+
+
+@dataclass
+class Evaluation:
+    """What :func:`score_poses` measured: the report and the layers to write.
+
+    Attributes
+    ----------
+    report : dict
+        ``levels``, ``levels_by_surface``, ``counts``, ``statistics``, ``audit``, ``holes``, ...
+        (``ovp evaluate``'s report.json, less the front-end's ``sources`` and timings)
+    layers : dict of str to Layer
+        ``evaluation_points``, ``views``, ``buildings``, ``holes`` and, for missions, ``flights``
+    """
+
+    report: dict
+    layers: dict
+    views: Views
+    holes: list
+    points: SurfacePoints
+    h: np.ndarray
+
+
+def score_poses(site, camera, t_h: float, d_max: float, *, missions=None, views: Views | None = None,
+                views_name: str = "views", distance: float | None = None, spacing: float = 1.5, seed: int = 0,
+                ground_margin: float = 20.0, vertical_datum: str | None = None, geoid=None,
+                options: ScoreOptions | None = None, progress=None) -> Evaluation:
+    """Score ``missions`` (a list of :class:`~.missions.model.Mission`) or ``views`` against
+    ``site``: levels on the independent evaluation points (the same as ``ovp plan``'s for the same
+    ``seed`` and ``spacing``), holes, and for missions their statistics and safety audit.
+
+    One of ``missions`` and ``views`` is given.  ``camera`` is the one the photos were taken with
+    (:func:`camera_of_missions`).  Raises :class:`InputError` for poses far from the site
+    (:func:`check_near_site`); an unsafe mission is not an error: ``report["audit"]["ok"]`` is False.
+    """
+    import time
+
+    from .progress import as_progress
+
+    if (missions is None) == (views is None):
+        raise InputError("score either mission files or a views layer, not both or neither")
+    prog = as_progress(progress)
+    sopts = options or ScoreOptions()
+    timings: dict[str, float] = {}
+    t = time.perf_counter()
+    flights = info = owner = paths = None
+    if missions is not None:
+        views, info = views_from_missions(missions, site, camera, vertical_datum, geoid)
+        flights = mission_flights(missions, site, vertical_datum, geoid)
+        names = [p["mission"] for p in info["missions"]]
+        owner, paths = info["mission_of_view"], [f.path for f in flights]
+    else:
+        info, names = {}, [views_name]
+    points = evaluation_sample(site, spacing, seed, ground_margin)
+    check_near_site(site, views, owner, names, d_max, points, paths, sopts)
+    timings["read_poses"] = round(time.perf_counter() - t, 3)
+    t = time.perf_counter()
+    ev = evaluate_views(site, views, camera, t_h, d_max, points=points, progress=prog.sub(0.0, 0.9))
+    timings["evaluate"] = round(time.perf_counter() - t, 3)
+    t = time.perf_counter()
+    holes = coverage_holes(points, ev["h"], t_h, spacing, site.model, sopts)
+    timings["holes"] = round(time.perf_counter() - t, 3)
+    stats = None
+    if missions is not None:
+        t = time.perf_counter()
+        audit = audit_missions(site, missions, flights, vertical_datum, geoid, sopts)
+        stats = mission_statistics(missions, paths)
+        timings["audit"] = round(time.perf_counter() - t, 3)
+    else:
+        inside = int(site.zone.contains(views.position).sum())
+        audit = {"ok": inside == 0, "views_in_safe_zone": inside,
+                 "reasons": [f"{inside} views inside the safe-flying zone"] if inside else [],
+                 "note": "poses only: no paths to audit (give the missions for the flights' audit)"}
+    d = float(distance) if distance is not None else float(d_max) / 2.0
+    report = {
+        "command": "evaluate",
+        "levels": ev["levels"],
+        "levels_by_surface": ev["levels_by_surface"],
+        "t_h": ev["t_h"],
+        "d_max_m": ev["d_max_m"],
+        "camera": camera.name,
+        "gsd_m": round(float(camera.gsd_at(d)), 5),
+        "distance_m": round(d, 3),
+        "seed": seed,
+        "evaluation_spacing_m": spacing,
+        "counts": {"views": len(views), "evaluation_points": len(points),
+                   "missions": len(missions) if missions is not None else 0,
+                   "views_without_heading": info.get("no_heading", 0), "views_without_pitch": info.get("no_pitch", 0),
+                   "views_outside_gimbal_range": info.get("outside_gimbal", 0)},
+        "statistics": stats,
+        "audit": audit,
+        "holes": holes_summary(holes, site.model.frame.origin[2]),
+        "timings_s": timings,
+    }
+    layers = evaluation_layers(site, ev, views, holes, missions, flights, stats, owner, names, t_h)
+    prog(1.0)
+    return Evaluation(report, layers, views, holes, points, ev["h"])
+
+
+def evaluation_layers(site, ev, views, holes, missions, flights, stats, owner, names, t_h) -> dict:
+    """``evaluation_points``, ``views`` (with the ``mission`` of each photo), ``buildings``,
+    ``holes`` and, for missions, ``flights``: the layer names of ``ovp plan`` where they apply."""
+    import shapely
+
+    from .planviews import points_layer, views_layer
+    from .site import Layer, _absolute, buildings_layer
+
+    model = site.model
+    crs = model.frame.crs.to_wkt()
+    ep = points_layer(model, ev["points"], ev["h"], t_h, xyz=True)
+    vl = views_layer(model, views, xyz=True)
+    vl.columns["mission"] = np.asarray([names[i] for i in owner] if owner is not None else [names[0]] * len(views),
+                                       dtype=object)
+    oz = model.frame.origin[2]
+    hc: dict[str, list] = {"surface": [], "points": [], "z_min": [], "z_max": [], "building": [], "area_m2": [],
+                           **{f"level_{name}": [] for name in ("I", "II", "III", "IV", "V", "VI")}}
+    for x in holes:
+        hc["surface"].append(x.surface)
+        hc["points"].append(x.n_points)
+        hc["z_min"].append(round(x.z_min + oz, 3))
+        hc["z_max"].append(round(x.z_max + oz, 3))
+        hc["building"].append(model.buildings[x.building].id if x.building >= 0 else "")
+        hc["area_m2"].append(round(float(x.polygon.area), 1))
+        for name, c in x.level_counts.items():
+            hc[f"level_{name}"].append(c)
+    # typed columns: an empty holes layer keeps its schema
+    types = {"surface": object, "building": object, "z_min": float, "z_max": float, "area_m2": float}
+    hcols = {k: np.asarray(v, dtype=types.get(k, np.int64)) for k, v in hc.items()}
+    hgeoms = [_absolute(model, x.polygon) for x in holes]
+    layers = {
+        "evaluation_points": ep,
+        "views": vl,
+        "buildings": buildings_layer(model),
+        "holes": Layer(hgeoms if hgeoms else np.asarray([], dtype=object), hcols, crs),
+    }
+    if flights:
+        o = np.asarray(model.frame.origin, dtype=float)
+        fg = [shapely.LineString(np.asarray(f.path, dtype=float) + o) for f in flights]
+        per = stats["per_mission"]
+        fc = {"mission": [p["mission"] for p in per], "format": [m.stats.get("format") for m in missions],
+              "zone": [int(m.zone) for m in missions], "flight": [int(m.flight) for m in missions],
+              "drone": [m.drone_name for m in missions], "length_m": [p["path_length_m"] for p in per],
+              "time_min": [p["flight_time_min"] for p in per], "views": [p["photos"] for p in per]}
+        layers["flights"] = Layer(fg, fc, crs)
+    return layers
