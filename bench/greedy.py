@@ -227,8 +227,12 @@ def _planner_runs():
         "no tilting": lambda o: replace(o, views=replace(o.views, tilts_deg=())),
         "no tilt, d only": lambda o: replace(o, views=replace(o.views, tilts_deg=(), distance_factors=(1.0,))),
         "ground cp 2 m": lambda o: replace(o, ground_constraint_spacing=None),
+        "ground cp 3 m": lambda o: replace(o, ground_constraint_spacing=3.0),
+        "ground cp 4 m": lambda o: replace(o, ground_constraint_spacing=4.0),
         "no ground cp": lambda o: replace(o, ground_constraint_spacing=1e6),
         "no step 2": lambda o: opt(o, substitute=False),
+        "one pass (rounds 0)": lambda o: opt(o, rounds=0),
+        "rounds 4": lambda o: opt(o, rounds=4),
         "plain inputs": lambda o: replace(opt(o, substitute=False), ground_constraint_spacing=None,
                                           views=replace(o.views, tilts_deg=(), distance_factors=(1.0,))),
     }

@@ -102,6 +102,8 @@ def add_view_arguments(p: argparse.ArgumentParser) -> None:
     v.add_argument("--ground-margin", type=float, default=20.0, metavar="M", help="sample ground within this distance of buildings (default 20)")
     v.add_argument("--max-agl", type=float, default=200.0, metavar="M", help="highest view above the ground (default 200)")
     v.add_argument("--no-substitution", action="store_true", help="skip the optimiser's step 2")
+    v.add_argument("--optimize-rounds", type=int, default=2, metavar="N",
+                   help="run step 1 again after step 2, then step 2, up to N times (default 2; 0 = one pass)")
     e = p.add_argument_group("zones in parallel (Dask distributed, the 'dask' extra)")
     e.add_argument("--workers", type=int, metavar="N",
                    help="Dask worker processes for the zones (default: a local cluster of one per core when Dask is "
@@ -291,7 +293,7 @@ def plan_options_from_args(a: argparse.Namespace):
         max_memory_gb=a.memory_budget,
         halo=a.zone_halo,
         views=ViewOptions(max_agl=a.max_agl),
-        optimize=OptimizeOptions(substitute=not a.no_substitution),
+        optimize=OptimizeOptions(substitute=not a.no_substitution, rounds=a.optimize_rounds),
     )
 
 

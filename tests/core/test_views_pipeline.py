@@ -160,9 +160,30 @@ def test_step2_raises_H_and_keeps_constraints(plan):
     res = plan.result
     guard = ~res.excluded
     assert np.all(res.h[guard] > plan.params.t_h)
-    assert res.stats["views"] == int(res.step1.sum())  # substitution keeps the count
+    # a substitution keeps the count; the rounds of step 1 after it only remove views
+    assert res.stats["views"] == int(res.active.sum()) <= int(res.step1.sum())
+    assert res.stats["views"] == int(res.step1.sum()) - res.stats["removed_in_rounds"]
     assert res.stats["H_gain"] >= 0
     assert res.stats["excluded_points"] == int(res.excluded.sum())
+
+
+def test_rounds_remove_views_the_single_pass_keeps(site, plan):
+    """Step 1 again after step 2 (OptimizeOptions.rounds) ends with fewer views than the paper's
+    single pass, every constraint point still above t_h, and step 2 last (its views substituted)."""
+    from ovp_planner.core.optimize import OptimizeOptions
+
+    vis = compute_visibility(plan.initial, plan.constraint, camera_preset("P1"), plan.params.d_max,
+                             Occluder(site.model.vertices, site.model.faces), plan.params.max_normal_angle)
+    pos, dirs = plan.initial.position, plan.initial.direction
+    one = optimize_views(vis, plan.params, pos, dirs, OptimizeOptions(rounds=0))
+    more = optimize_views(vis, plan.params, pos, dirs, OptimizeOptions(rounds=3))
+    np.testing.assert_array_equal(one.step1, more.step1)
+    assert more.stats["rounds"] >= 1 and more.stats["removed_in_rounds"] > 0
+    assert more.active.sum() < one.active.sum() == one.step1.sum()
+    h = point_h(vis, more.active, plan.params)
+    guard = ~more.excluded
+    np.testing.assert_allclose(h, more.h, atol=1e-6)
+    assert np.all(h[guard] > plan.params.t_h)
 
 
 def test_plan_report_and_levels(plan):
