@@ -11,6 +11,8 @@ SOURCES = ../ovp_plugin/plugin.py \
           ../processing/algorithms/zones.py \
           ../processing/algorithms/trajectories.py \
           ../processing/algorithms/exportmissions.py \
-          ../processing/algorithms/fullpipeline.py
+          ../processing/algorithms/fullpipeline.py \
+          ../processing/algorithms/evaluate.py \
+          ../processing/algorithms/compare.py
 
 TRANSLATIONS = ovp_planner_zh_CN.ts

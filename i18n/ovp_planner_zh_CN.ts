@@ -2,6 +2,197 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
 <context>
+    <name>CompareAlgorithm</name>
+    <message>
+        <location filename="../processing/algorithms/compare.py" line="36"/>
+        <source>Compare plans (HTML report)</source>
+        <translation>比较方案（HTML 报告）</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/compare.py" line="39"/>
+        <source>Evaluation</source>
+        <translation>评估</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/compare.py" line="49"/>
+        <source>Compares two or more plans in one report that opens offline in a browser: the reconstructability levels I-VI (the paper&apos;s Table 2) side by side, overall and by roof, facade, ground and elevated object, recomputed from each plan&apos;s h at one reference TH (empty: the first plan&apos;s); level maps of the evaluation points and facade elevations of the weakest buildings; the zone and flight map; the statistics per zone (Table 7); histograms of h; and level I against the photo count.
+
+PLANS: the report.json of each plan&apos;s output folder (from ovp plan, ovp baseline, ovp evaluate or ovp demo: the folder also holds site.gpkg). NAMES: one label per plan, comma-separated (KIND:LABEL groups plans into one line of the trade-off curve).
+
+OUTPUT: the folder of report.html and its figures (replaced when it exists).</source>
+        <translation>在一份可离线用浏览器打开的报告中比较两个或更多方案：并列给出可重建性等级 I-VI（论文表 2），包括总体以及按屋顶、立面、地面和高出地面的物体分类的结果，均按同一个参考 TH（留空：取第一个方案的 TH）由各方案的 h 重新计算；评估点的等级分布图以及最薄弱建筑的立面展开图；分区与航线图；各分区统计（表 7）；h 的直方图；以及 I 级比例与照片数量的关系。
+
+PLANS：每个方案输出文件夹中的 report.json（来自 ovp plan、ovp baseline、ovp evaluate 或 ovp demo；该文件夹中还须有 site.gpkg）。NAMES：每个方案一个标签，以逗号分隔（KIND:LABEL 将方案归入权衡曲线中的同一条线）。
+
+OUTPUT：存放 report.html 及其图件的文件夹（已存在时将被替换）。</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/compare.py" line="63"/>
+        <source>Plans (report.json of each output folder)</source>
+        <translation>方案（各输出文件夹中的 report.json）</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/compare.py" line="65"/>
+        <source>Labels (comma-separated)</source>
+        <translation>标签（逗号分隔）</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/compare.py" line="67"/>
+        <source>Reference reconstructability threshold TH (empty: the first plan&apos;s)</source>
+        <translation>参考可重建性阈值 TH（留空：取第一个方案的）</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/compare.py" line="70"/>
+        <source>Report folder</source>
+        <translation>报告文件夹</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/compare.py" line="71"/>
+        <source>Comparison report</source>
+        <translation>比较报告</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/compare.py" line="74"/>
+        <source>Cancelled: no report was written.</source>
+        <translation>已取消：未写出报告。</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/compare.py" line="104"/>
+        <source>Report: {0}</source>
+        <translation>报告：{0}</translation>
+    </message>
+</context>
+<context>
+    <name>EvaluateAlgorithm</name>
+    <message>
+        <location filename="../processing/algorithms/evaluate.py" line="62"/>
+        <source>Evaluate missions or views</source>
+        <translation>评估任务或视点</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/evaluate.py" line="65"/>
+        <source>Evaluation</source>
+        <translation>评估</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/evaluate.py" line="75"/>
+        <source>Scores the photos of any mission, ours or another tool&apos;s, against the site&apos;s rough model, and checks the mission&apos;s safety before it is flown.
+
+Poses: a MISSION file (DJI WPML .kmz, also with waylines.wpml only; QGroundControl .plan, including survey items; QGC WPL 110 .waypoints; KML), a MISSION_FOLDER (such as the missions folder Export missions wrote: each flight read once), or a POSES layer of views (PointZ with heading_deg and pitch_deg, as Plan optimised views writes). Photos come from each format&apos;s own rules: gimbal pitch and heading as the format applies them, single photos and interval captures along the legs. The camera is the mission&apos;s DJI payload where the file names one, else CAMERA.
+
+Site inputs: as in Rough model and safe-flying zone. GSD or DISTANCE sets the viewing distance, DMAX the farthest distance that counts (empty: twice it), TH the reconstructability of level I; with the same SEED and evaluation point spacing the evaluation points are those of Plan optimised views, so both compare.
+
+Outputs: Evaluation points (h, level I-VI, surface), Holes (groups of points below level I: roof and ground polygons, facade strips along the footprint edge, with their heights), Photos, Flights (the missions&apos; paths) and a JSON REPORT (level tables overall and by roof, facade, ground and elevated object, photos, path length, flight time, the safety audit). The audit samples every leg every 0.5 m against the obstacle model and checks the home height against the site&apos;s ground (HOME_TOLERANCE), the home on open ground and the waypoints inside the data; an unsafe mission is reported (AUDIT_OK false, a warning per problem), not refused. A mission far from the site, an unknown file, malformed or unsafe XML (DTDs and entities are refused) or a KMZ over 100 MB stop with an error and write nothing.</source>
+        <translation>用场地的粗略模型为任意任务（本工具或其他工具生成的）的照片评分，并在飞行前检查任务的安全性。
+
+位姿：一个 MISSION 任务文件（DJI WPML .kmz，也可只含 waylines.wpml；QGroundControl .plan，包括测绘项；QGC WPL 110 .waypoints；KML），一个 MISSION_FOLDER（例如“导出任务”写出的任务文件夹：每个航次只读取一次），或一个视点图层 POSES（带 heading_deg 和 pitch_deg 的 PointZ，与“规划优化视点”的输出相同）。照片按各格式自身的规则得出：云台俯仰和航向按格式的规定生效，包括单张拍照和沿航段的间隔拍照。相机取文件中注明的 DJI 负载，否则取 CAMERA。
+
+场地输入：与“粗略模型和安全飞行区”相同。GSD 或 DISTANCE 决定观测距离，DMAX 为计入的最远距离（留空：其两倍），TH 为 I 级所需的可重建性；使用相同的 SEED 和评估点间距时，评估点与“规划优化视点”的相同，两者可以直接比较。
+
+输出：评估点（h、等级 I-VI、表面类型）、覆盖漏洞（低于 I 级的点群：屋顶和地面为多边形，立面为沿轮廓边的条带，并带高度）、照片、航线（任务的路径）以及 JSON 报告 REPORT（总体及按屋顶、立面、地面和高出地面物体分类的等级表、照片数、路径长度、飞行时间、安全审核）。审核以 0.5 m 间隔对每条航段采样并与障碍物模型比较，检查起飞点高度与场地地面的差（HOME_TOLERANCE）、起飞点是否在空旷地面上以及航点是否在数据范围内；不安全的任务会被报告（AUDIT_OK 为 false，每个问题一条警告），而不会被拒绝。远离场地的任务、未知文件、格式错误或不安全的 XML（拒绝 DTD 和实体）或超过 100 MB 的 KMZ 会报错停止，且不写出任何内容。</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/evaluate.py" line="103"/>
+        <source>Mission file</source>
+        <translation>任务文件</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/evaluate.py" line="103"/>
+        <source>Mission files (*.kmz *.kml *.plan *.waypoints *.txt)</source>
+        <translation>任务文件 (*.kmz *.kml *.plan *.waypoints *.txt)</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/evaluate.py" line="106"/>
+        <source>Folder of mission files</source>
+        <translation>任务文件所在文件夹</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/evaluate.py" line="108"/>
+        <source>Views layer (instead of missions)</source>
+        <translation>视点图层（代替任务）</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/evaluate.py" line="113"/>
+        <source>Vertical datum of the site&apos;s heights</source>
+        <translation>场地高程的垂直基准</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/evaluate.py" line="115"/>
+        <source>EGM96 geoid grid (empty: the system&apos;s)</source>
+        <translation>EGM96 大地水准面格网（留空：使用系统自带的）</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/evaluate.py" line="117"/>
+        <source>Home height tolerance (m)</source>
+        <translation>起飞点高度容差（米）</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/evaluate.py" line="123"/>
+        <source>Evaluation points</source>
+        <translation>评估点</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/evaluate.py" line="123"/>
+        <source>Coverage holes</source>
+        <translation>覆盖漏洞</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/evaluate.py" line="134"/>
+        <source>Photos</source>
+        <translation>照片</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/evaluate.py" line="123"/>
+        <source>Flights</source>
+        <translation>航线</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/evaluate.py" line="131"/>
+        <source>Report</source>
+        <translation>报告</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/evaluate.py" line="131"/>
+        <source>JSON files (*.json)</source>
+        <translation>JSON 文件 (*.json)</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/evaluate.py" line="135"/>
+        <source>Evaluation points at level I (%)</source>
+        <translation>I 级评估点（%）</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/evaluate.py" line="136"/>
+        <source>Facade points at level I (%)</source>
+        <translation>I 级立面点（%）</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/evaluate.py" line="137"/>
+        <source>Safety audit passed</source>
+        <translation>安全审核通过</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/evaluate.py" line="141"/>
+        <source>Cancelled: no outputs were written.</source>
+        <translation>已取消：未写出任何输出。</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/evaluate.py" line="169"/>
+        <source>The missions&apos; DJI payload is {0}; CAMERA is not used.</source>
+        <translation>任务的 DJI 负载为 {0}；不使用 CAMERA。</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/evaluate.py" line="202"/>
+        <source>{0} photos ({1}) on {2} evaluation points (level I: h &gt;= {3}):</source>
+        <translation>{0} 张照片（{1}），{2} 个评估点（I 级：h &gt;= {3}）：</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/evaluate.py" line="211"/>
+        <source>Unsafe: {0}</source>
+        <translation>不安全：{0}</translation>
+    </message>
+</context>
+<context>
     <name>ExportMissionsAlgorithm</name>
     <message>
         <location filename="../processing/algorithms/exportmissions.py" line="186"/>
@@ -280,7 +471,7 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
         <translation>OVP Planner：优化视角摄影测量航线规划</translation>
     </message>
     <message>
-        <location filename="../processing/provider.py" line="93"/>
+        <location filename="../processing/provider.py" line="95"/>
         <source>OVP Planner algorithms are not available: missing or unusable Python package(s) in QGIS&apos;s Python: {0}. Install them (pip) and restart QGIS.</source>
         <translation>OVP Planner 算法不可用：QGIS 的 Python 中缺少或无法使用以下 Python 包：{0}。请用 pip 安装后重启 QGIS。</translation>
     </message>
@@ -735,102 +926,102 @@ VIEWS：“规划优化视角”或“按无人机规划航线”的优化视角
 <context>
     <name>ViewParameters</name>
     <message>
-        <location filename="../processing/view_params.py" line="129"/>
+        <location filename="../processing/view_params.py" line="131"/>
         <source>Camera</source>
         <translation>相机</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="130"/>
+        <location filename="../processing/view_params.py" line="132"/>
         <source>Ground sampling distance (m per pixel)</source>
         <translation>地面采样距离（米/像素）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="131"/>
+        <location filename="../processing/view_params.py" line="133"/>
         <source>Viewing distance (m; overrides the GSD)</source>
         <translation>观测距离（米；覆盖 GSD）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="134"/>
+        <location filename="../processing/view_params.py" line="137"/>
         <source>Image overlap (between 0 and 1)</source>
         <translation>影像重叠度（0 到 1 之间）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="135"/>
+        <location filename="../processing/view_params.py" line="138"/>
         <source>Reconstructability threshold TH</source>
         <translation>可重建性阈值 TH</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="136"/>
+        <location filename="../processing/view_params.py" line="139"/>
         <source>Farthest distance that counts (m; empty: twice the viewing distance)</source>
         <translation>计入的最远距离（米；留空：观测距离的两倍）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="140"/>
+        <location filename="../processing/view_params.py" line="143"/>
         <source>Random seed</source>
         <translation>随机种子</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="142"/>
+        <location filename="../processing/view_params.py" line="156"/>
         <source>Initial view spacing (fraction of the disk size)</source>
         <translation>初始视角间距（圆盘大小的比例）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="145"/>
+        <location filename="../processing/view_params.py" line="159"/>
         <source>Constraint point spacing (m)</source>
         <translation>约束点间距（米）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="146"/>
+        <location filename="../processing/view_params.py" line="160"/>
         <source>Evaluation point spacing (m)</source>
         <translation>评估点间距（米）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="147"/>
+        <location filename="../processing/view_params.py" line="161"/>
         <source>Ground sampled around the buildings (m)</source>
         <translation>建筑周围采样的地面范围（米）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="150"/>
+        <location filename="../processing/view_params.py" line="164"/>
         <source>Highest view above the ground (m)</source>
         <translation>视角离地最大高度（米）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="151"/>
+        <location filename="../processing/view_params.py" line="165"/>
         <source>Memory budget of the run (GB; empty: 60 % of the RAM)</source>
         <translation>本次运行的内存预算（GB；留空：内存的 60 %）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="155"/>
+        <location filename="../processing/view_params.py" line="169"/>
         <source>Dask worker processes for the zones (empty: automatic; 0: in this process)</source>
         <translation>规划各分区的 Dask 工作进程数（留空：自动；0：在本进程内）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="161"/>
+        <location filename="../processing/view_params.py" line="175"/>
         <source>Substitute better neighbouring views (step 2)</source>
         <translation>替换为更好的相邻视角（第 2 步）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="170"/>
+        <location filename="../processing/view_params.py" line="189"/>
         <source>Custom camera: focal length (mm)</source>
         <translation>自定义相机：焦距（毫米）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="171"/>
+        <location filename="../processing/view_params.py" line="190"/>
         <source>Custom camera: sensor width (mm)</source>
         <translation>自定义相机：传感器宽度（毫米）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="174"/>
+        <location filename="../processing/view_params.py" line="193"/>
         <source>Custom camera: sensor height (mm)</source>
         <translation>自定义相机：传感器高度（毫米）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="177"/>
+        <location filename="../processing/view_params.py" line="196"/>
         <source>Custom camera: image width (pixels)</source>
         <translation>自定义相机：图像宽度（像素）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="181"/>
+        <location filename="../processing/view_params.py" line="200"/>
         <source>Custom camera: image height (pixels)</source>
         <translation>自定义相机：图像高度（像素）</translation>
     </message>

@@ -29,6 +29,8 @@ __all__ = [
     "NUMBER_DOUBLE",
     "NUMBER_INTEGER",
     "FILE_BEHAVIOR_FILE",
+    "FILE_BEHAVIOR_FOLDER",
+    "SOURCE_FILE",
     "FLAG_ADVANCED",
     "FLAG_OPTIONAL",
     "FAST_INSERT",
@@ -74,6 +76,10 @@ NUMBER_INTEGER = _new_or_old(
 FILE_BEHAVIOR_FILE = _new_or_old(
     Qgis, "ProcessingFileParameterBehavior", "File", QgsProcessingParameterFile.Behavior.File
 )
+FILE_BEHAVIOR_FOLDER = _new_or_old(
+    Qgis, "ProcessingFileParameterBehavior", "Folder", QgsProcessingParameterFile.Behavior.Folder
+)
+SOURCE_FILE = _new_or_old(Qgis, "ProcessingSourceType", "File", QgsProcessing.SourceType.TypeFile)
 FLAG_ADVANCED = _new_or_old(
     Qgis, "ProcessingParameterFlag", "Advanced", QgsProcessingParameterDefinition.Flag.FlagAdvanced
 )

@@ -80,6 +80,8 @@ class OvpProvider(QgsProcessingProvider):
         missing = missing_packages()
         if not missing:
             try:
+                from .algorithms.compare import CompareAlgorithm
+                from .algorithms.evaluate import EvaluateAlgorithm
                 from .algorithms.exportmissions import ExportMissionsAlgorithm
                 from .algorithms.fullpipeline import FullPipelineAlgorithm
                 from .algorithms.planflights import PlanFlightsAlgorithm
@@ -106,3 +108,5 @@ class OvpProvider(QgsProcessingProvider):
         self.addAlgorithm(TrajectoriesAlgorithm())
         self.addAlgorithm(ExportMissionsAlgorithm())
         self.addAlgorithm(FullPipelineAlgorithm())
+        self.addAlgorithm(EvaluateAlgorithm())
+        self.addAlgorithm(CompareAlgorithm())

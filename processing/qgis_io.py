@@ -662,12 +662,18 @@ CLI_FLAG_PARAMETERS: dict[str, str] = {
     "--height-ref": "HEIGHT_REF",
     "--vertical-datum": "VERTICAL_DATUM",
     "--geoid": "GEOID",
+    # evaluation and comparison
+    "--mission": "MISSION",
+    "--views": "POSES",
+    "--home-tolerance": "HOME_TOLERANCE",
+    "--plans": "PLANS",
+    "--names": "NAMES",
 }
 
 #: value placeholders the CLI's messages put after a flag ("--dsm PATH", "--mesh-origin X,Y,Z")
 _METAVARS = (
     "NAME", "PATH", "CRS", "XML", "X,Y,Z", "M", "GB", "F", "N", "T", "W,H", "MIN,MAX", "PATH|LON,LAT",
-    "M/S", "M2", "S", "MIN", "LIST", "L",
+    "M/S", "M2", "S", "MIN", "LIST", "L", "FILE|DIR", "DIR", "GPKG", "A,B,...",
 )
 _FLAG = re.compile(
     r"(?<![\w-])(--[a-z][a-z0-9-]*)"

@@ -123,21 +123,35 @@ class ViewParameters(ViewParameterNames):
         return add_number(self.alg, *args, **kwargs)
 
     # -----------------------------------------------------------------------------------------
-    def declare(self) -> None:
-        """Add the camera and view parameters to the algorithm (advanced ones flagged)."""
+    def declare(self, scoring: bool = False) -> None:
+        """Add the camera and view parameters to the algorithm (advanced ones flagged);
+        ``scoring``: only those that score given views (camera, GSD/DISTANCE, TH, DMAX, SEED,
+        the evaluation points), for ``ovp:evaluate``."""
         alg = self.alg
         add_choice(alg, self.CAMERA, self.tr("Camera"), CAMERA_CHOICES, DEFAULT_CAMERA)
         self._number(self.GSD, self.tr("Ground sampling distance (m per pixel)"), 0.01, 0.0)
         self._number(
             self.DISTANCE, self.tr("Viewing distance (m; overrides the GSD)"), None, 0.0, optional=True
         )
-        self._number(self.OVERLAP, self.tr("Image overlap (between 0 and 1)"), 0.85, 0.0)
+        if not scoring:
+            self._number(self.OVERLAP, self.tr("Image overlap (between 0 and 1)"), 0.85, 0.0)
         self._number(self.TH, self.tr("Reconstructability threshold TH"), 3.0, 0.0)
         self._number(
             self.DMAX, self.tr("Farthest distance that counts (m; empty: twice the viewing distance)"),
             None, 0.0, optional=True,
         )
         self._number(self.SEED, self.tr("Random seed"), 0, 0, integer=True)
+        if scoring:
+            advanced = [
+                self._number(self.EVALUATION_SPACING, self.tr("Evaluation point spacing (m)"), 1.5, 0.1),
+                self._number(
+                    self.GROUND_MARGIN, self.tr("Ground sampled around the buildings (m)"), 20.0, 0.0
+                ),
+            ]
+            advanced += self._custom_camera()
+            for param in advanced:
+                set_advanced(param)
+            return
         advanced = [
             self._number(
                 self.VIEW_SPACING, self.tr("Initial view spacing (fraction of the disk size)"), 0.5, 0.01
@@ -165,8 +179,13 @@ class ViewParameters(ViewParameterNames):
             )
         )
         advanced.append(alg.parameterDefinition(self.SUBSTITUTION))
+        advanced += self._custom_camera()
+        for param in advanced:
+            set_advanced(param)
+
+    def _custom_camera(self) -> list:
         p1 = CAMERAS[DEFAULT_CAMERA]
-        advanced += [
+        return [
             self._number(self.FOCAL_MM, self.tr("Custom camera: focal length (mm)"), p1.focal_mm, 0.0),
             self._number(
                 self.SENSOR_W_MM, self.tr("Custom camera: sensor width (mm)"), p1.sensor_w_mm, 0.0
@@ -183,8 +202,6 @@ class ViewParameters(ViewParameterNames):
                 integer=True,
             ),
         ]
-        for param in advanced:
-            set_advanced(param)
 
     # -----------------------------------------------------------------------------------------
     def camera(self, parameters, context):
@@ -215,6 +232,28 @@ class ViewParameters(ViewParameterNames):
         workers = self.alg.parameterAsInt(parameters, self.WORKERS, context) if text else None
         options = EngineOptions(workers=workers)
         options.check()
+        return options
+
+    def read_scoring(self, parameters, context):
+        """The core ``ViewPlanOptions`` of :meth:`declare` ``(scoring=True)``'s parameters
+        (the planning ones at their defaults: they do not score)."""
+        from ..core.planviews import ViewPlanOptions
+
+        alg = self.alg
+        distance = optional_double(alg, parameters, self.DISTANCE, context)
+        options = ViewPlanOptions(
+            camera=self.camera(parameters, context),
+            gsd=None if distance is not None else alg.parameterAsDouble(parameters, self.GSD, context),
+            distance=distance,
+            t_h=alg.parameterAsDouble(parameters, self.TH, context),
+            d_max=optional_double(alg, parameters, self.DMAX, context),
+            seed=alg.parameterAsInt(parameters, self.SEED, context),
+            evaluation_spacing=alg.parameterAsDouble(parameters, self.EVALUATION_SPACING, context),
+            ground_margin=alg.parameterAsDouble(parameters, self.GROUND_MARGIN, context),
+        )
+        options.resolved_distance()
+        if not options.t_h > 0:
+            raise InputError(f"{self.TH}: the reconstructability threshold must be > 0, got {options.t_h:g}")
         return options
 
     def read(self, parameters, context):

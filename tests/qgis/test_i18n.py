@@ -69,6 +69,7 @@ def test_ts_is_complete():
         "OvpPlugin", "OvpProvider", "SiteParameters", "ViewParameters", "RoughModelAlgorithm",
         "PlanViewsAlgorithm", "PlanFlightsAlgorithm", "FlightParameters", "MissionParameters",
         "ZonesAlgorithm", "TrajectoriesAlgorithm", "ExportMissionsAlgorithm", "FullPipelineAlgorithm",
+        "EvaluateAlgorithm", "CompareAlgorithm",
     }
     for (ctx, src), tr in msgs.items():
         assert tr is not None and (tr.text or "").strip(), f"{ctx}: {src!r} has no translation"

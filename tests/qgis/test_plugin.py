@@ -15,7 +15,8 @@ except ImportError:
 
 pytestmark = pytest.mark.qgis
 
-ALGORITHMS = ["ovp:exportmissions", "ovp:fullpipeline", "ovp:planflights", "ovp:planviews", "ovp:roughmodel", "ovp:trajectories", "ovp:zones"]
+ALGORITHMS = ["ovp:compare", "ovp:evaluate", "ovp:exportmissions", "ovp:fullpipeline", "ovp:planflights", "ovp:planviews",
+              "ovp:roughmodel", "ovp:trajectories", "ovp:zones"]
 
 
 def _registry():
