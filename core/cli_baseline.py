@@ -50,6 +50,11 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     e.add_argument("--evaluation-spacing", type=float, default=1.5, metavar="M", help="spacing of the evaluation points (default 1.5)")
     e.add_argument("--ground-margin", type=float, default=20.0, metavar="M", help="ground sampled within this distance of buildings (default 20)")
     add_flight_arguments(p)
+    # a grid is flown on the move, as grid apps fly it (the camera points the same way along a
+    # pass): no hover per photo unless asked, so the flight times compare honestly with ovp plan's
+    for act in p._actions:
+        if act.dest == "shot_time":
+            act.default, act.help = 0.0, "hover per photo (default 0: photos on the move, as grid apps fly)"
     add_output_arguments(p)
     p.set_defaults(func=cmd_baseline)
     return p
