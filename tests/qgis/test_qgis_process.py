@@ -472,3 +472,37 @@ def test_run_trajectories_then_exportmissions(qp, tiny_views, tmp_path):
     assert len(errors) == 1 and "QUAD" in errors[0], res.stderr
     assert not bad.exists() or not any(bad.rglob("*.kmz"))
     assert "Traceback" not in res.stderr
+
+
+def test_run_evaluate_missions_and_views(qp, tiny_views, tmp_path):
+    """ovp:evaluate through qgis_process (string parameters): the missions written by
+    ovp:exportmissions and the views layer they were made from score alike."""
+    wps = tmp_path / "waypoints.gpkg"
+    res = qp("run", "ovp:trajectories", "--", f"INPUT={tiny_views['site']}", "HEIGHT_FIELD=height",
+             f"VIEWS={tiny_views['views']}", "DRONE=QUAD", f"FLIGHTS={tmp_path / 'f.gpkg'}", f"WAYPOINTS={wps}")
+    assert res.returncode == 0, res.stderr
+    missions = tmp_path / "missions"
+    res = qp("run", "ovp:exportmissions", "--", f"WAYPOINTS={wps}", "FORMATS=plan", "DRONE=QUAD", f"MISSIONS={missions}")
+    assert res.returncode == 0, res.stderr
+    site = (f"INPUT={tiny_views['site']}", "HEIGHT_FIELD=height", *(p for p in FAST_VIEWS if p.split("=")[0] in
+                                                                   ("DISTANCE", "EVALUATION_SPACING", "GROUND_MARGIN")))
+    report = tmp_path / "evaluate.json"
+    res = qp("--json", "run", "ovp:evaluate", "--", *site, f"MISSION_FOLDER={missions}",
+             f"EVALUATION_POINTS={tmp_path / 'ep.gpkg'}", f"HOLES={tmp_path / 'holes.gpkg'}", f"REPORT={report}")
+    assert res.returncode == 0, res.stderr
+    from_missions = json.loads(res.stdout)["results"]
+    assert from_missions["PHOTO_COUNT"] == _count(tiny_views["views"])
+    assert from_missions["AUDIT_OK"] is True
+    assert _count(str(tmp_path / "ep.gpkg")) == json.loads(report.read_text())["counts"]["evaluation_points"]
+    res = qp("--json", "run", "ovp:evaluate", "--", *site, f"POSES={tiny_views['views']}",
+             f"EVALUATION_POINTS={tmp_path / 'ep2.gpkg'}")
+    assert res.returncode == 0, res.stderr
+    from_views = json.loads(res.stdout)["results"]
+    assert abs(from_views["LEVEL_I_PERCENT"] - from_missions["LEVEL_I_PERCENT"]) <= 0.2
+    # a file of no mission format: one error line
+    bad = tmp_path / "notes.waypoints"
+    bad.write_text("not a mission\n")
+    res = qp("run", "ovp:evaluate", "--", *site, f"MISSION={bad}")
+    assert res.returncode == 1
+    errors = [ln for ln in res.stderr.splitlines() if ln.startswith("ERROR:")]
+    assert len(errors) == 1 and "notes.waypoints" in errors[0], res.stderr
