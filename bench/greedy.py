@@ -224,15 +224,16 @@ def _planner_runs():
 
     return {
         "planner": lambda o: o,
-        "no tilting": lambda o: replace(o, views=replace(o.views, tilts_deg=())),
-        "no tilt, d only": lambda o: replace(o, views=replace(o.views, tilts_deg=(), distance_factors=(1.0,))),
-        "ground cp 2 m": lambda o: replace(o, ground_constraint_spacing=None),
+        "before (1 pass, ground 4 m)": lambda o: replace(opt(o, rounds=0), ground_constraint_spacing=4.0),
+        "one pass (rounds 0)": lambda o: opt(o, rounds=0),
+        "rounds 1": lambda o: opt(o, rounds=1),
+        "rounds 4": lambda o: opt(o, rounds=4),
+        "no step 2": lambda o: opt(o, substitute=False),
         "ground cp 3 m": lambda o: replace(o, ground_constraint_spacing=3.0),
         "ground cp 4 m": lambda o: replace(o, ground_constraint_spacing=4.0),
         "no ground cp": lambda o: replace(o, ground_constraint_spacing=1e6),
-        "no step 2": lambda o: opt(o, substitute=False),
-        "one pass (rounds 0)": lambda o: opt(o, rounds=0),
-        "rounds 4": lambda o: opt(o, rounds=4),
+        "no tilting": lambda o: replace(o, views=replace(o.views, tilts_deg=())),
+        "no tilt, d only": lambda o: replace(o, views=replace(o.views, tilts_deg=(), distance_factors=(1.0,))),
         "plain inputs": lambda o: replace(opt(o, substitute=False), ground_constraint_spacing=None,
                                           views=replace(o.views, tilts_deg=(), distance_factors=(1.0,))),
     }
@@ -287,7 +288,7 @@ def run_site(name: str, runs: list[str] | None = None, out=sys.stdout) -> list[d
 
 def table(rows: list[dict]) -> str:
     plain = {r["site"]: r["views"] for r in rows if r["run"] == "plain greedy"}
-    lines = [f"{'site':<7}{'run':<26}{'initial':>8}{'views':>7}{'x plain':>8}{'I %':>8}{'facade':>8}{'roof':>8}"
+    lines = [f"{'site':<7}{'run':<29}{'initial':>8}{'views':>7}{'x plain':>8}{'I %':>8}{'facade':>8}{'roof':>8}"
              f"{'ground':>8}{'s':>7}"]
     for r in rows:
         ratio = f"{r['views'] / plain[r['site']]:.2f}" if r["site"] in plain else "-"
@@ -295,7 +296,7 @@ def table(rows: list[dict]) -> str:
         def pct(v):
             return f"{v:.2f}" if v is not None else "-"
 
-        lines.append(f"{r['site']:<7}{r['run']:<26}{r['initial']:>8}{r['views']:>7}{ratio:>8}{pct(r['I']):>8}"
+        lines.append(f"{r['site']:<7}{r['run']:<29}{r['initial']:>8}{r['views']:>7}{ratio:>8}{pct(r['I']):>8}"
                      f"{pct(r['facade']):>8}{pct(r['roof']):>8}{pct(r['ground']):>8}{r['s']:>7.1f}")
     return "\n".join(lines)
 

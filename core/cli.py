@@ -97,7 +97,7 @@ def add_view_arguments(p: argparse.ArgumentParser) -> None:
     v.add_argument("--seed", type=int, default=0, metavar="N", help="random seed (default 0)")
     v.add_argument("--view-spacing", type=float, default=0.5, metavar="F", help="initial views at F x the disk size D (default 0.5; 1 = the paper's density)")
     v.add_argument("--constraint-spacing", type=float, default=2.0, metavar="M", help="spacing of the points the optimiser keeps reconstructable (default 2)")
-    v.add_argument("--ground-constraint-spacing", type=float, default=4.0, metavar="M", help="spacing of constraint points on open ground (default 4)")
+    v.add_argument("--ground-constraint-spacing", type=float, metavar="M", help="spacing of constraint points on open ground (default: --constraint-spacing; 4 plans faster, with more ground below level I)")
     v.add_argument("--evaluation-spacing", type=float, default=1.5, metavar="M", help="spacing of the independent evaluation points (default 1.5)")
     v.add_argument("--ground-margin", type=float, default=20.0, metavar="M", help="sample ground within this distance of buildings (default 20)")
     v.add_argument("--max-agl", type=float, default=200.0, metavar="M", help="highest view above the ground (default 200)")

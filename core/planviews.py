@@ -48,8 +48,11 @@ class ViewPlanOptions:
     spacing_factor: float = 0.5
     #: constraint points about this far apart (m)
     constraint_spacing: float = 2.0
-    #: constraint points on open ground about this far apart (m); None = constraint_spacing
-    ground_constraint_spacing: float | None = 4.0
+    #: constraint points on open ground about this far apart (m); None = constraint_spacing.
+    #: Coarser ground plans faster but leaves more ground between its points below t_h: at 4 m
+    #: the sample campus's ground reached 99.4 % level I (99.8 % at 2 m) and, with the
+    #: optimiser's rounds, the campus as a whole fell below a plain greedy's level I (bench/greedy.py)
+    ground_constraint_spacing: float | None = None
     #: evaluation points: one per this spacing squared (m)
     evaluation_spacing: float = 1.5
     #: ground within this plan distance of a building is sampled (m)
