@@ -4,7 +4,7 @@ PY := $(VENV)/bin/python
 OUT ?= demo_out
 export QT_QPA_PLATFORM := offscreen
 
-.PHONY: demo test test-core test-qgis lint setup setup-qgis i18n zip bench bench-city bench-greedy docs-report clean
+.PHONY: demo test test-core test-qgis lint setup setup-qgis i18n zip bench bench-city bench-greedy bench-economy docs-report clean
 
 setup:
 	@tools/setup.sh
@@ -49,6 +49,11 @@ bench-city: setup
 # the planner's views against a plain literal greedy and its ablations (issue 13; a few minutes)
 bench-greedy: setup
 	$(PY) bench/greedy.py
+
+# photos, flight time and levels of ovp plan against ovp baseline's oblique grids at the same GSD
+# on the sample campus and a generated town of 150 buildings (about 5 min)
+bench-economy: setup
+	$(PY) bench/economy.py
 
 # The committed example of `ovp compare` (docs/example_report/): the sample campus planned by OVP
 # at optimiser t_h 2, 3 and 4 and flown as the oblique baseline grid, all shown at t_h 3
