@@ -154,7 +154,7 @@ def test_a_memory_budget_too_small_for_any_split_names_the_flag(campus_site, cam
 
     prep = _prepare(campus_site, ViewPlanOptions(**QUICK_OPTS), as_progress(None))
     with pytest.raises(InputError, match=r"^--memory-budget [0-9.]+ GB is too small: a part of site with \d+ views"):
-        plan_views(campus_site, ViewPlanOptions(**QUICK_OPTS, max_memory_gb=_site_gb(campus_site, prep) + 1e-4))
+        plan_views(campus_site, ViewPlanOptions(**QUICK_OPTS, max_memory_gb=_site_gb(campus_site, prep) + 1e-6))
     out = tmp_path / "out"
     for budget in ("0.01",):  # below the site's own arrays
         p = _plan(campus_files, out, "--memory-budget", budget)
