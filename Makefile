@@ -56,17 +56,19 @@ bench-economy: setup
 	$(PY) bench/economy.py
 
 # The committed example of `ovp compare` (docs/example_report/): the sample campus planned by OVP
-# at optimiser t_h 2, 3 and 4 and flown as the oblique baseline grid, all shown at t_h 3
-# (about 10 min on 2 cores).
+# at optimiser t_h 2, 3 and 4 and flown as the oblique baseline grid at overlaps 80/70, 70/50 and
+# 60/40, all shown at t_h 3 (about 6 min on 2 cores).
 DOCS_TMP ?= build/docs_report
 DOCS_SITE = --footprints $(DOCS_TMP)/campus/campus.geojson --dtm $(DOCS_TMP)/campus/campus_dtm.tif --drones 2 --drone M300 -q --overwrite
 docs-report: setup
 	$(VENV)/bin/ovp sample --out $(DOCS_TMP)/campus -q --overwrite
 	for th in 2 3 4; do \
 	  $(VENV)/bin/ovp plan $(DOCS_SITE) --th $$th --out $(DOCS_TMP)/ovp_th$$th || exit 1; done
-	$(VENV)/bin/ovp baseline $(DOCS_SITE) --th 3 --out $(DOCS_TMP)/oblique
-	$(VENV)/bin/ovp compare --plans $(DOCS_TMP)/ovp_th2 $(DOCS_TMP)/ovp_th3 $(DOCS_TMP)/ovp_th4 $(DOCS_TMP)/oblique \
-	  --names "OVP:OVP t_h 2,OVP:OVP t_h 3,OVP:OVP t_h 4,oblique grid:oblique" --th 3 \
+	for ov in 80-70 70-50 60-40; do \
+	  $(VENV)/bin/ovp baseline $(DOCS_SITE) --th 3 --overlap $$(echo $$ov | tr - ,) --out $(DOCS_TMP)/oblique_$$ov || exit 1; done
+	$(VENV)/bin/ovp compare --plans $(DOCS_TMP)/ovp_th2 $(DOCS_TMP)/ovp_th3 $(DOCS_TMP)/ovp_th4 \
+	  $(DOCS_TMP)/oblique_80-70 $(DOCS_TMP)/oblique_70-50 $(DOCS_TMP)/oblique_60-40 \
+	  --names "OVP:OVP t_h 2,OVP:OVP t_h 3,OVP:OVP t_h 4,oblique grid:oblique 80/70,oblique grid:oblique 70/50,oblique grid:oblique 60/40" --th 3 \
 	  --out $(DOCS_TMP)/report --overwrite
 	rm -rf docs/example_report && mkdir -p docs/example_report
 	cp -r $(DOCS_TMP)/report/report.html $(DOCS_TMP)/report/figures docs/example_report/

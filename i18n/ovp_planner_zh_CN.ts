@@ -553,7 +553,7 @@ Steps: model points are sampled on roofs, facades and the ground near the buildi
 
 Camera: a preset (P1: DJI Zenmuse P1 35 mm; FC6310R: Phantom 4 RTK; PSDK102S; IXM-RS150F; M3E: Mavic 3 Enterprise) or Custom, from the focal length, sensor size and image size of the advanced parameters (gimbal pitch -90 to 30 degrees).
 
-GSD (m per pixel) sets the viewing distance; DISTANCE (m) overrides it. It must be larger than the safety margin. OVERLAP, between 0 and 1, sets the size of the sampling disk. DMAX is the farthest distance that counts (empty: twice the viewing distance). Advanced: spacing of the initial views as a fraction of the disk size, spacing of constraint and evaluation points, ground sampled around the buildings, highest view above the ground, memory the visibility may take (estimated before it is allocated) and the optimiser&apos;s substitution step.
+GSD (m per pixel) sets the viewing distance; DISTANCE (m) overrides it. It must be larger than the safety margin. OVERLAP, between 0 and 1, sets the size of the sampling disk. DMAX is the farthest distance that counts (empty: twice the viewing distance). Advanced: spacing of the initial views as a fraction of the disk size, spacing of constraint and evaluation points, ground sampled around the buildings, highest view above the ground, memory the visibility may take (estimated before it is allocated), the optimiser&apos;s substitution step and its rounds (step 1 again after step 2, then step 2).
 
 Coverage levels I-VI are measured on independent evaluation points, a separate random sample that the optimiser never saw: I is h &gt;= TH, II &gt;= 0.75 TH, III &gt;= 0.5 TH, IV &gt;= 0.25 TH, V h &gt; 0, VI no pair of views sees the point. The log gives the level tables overall and per surface (roof, facade, ground), on the evaluation points and on the optimiser&apos;s constraint points.
 
@@ -568,7 +568,7 @@ Run time: about 30 s for the sample campus (18 buildings, P1 at 1 cm GSD); it gr
 
 相机：预设（P1：大疆禅思 P1 35 毫米；FC6310R：精灵 4 RTK；PSDK102S；IXM-RS150F；M3E：Mavic 3 行业版），或“Custom”（自定义），由高级参数中的焦距、传感器尺寸和图像尺寸确定（云台俯仰 -90 至 30 度）。
 
-GSD（米/像素）决定观测距离；DISTANCE（米）会覆盖它。观测距离必须大于安全距离。OVERLAP 取 0 到 1 之间，决定采样圆盘的大小。DMAX 为计入的最远距离（留空：观测距离的两倍）。高级参数：初始视角间距（圆盘大小的比例）、约束点和评估点的间距、建筑周围采样的地面范围、视角离地最大高度、可见性计算可占用的内存（分配前估算）以及优化器的替换步骤。
+GSD（米/像素）决定观测距离；DISTANCE（米）会覆盖它。观测距离必须大于安全距离。OVERLAP 取 0 到 1 之间，决定采样圆盘的大小。DMAX 为计入的最远距离（留空：观测距离的两倍）。高级参数：初始视角间距（圆盘大小的比例）、约束点和评估点的间距、建筑周围采样的地面范围、视角离地最大高度、可见性计算可占用的内存（分配前估算）、优化器的替换步骤及其轮数（第 2 步之后再次执行第 1 步，然后再执行第 2 步）。
 
 覆盖等级 I-VI 在独立的评估点上测量，这些点是优化器从未使用过的另一组随机样本：I 为 h &gt;= TH，II 为 &gt;= 0.75 TH，III 为 &gt;= 0.5 TH，IV 为 &gt;= 0.25 TH，V 为 h &gt; 0，VI 为没有任何一对视角看到该点。日志给出评估点和优化器约束点上的等级表，包括总体和按表面（屋顶、立面、地面）的统计。
 
@@ -577,72 +577,72 @@ GSD（米/像素）决定观测距离；DISTANCE（米）会覆盖它。观测�
 运行时间：示例校园（18 栋建筑，P1，1 厘米 GSD）约 30 秒；随拍摄表面增大、GSD 变细或重叠度提高而增加。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="141"/>
+        <location filename="../processing/algorithms/planviews.py" line="142"/>
         <source>Number of optimised views</source>
         <translation>优化视角数量</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="110"/>
+        <location filename="../processing/algorithms/planviews.py" line="111"/>
         <source>Optimised views</source>
         <translation>优化视角</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="113"/>
+        <location filename="../processing/algorithms/planviews.py" line="114"/>
         <source>Initial views</source>
         <translation>初始视角</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="118"/>
+        <location filename="../processing/algorithms/planviews.py" line="119"/>
         <source>Model points</source>
         <translation>模型点</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="123"/>
+        <location filename="../processing/algorithms/planviews.py" line="124"/>
         <source>Evaluation points</source>
         <translation>评估点</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="132"/>
+        <location filename="../processing/algorithms/planviews.py" line="133"/>
         <source>Report</source>
         <translation>报告</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="132"/>
+        <location filename="../processing/algorithms/planviews.py" line="133"/>
         <source>JSON files (*.json)</source>
         <translation>JSON 文件 (*.json)</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="142"/>
+        <location filename="../processing/algorithms/planviews.py" line="143"/>
         <source>Evaluation points at level I (%)</source>
         <translation>I 级评估点比例（%）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="150"/>
+        <location filename="../processing/algorithms/planviews.py" line="151"/>
         <source>Cancelled: no outputs were written.</source>
         <translation>已取消：未写入任何输出。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="205"/>
+        <location filename="../processing/algorithms/planviews.py" line="206"/>
         <source>{0} optimised views of {1} initial views ({2}, GSD {3} cm at {4} m).</source>
         <translation>{1} 个初始视角中保留 {0} 个优化视角（{2}，{4} 米处 GSD 为 {3} 厘米）。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="212"/>
+        <location filename="../processing/algorithms/planviews.py" line="213"/>
         <source>{0} of {1} constraint points cannot be reconstructed even by all initial views; the optimiser ignored them.</source>
         <translation>{1} 个约束点中有 {0} 个即使使用全部初始视角也无法重建；优化器已忽略这些点。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="218"/>
+        <location filename="../processing/algorithms/planviews.py" line="219"/>
         <source>Coverage levels on {0} independent evaluation points (level I: h &gt;= {1}):</source>
         <translation>{0} 个独立评估点上的覆盖等级（I 级：h &gt;= {1}）：</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="226"/>
+        <location filename="../processing/algorithms/planviews.py" line="227"/>
         <source>Levels on the optimiser&apos;s {0} constraint points:</source>
         <translation>优化器 {0} 个约束点上的等级：</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="232"/>
+        <location filename="../processing/algorithms/planviews.py" line="233"/>
         <source>Timings (s): {0}.</source>
         <translation>耗时（秒）：{0}。</translation>
     </message>
@@ -926,104 +926,109 @@ VIEWS：“规划优化视角”或“按无人机规划航线”的优化视角
 <context>
     <name>ViewParameters</name>
     <message>
-        <location filename="../processing/view_params.py" line="131"/>
+        <location filename="../processing/view_params.py" line="132"/>
         <source>Camera</source>
         <translation>相机</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="132"/>
+        <location filename="../processing/view_params.py" line="133"/>
         <source>Ground sampling distance (m per pixel)</source>
         <translation>地面采样距离（米/像素）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="133"/>
+        <location filename="../processing/view_params.py" line="134"/>
         <source>Viewing distance (m; overrides the GSD)</source>
         <translation>观测距离（米；覆盖 GSD）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="137"/>
+        <location filename="../processing/view_params.py" line="138"/>
         <source>Image overlap (between 0 and 1)</source>
         <translation>影像重叠度（0 到 1 之间）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="138"/>
+        <location filename="../processing/view_params.py" line="139"/>
         <source>Reconstructability threshold TH</source>
         <translation>可重建性阈值 TH</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="139"/>
+        <location filename="../processing/view_params.py" line="140"/>
         <source>Farthest distance that counts (m; empty: twice the viewing distance)</source>
         <translation>计入的最远距离（米；留空：观测距离的两倍）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="143"/>
+        <location filename="../processing/view_params.py" line="144"/>
         <source>Random seed</source>
         <translation>随机种子</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="156"/>
+        <location filename="../processing/view_params.py" line="157"/>
         <source>Initial view spacing (fraction of the disk size)</source>
         <translation>初始视角间距（圆盘大小的比例）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="159"/>
+        <location filename="../processing/view_params.py" line="160"/>
         <source>Constraint point spacing (m)</source>
         <translation>约束点间距（米）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="160"/>
+        <location filename="../processing/view_params.py" line="161"/>
         <source>Evaluation point spacing (m)</source>
         <translation>评估点间距（米）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="161"/>
+        <location filename="../processing/view_params.py" line="162"/>
         <source>Ground sampled around the buildings (m)</source>
         <translation>建筑周围采样的地面范围（米）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="164"/>
+        <location filename="../processing/view_params.py" line="165"/>
         <source>Highest view above the ground (m)</source>
         <translation>视角离地最大高度（米）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="165"/>
+        <location filename="../processing/view_params.py" line="166"/>
         <source>Memory budget of the run (GB; empty: 60 % of the RAM)</source>
         <translation>本次运行的内存预算（GB；留空：内存的 60 %）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="169"/>
+        <location filename="../processing/view_params.py" line="170"/>
         <source>Dask worker processes for the zones (empty: automatic; 0: in this process)</source>
         <translation>规划各分区的 Dask 工作进程数（留空：自动；0：在本进程内）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="175"/>
+        <location filename="../processing/view_params.py" line="176"/>
         <source>Substitute better neighbouring views (step 2)</source>
         <translation>替换为更好的相邻视角（第 2 步）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="189"/>
+        <location filename="../processing/view_params.py" line="194"/>
         <source>Custom camera: focal length (mm)</source>
         <translation>自定义相机：焦距（毫米）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="190"/>
+        <location filename="../processing/view_params.py" line="195"/>
         <source>Custom camera: sensor width (mm)</source>
         <translation>自定义相机：传感器宽度（毫米）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="193"/>
+        <location filename="../processing/view_params.py" line="198"/>
         <source>Custom camera: sensor height (mm)</source>
         <translation>自定义相机：传感器高度（毫米）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="196"/>
+        <location filename="../processing/view_params.py" line="201"/>
         <source>Custom camera: image width (pixels)</source>
         <translation>自定义相机：图像宽度（像素）</translation>
     </message>
     <message>
-        <location filename="../processing/view_params.py" line="200"/>
+        <location filename="../processing/view_params.py" line="205"/>
         <source>Custom camera: image height (pixels)</source>
         <translation>自定义相机：图像高度（像素）</translation>
+    </message>
+    <message>
+        <location filename="../processing/view_params.py" line="183"/>
+        <source>Rounds of step 1 again after step 2, then step 2 (0: one pass)</source>
+        <translation>第 2 步之后再次执行第 1 步、再执行第 2 步的轮数（0：只执行一遍）</translation>
     </message>
 </context>
 <context>

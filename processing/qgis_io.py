@@ -645,6 +645,7 @@ CLI_FLAG_PARAMETERS: dict[str, str] = {
     "--memory-budget": "MEMORY_BUDGET",
     "--workers": "WORKERS",
     "--no-substitution": "SUBSTITUTION=false",
+    "--optimize-rounds": "OPTIMIZE_ROUNDS",
     # zones and flights
     "--drones": "DRONES",
     "--drone": "DRONE",

@@ -102,6 +102,7 @@ class ViewParameterNames:
     MEMORY_BUDGET = "MEMORY_BUDGET"
     WORKERS = "WORKERS"
     SUBSTITUTION = "SUBSTITUTION"
+    OPTIMIZE_ROUNDS = "OPTIMIZE_ROUNDS"
 
 
 class ViewParameters(ViewParameterNames):
@@ -179,6 +180,10 @@ class ViewParameters(ViewParameterNames):
             )
         )
         advanced.append(alg.parameterDefinition(self.SUBSTITUTION))
+        advanced.append(self._number(
+            self.OPTIMIZE_ROUNDS,
+            self.tr("Rounds of step 1 again after step 2, then step 2 (0: one pass)"), 2, 0, integer=True,
+        ))
         advanced += self._custom_camera()
         for param in advanced:
             set_advanced(param)
@@ -280,7 +285,8 @@ class ViewParameters(ViewParameterNames):
             max_memory_gb=optional_double(alg, parameters, self.MEMORY_BUDGET, context),
             views=ViewOptions(max_agl=alg.parameterAsDouble(parameters, self.MAX_AGL, context)),
             optimize=OptimizeOptions(
-                substitute=alg.parameterAsBoolean(parameters, self.SUBSTITUTION, context)
+                substitute=alg.parameterAsBoolean(parameters, self.SUBSTITUTION, context),
+                rounds=alg.parameterAsInt(parameters, self.OPTIMIZE_ROUNDS, context),
             ),
         )
         # The core checks these again; here they fail fast and name the parameter.
