@@ -40,7 +40,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import shapely
 
-from .camera import Camera
+from .camera import FIVE_LENS_TILT_DEG, Camera
 from .errors import InputError
 from .progress import as_progress
 from .site import Site
@@ -65,7 +65,7 @@ __all__ = [
 PATTERNS = ("penta", "single")
 #: five-lens oblique cameras among the presets (:mod:`.camera`): PSDK 102S (paper test site 1),
 #: PhaseOne iXM-RS150F (test site 2); every other preset is one camera on a gimbal
-PENTA_CAMERAS = ("PSDK102S", "IXM-RS150F")
+PENTA_CAMERAS = tuple(FIVE_LENS_TILT_DEG)  # the five-lens presets: ("PSDK102S", "IXM-RS150F")
 #: a fixed-height grid flies this far (m) above the top of the safe-flying zone when raised, so
 #: that no station lies on the zone's boundary (where rounding could put it inside)
 _ABOVE_ZONE = 0.5

@@ -15,7 +15,7 @@ import numpy as np
 
 from .errors import InputError
 
-__all__ = ["Camera", "CAMERAS", "camera_preset"]
+__all__ = ["Camera", "CAMERAS", "FIVE_LENS_TILT_DEG", "camera_preset", "camera_heads"]
 
 
 @dataclass(frozen=True)
@@ -179,3 +179,20 @@ def camera_preset(name: str) -> Camera:
         if cam_name.upper() == key:
             return cam
     raise InputError(f"unknown camera {name!r}: use one of {', '.join(CAMERAS)} or Camera.custom(...)")
+
+
+#: five-lens oblique cameras: one trigger takes a nadir image and four obliques tilted this far
+#: from nadir (degrees), forward, right, back and left of the aircraft's heading; their mission
+#: files hold one photo per station, so a reader must expand it into the five images
+FIVE_LENS_TILT_DEG: dict[str, float] = {"PSDK102S": 45.0, "IXM-RS150F": 45.0}
+
+
+def camera_heads(camera: Camera) -> np.ndarray | None:
+    """The images one trigger of ``camera`` takes, as ``(k, 2)`` rows of heading offset (degrees,
+    clockwise from the aircraft's heading) and pitch (degrees, negative down); None for a camera
+    with one head, whose pitch is the gimbal's."""
+    tilt = FIVE_LENS_TILT_DEG.get(camera.name.upper())
+    if tilt is None:
+        return None
+    oblique = -(90.0 - tilt)
+    return np.array([[0.0, -90.0], [0.0, oblique], [90.0, oblique], [180.0, oblique], [270.0, oblique]])

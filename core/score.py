@@ -24,6 +24,7 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
+from .camera import camera_heads
 from .errors import InputError
 from .evaluate import LEVELS, level_table, levels
 from .sampling import SURFACES, SurfacePoints, evaluation_points
@@ -211,7 +212,8 @@ def views_from_missions(missions, site, camera=None, vertical_datum: str | None 
     Returns
     -------
     views : Views
-        one per photo: position, direction (from heading and pitch, the inverse of
+        one per image (a five-lens camera, :func:`~.camera.camera_heads`, takes five per photo:
+        nadir and four obliques around the heading): position, direction (from heading and pitch, the inverse of
         :func:`~.viewpoints.orientation`), heading, pitch, target -1
     info : dict
         ``mission_of_view : (n,) int`` (index into ``missions``), ``missions`` (per mission:
@@ -240,13 +242,24 @@ def views_from_missions(missions, site, camera=None, vertical_datum: str | None 
     p = np.concatenate(pitch) if pitch else np.zeros(0)
     if len(position) == 0:
         raise InputError("the missions take no photo; give missions with photo waypoints")
-    fwd = camera_axes(h, p)[0]
-    views = Views(position, fwd, h, p, np.full(len(position), -1, dtype=np.int64))
+    owners = np.concatenate(owner)
     outside = 0
     if camera is not None:
         outside = int(np.sum((p < camera.pitch_min_deg - 1e-6) | (p > camera.pitch_max_deg + 1e-6)))
-    info = {"mission_of_view": np.concatenate(owner), "missions": per, "no_heading": no_heading,
-            "no_pitch": no_pitch, "outside_gimbal": outside}
+    heads = camera_heads(camera) if camera is not None else None
+    if heads is not None:
+        # a five-lens camera: each trigger is a nadir image and four fixed obliques around the
+        # aircraft's heading (the mission's gimbal pitch is the nadir head's)
+        k = len(heads)
+        position, owners = np.repeat(position, k, axis=0), np.repeat(owners, k)
+        h = (np.repeat(h, k) + np.tile(heads[:, 0], len(h))) % 360.0
+        p = np.tile(heads[:, 1], len(p))
+        for m in per:
+            m["images"] = m["photos"] * k
+    fwd = camera_axes(h, p)[0]
+    views = Views(position, fwd, h, p, np.full(len(position), -1, dtype=np.int64))
+    info = {"mission_of_view": owners, "missions": per, "no_heading": no_heading,
+            "no_pitch": no_pitch, "outside_gimbal": outside, "images_per_photo": 1 if heads is None else len(heads)}
     return views, info
 
 
@@ -692,7 +705,8 @@ def score_poses(site, camera, t_h: float, d_max: float, *, missions=None, views:
         "counts": {"views": len(views), "evaluation_points": len(points),
                    "missions": len(missions) if missions is not None else 0,
                    "views_without_heading": info.get("no_heading", 0), "views_without_pitch": info.get("no_pitch", 0),
-                   "views_outside_gimbal_range": info.get("outside_gimbal", 0)},
+                   "views_outside_gimbal_range": info.get("outside_gimbal", 0),
+                   "images_per_photo": info.get("images_per_photo", 1)},
         "statistics": stats,
         "audit": audit,
         "holes": holes_summary(holes, site.model.frame.origin[2]),
