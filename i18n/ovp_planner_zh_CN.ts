@@ -78,116 +78,116 @@ OUTPUT：存放 report.html 及其图件的文件夹（已存在时将被替换�
         <location filename="../processing/algorithms/evaluate.py" line="75"/>
         <source>Scores the photos of any mission, ours or another tool&apos;s, against the site&apos;s rough model, and checks the mission&apos;s safety before it is flown.
 
-Poses: a MISSION file (DJI WPML .kmz, also with waylines.wpml only; QGroundControl .plan, including survey items; QGC WPL 110 .waypoints; KML), a MISSION_FOLDER (such as the missions folder Export missions wrote: each flight read once), or a POSES layer of views (PointZ with heading_deg and pitch_deg, as Plan optimised views writes). Photos come from each format&apos;s own rules: gimbal pitch and heading as the format applies them, single photos and interval captures along the legs. The camera is the mission&apos;s DJI payload where the file names one, else CAMERA.
+Poses: a MISSION file (DJI WPML .kmz, also with waylines.wpml only; QGroundControl .plan, including survey items; QGC WPL 110 .waypoints; KML), a MISSION_FOLDER (such as the missions folder Export missions wrote: each flight read once), or a POSES layer of views (PointZ with heading_deg and pitch_deg, as Plan optimised views writes). Photos come from each format&apos;s own rules: gimbal pitch and heading as the format applies them, single photos and interval captures along the legs. The camera is the mission&apos;s DJI payload where the file names one, else CAMERA; a five-lens camera (PSDK102S, IXM-RS150F) takes five images per photo, nadir and four 45 degree obliques.
 
 Site inputs: as in Rough model and safe-flying zone. GSD or DISTANCE sets the viewing distance, DMAX the farthest distance that counts (empty: twice it), TH the reconstructability of level I; with the same SEED and evaluation point spacing the evaluation points are those of Plan optimised views, so both compare.
 
 Outputs: Evaluation points (h, level I-VI, surface), Holes (groups of points below level I: roof and ground polygons, facade strips along the footprint edge, with their heights), Photos, Flights (the missions&apos; paths) and a JSON REPORT (level tables overall and by roof, facade, ground and elevated object, photos, path length, flight time, the safety audit). The audit samples every leg every 0.5 m against the obstacle model and checks the home height against the site&apos;s ground (HOME_TOLERANCE), the home on open ground and the waypoints inside the data; an unsafe mission is reported (AUDIT_OK false, a warning per problem), not refused. A mission far from the site, an unknown file, malformed or unsafe XML (DTDs and entities are refused) or a KMZ over 100 MB stop with an error and write nothing.</source>
         <translation>用场地的粗略模型为任意任务（本工具或其他工具生成的）的照片评分，并在飞行前检查任务的安全性。
 
-位姿：一个 MISSION 任务文件（DJI WPML .kmz，也可只含 waylines.wpml；QGroundControl .plan，包括测绘项；QGC WPL 110 .waypoints；KML），一个 MISSION_FOLDER（例如“导出任务”写出的任务文件夹：每个航次只读取一次），或一个视点图层 POSES（带 heading_deg 和 pitch_deg 的 PointZ，与“规划优化视点”的输出相同）。照片按各格式自身的规则得出：云台俯仰和航向按格式的规定生效，包括单张拍照和沿航段的间隔拍照。相机取文件中注明的 DJI 负载，否则取 CAMERA。
+位姿：一个 MISSION 任务文件（DJI WPML .kmz，也可只含 waylines.wpml；QGroundControl .plan，包括测绘项；QGC WPL 110 .waypoints；KML），一个 MISSION_FOLDER（例如“导出任务”写出的任务文件夹：每个航次只读取一次），或一个视点图层 POSES（带 heading_deg 和 pitch_deg 的 PointZ，与“规划优化视点”的输出相同）。照片按各格式自身的规则得出：云台俯仰和航向按格式的规定生效，包括单张拍照和沿航段的间隔拍照。相机取文件中注明的 DJI 负载，否则取 CAMERA；五镜头相机（PSDK102S、IXM-RS150F）每次拍照得到五张影像：一张垂直和四张 45 度倾斜影像。
 
 场地输入：与“粗略模型和安全飞行区”相同。GSD 或 DISTANCE 决定观测距离，DMAX 为计入的最远距离（留空：其两倍），TH 为 I 级所需的可重建性；使用相同的 SEED 和评估点间距时，评估点与“规划优化视点”的相同，两者可以直接比较。
 
 输出：评估点（h、等级 I-VI、表面类型）、覆盖漏洞（低于 I 级的点群：屋顶和地面为多边形，立面为沿轮廓边的条带，并带高度）、照片、航线（任务的路径）以及 JSON 报告 REPORT（总体及按屋顶、立面、地面和高出地面物体分类的等级表、照片数、路径长度、飞行时间、安全审核）。审核以 0.5 m 间隔对每条航段采样并与障碍物模型比较，检查起飞点高度与场地地面的差（HOME_TOLERANCE）、起飞点是否在空旷地面上以及航点是否在数据范围内；不安全的任务会被报告（AUDIT_OK 为 false，每个问题一条警告），而不会被拒绝。远离场地的任务、未知文件、格式错误或不安全的 XML（拒绝 DTD 和实体）或超过 100 MB 的 KMZ 会报错停止，且不写出任何内容。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="103"/>
+        <location filename="../processing/algorithms/evaluate.py" line="104"/>
         <source>Mission file</source>
         <translation>任务文件</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="103"/>
+        <location filename="../processing/algorithms/evaluate.py" line="104"/>
         <source>Mission files (*.kmz *.kml *.plan *.waypoints *.txt)</source>
         <translation>任务文件 (*.kmz *.kml *.plan *.waypoints *.txt)</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="106"/>
+        <location filename="../processing/algorithms/evaluate.py" line="107"/>
         <source>Folder of mission files</source>
         <translation>任务文件所在文件夹</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="108"/>
+        <location filename="../processing/algorithms/evaluate.py" line="109"/>
         <source>Views layer (instead of missions)</source>
         <translation>视点图层（代替任务）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="113"/>
+        <location filename="../processing/algorithms/evaluate.py" line="114"/>
         <source>Vertical datum of the site&apos;s heights</source>
         <translation>场地高程的垂直基准</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="115"/>
+        <location filename="../processing/algorithms/evaluate.py" line="116"/>
         <source>EGM96 geoid grid (empty: the system&apos;s)</source>
         <translation>EGM96 大地水准面格网（留空：使用系统自带的）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="117"/>
+        <location filename="../processing/algorithms/evaluate.py" line="118"/>
         <source>Home height tolerance (m)</source>
         <translation>起飞点高度容差（米）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="123"/>
+        <location filename="../processing/algorithms/evaluate.py" line="124"/>
         <source>Evaluation points</source>
         <translation>评估点</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="123"/>
+        <location filename="../processing/algorithms/evaluate.py" line="124"/>
         <source>Coverage holes</source>
         <translation>覆盖漏洞</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="134"/>
+        <location filename="../processing/algorithms/evaluate.py" line="135"/>
         <source>Photos</source>
         <translation>照片</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="123"/>
+        <location filename="../processing/algorithms/evaluate.py" line="124"/>
         <source>Flights</source>
         <translation>航线</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="131"/>
+        <location filename="../processing/algorithms/evaluate.py" line="132"/>
         <source>Report</source>
         <translation>报告</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="131"/>
+        <location filename="../processing/algorithms/evaluate.py" line="132"/>
         <source>JSON files (*.json)</source>
         <translation>JSON 文件 (*.json)</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="135"/>
+        <location filename="../processing/algorithms/evaluate.py" line="136"/>
         <source>Evaluation points at level I (%)</source>
         <translation>I 级评估点（%）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="136"/>
+        <location filename="../processing/algorithms/evaluate.py" line="137"/>
         <source>Facade points at level I (%)</source>
         <translation>I 级立面点（%）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="137"/>
+        <location filename="../processing/algorithms/evaluate.py" line="138"/>
         <source>Safety audit passed</source>
         <translation>安全审核通过</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="141"/>
+        <location filename="../processing/algorithms/evaluate.py" line="142"/>
         <source>Cancelled: no outputs were written.</source>
         <translation>已取消：未写出任何输出。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="169"/>
+        <location filename="../processing/algorithms/evaluate.py" line="170"/>
         <source>The missions&apos; DJI payload is {0}; CAMERA is not used.</source>
         <translation>任务的 DJI 负载为 {0}；不使用 CAMERA。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="202"/>
+        <location filename="../processing/algorithms/evaluate.py" line="203"/>
         <source>{0} photos ({1}) on {2} evaluation points (level I: h &gt;= {3}):</source>
         <translation>{0} 张照片（{1}），{2} 个评估点（I 级：h &gt;= {3}）：</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="211"/>
+        <location filename="../processing/algorithms/evaluate.py" line="212"/>
         <source>Unsafe: {0}</source>
         <translation>不安全：{0}</translation>
     </message>
