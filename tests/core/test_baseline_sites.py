@@ -52,3 +52,30 @@ def test_grid_missions_score_as_the_grid(tmp_path, name, camera):
     for lv in LEVELS:
         assert abs(r["levels"][lv]["percent"] - grid["levels"][lv]["percent"]) <= 0.2, lv
     assert r["audit"]["ok"], r["audit"]["reasons"]
+
+
+@pytest.fixture(scope="module")
+def alexandria_grid(alexandria, tmp_path_factory):
+    """``ovp baseline`` over real Old Town Alexandria (84 footprints, 2 m DSM/DTM: trees and all
+    are obstacles), written in every format."""
+    site = ["--footprints", str(alexandria / "buildings.shp"), "--dsm", str(alexandria / "dsm.tif"),
+            "--dtm", str(alexandria / "dtm.tif"), "--camera", "P1", "--gsd", "0.015"]
+    out = tmp_path_factory.mktemp("alexandria") / "grid"
+    assert main(["baseline", *site, "--drone", "M300", "--formats", "all", "--out", str(out), "-q"]) == 0
+    return site, out, json.loads((out / "report.json").read_text())
+
+
+@pytest.mark.parametrize("ext", ["kmz", "plan", "waypoints", "kml"])
+def test_real_site_grid_missions_score_in_every_format(alexandria_grid, tmp_path, ext):
+    site, out, grid = alexandria_grid
+    assert grid["safety"]["ok"]
+    files = sorted(out.glob(f"missions/zone_*/flight_*.{ext}"))
+    assert files
+    ev = tmp_path / ext
+    assert main(["evaluate", *site, *(a for f in files for a in ("--mission", str(f))), "--out", str(ev), "-q"]) == 0
+    r = json.loads((ev / "report.json").read_text())
+    assert r["counts"]["views"] == grid["counts"]["views"]
+    for lv in LEVELS:
+        assert abs(r["levels"][lv]["percent"] - grid["levels"][lv]["percent"]) <= 0.2, lv
+    # the mission is checked against the DSM's obstacles, as the planner checked it
+    assert r["audit"]["ok"], r["audit"]["reasons"]
