@@ -59,7 +59,7 @@ bench-economy: setup
 # at optimiser t_h 2, 3 and 4 and flown as the oblique baseline grid at overlaps 80/70, 70/50 and
 # 60/40, all shown at t_h 3 (about 6 min on 2 cores).
 DOCS_TMP ?= build/docs_report
-DOCS_SITE = --footprints $(DOCS_TMP)/campus/campus.geojson --dtm $(DOCS_TMP)/campus/campus_dtm.tif --drones 2 --drone M300 -q --overwrite
+DOCS_SITE = --footprints $(DOCS_TMP)/campus/campus.geojson --dsm $(DOCS_TMP)/campus/campus_dsm.tif --dtm $(DOCS_TMP)/campus/campus_dtm.tif --drones 2 --drone M300 -q --overwrite
 docs-report: setup
 	$(VENV)/bin/ovp sample --out $(DOCS_TMP)/campus -q --overwrite
 	for th in 2 3 4; do \

@@ -14,7 +14,7 @@ and prints photos, flight time and level I overall / facade / roof / ground side
 the ratio of the optimised plan's photos to each baseline's and whether the issue's rule holds:
 a higher facade level I than the baseline with no more than 1.3 x its photos.
 
-Sites: ``campus`` (the sample campus of ``ovp demo``: footprints + DTM) and ``town`` (a generated
+Sites: ``campus`` (the sample campus of ``ovp demo``: footprints, DSM with trees, DTM) and ``town`` (a generated
 dense low-rise town of 150 buildings, attached lots and courtyard blocks, UTM 51N).
 """
 
@@ -49,7 +49,7 @@ def site_flags(name: str, work: str) -> list[str]:
         from ovp_planner.core.sample import write_campus
 
         paths = write_campus(os.path.join(work, "campus"))
-        return ["--footprints", paths["footprints"], "--dtm", paths["dtm"]]
+        return ["--footprints", paths["footprints"], "--dsm", paths["dsm"], "--dtm", paths["dtm"]]
     if name == "town":
         sites = _load("sites")
         path = sites.write_geojson(os.path.join(work, "town.geojson"), sites.town(150, seed=1), "EPSG:32651")

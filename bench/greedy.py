@@ -89,7 +89,8 @@ def site_proxy():
 
 
 def site_campus():
-    """The sample campus exactly as ``ovp demo`` builds it (footprints + DTM)."""
+    """The sample campus from its footprints and DTM (``ovp demo`` also reads the DSM, whose trees
+    are obstacles; the bench keeps the buildings alone, as its numbers were measured)."""
     from ovp_planner.core.config import SiteOptions
     from ovp_planner.core.io import read_footprints, read_raster
     from ovp_planner.core.sample import write_campus

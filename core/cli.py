@@ -632,8 +632,8 @@ def cmd_sample(a: argparse.Namespace) -> int:
 
 
 def cmd_demo(a: argparse.Namespace) -> int:
-    """The sample campus end to end: sample files, rough model, safe zone, optimised views,
-    two zones (two M300s), tours and flights per battery."""
+    """The sample campus end to end: sample files, rough model (footprints, DSM, DTM), safe zone,
+    optimised views, two zones (two M300s), tours and flights per battery."""
     from .camera import camera_preset
     from .drones import drone_preset
     from .io import atomic_output_dir, check_output_dir, read_footprints, read_raster, write_json
@@ -653,7 +653,10 @@ def cmd_demo(a: argparse.Namespace) -> int:
             paths = write_campus(os.path.join(tmp, "sample"))
             timings["sample"] = round(time.perf_counter() - t, 3)
             t = time.perf_counter()
-            inputs = SiteInputs(footprints=read_footprints(paths["footprints"]), dtm=read_raster(paths["dtm"], "DTM"))
+            # the DSM too: its trees are obstacles the footprints do not show, and the flights
+            # keep the margin from them (without it they pass 2.3 m from the crowns)
+            inputs = SiteInputs(footprints=read_footprints(paths["footprints"]), dsm=read_raster(paths["dsm"], "DSM"),
+                                dtm=read_raster(paths["dtm"], "DTM"))
             site = build_site(inputs, SiteOptions(), Progress(bar).sub(0.0, 0.1))
             timings["rough_model"] = round(time.perf_counter() - t, 3)
             final = os.path.abspath(a.out)
@@ -735,8 +738,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     d = sub.add_parser(
         "demo", help="plan the sample campus end to end",
-        description="Run what exists of the pipeline on the embedded sample campus (DJI P1, 1 cm "
-        "GSD, 85%% overlap, two M300 drones): OUT/sample/ (inputs), OUT/model/, OUT/site.gpkg "
+        description="Run the pipeline on the embedded sample campus (footprints, DSM with its trees as "
+        "obstacles, DTM; DJI P1, 1 cm GSD, 85%% overlap, two M300 drones): OUT/sample/ (inputs), OUT/model/, OUT/site.gpkg "
         "(buildings, safe_zone, model_points, initial_views, views, evaluation_points, zones, "
         "subzones, flights, waypoints), OUT/missions/zone_<k>/flight_<j>.{kmz,plan,waypoints,kml} "
         "(DJI WPML for M300 + P1, PX4 .plan, WPL 110, KML; heights relative to the take-off point), "

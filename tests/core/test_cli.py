@@ -80,6 +80,10 @@ def test_demo_and_overwrite(demo_out):
     assert src.startswith(str(out)) and ".tmp-" not in src
     assert report["pipeline"] == ["sample", "rough_model", "safe_zone", "views", "zones", "tours", "flights"]
     assert [z["id"] for z in report["zones"]] == [1, 2]
+    # the sample's DSM is read too: its trees are obstacles, and the flights keep the margin from them
+    assert report["site"]["sources"]["dsm"].endswith("campus_dsm.tif")
+    clearance = report["safety"]["min_clearance_m"]
+    assert report["safety"]["ok"] and clearance["dsm"] >= 5.0 - 1e-6
     r = run("demo", "--out", out, "-q")
     assert r.returncode == 1 and "exists; give --overwrite" in r.stderr
     assert json.loads((out / "report.json").read_text()) == report  # untouched
