@@ -55,6 +55,8 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     for act in p._actions:
         if act.dest == "shot_time":
             act.default, act.help = 0.0, "hover per photo (default 0: photos on the move, as grid apps fly)"
+        elif act.dest == "photo_interval":
+            act.help = "not used: a grid's photos are its stations, none in between"
     add_output_arguments(p)
     p.set_defaults(func=cmd_baseline)
     return p
