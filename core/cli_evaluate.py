@@ -63,25 +63,13 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     return e
 
 
-def _geoid(path):
-    """The EGM96 grid: the one given (an unreadable one is an error), else the default when installed."""
-    from .errors import InputError
-    from .missions.geoid import find_geoid
-
-    if path:
-        return find_geoid(path)
-    try:
-        return find_geoid(None)
-    except InputError:
-        return None
-
-
 def cmd_evaluate(a: argparse.Namespace) -> int:
     from .cli import _Bar, options_from_args, plan_options_from_args, site_from_args
     from .errors import InputError
     from .evaluate import format_level_table
     from .io import atomic_output_dir, check_output_dir, read_footprints, write_json, write_layers
     from .missions.export import site_vertical_datum
+    from .missions.geoid import optional_geoid
     from .progress import Progress
     from .score import (
         ScoreOptions,
@@ -117,7 +105,7 @@ def cmd_evaluate(a: argparse.Namespace) -> int:
         t = time.perf_counter()
         inputs = site_from_args(a)
         datum = a.vertical_datum or site_vertical_datum(inputs)
-        geoid = _geoid(a.geoid)
+        geoid = optional_geoid(a.geoid)
         site = build_site(inputs, options_from_args(a), Progress(bar).sub(0.0, 0.1), d)
         timings["rough_model"] = round(time.perf_counter() - t, 3)
         views = None

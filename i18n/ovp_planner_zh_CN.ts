@@ -57,7 +57,7 @@ OUTPUT：存放 report.html 及其图件的文件夹（已存在时将被替换�
         <translation>已取消：未写出报告。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/compare.py" line="104"/>
+        <location filename="../processing/algorithms/compare.py" line="102"/>
         <source>Report: {0}</source>
         <translation>报告：{0}</translation>
     </message>
@@ -182,12 +182,12 @@ Outputs: Evaluation points (h, level I-VI, surface), Holes (groups of points bel
         <translation>任务的 DJI 负载为 {0}；不使用 CAMERA。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="203"/>
+        <location filename="../processing/algorithms/evaluate.py" line="196"/>
         <source>{0} photos ({1}) on {2} evaluation points (level I: h &gt;= {3}):</source>
         <translation>{0} 张照片（{1}），{2} 个评估点（I 级：h &gt;= {3}）：</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="212"/>
+        <location filename="../processing/algorithms/evaluate.py" line="205"/>
         <source>Unsafe: {0}</source>
         <translation>不安全：{0}</translation>
     </message>

@@ -534,7 +534,8 @@ def write_layer(
     geometry_type=WKB_MULTIPOLYGON,
     optional: bool = False,
 ) -> str | None:
-    """Write a core ``Layer`` (shapely geometries, columns, CRS WKT) to the sink ``param``.
+    """Write a core ``Layer`` (shapely geometries, or a point layer's ``(n, 3)`` coordinates; columns;
+    CRS WKT) to the sink ``param``.
 
     Columns are renamed by ``rename`` (see :func:`sink_columns`).  Returns the sink's
     destination id.  ``geometry_type`` is :data:`~.compat.WKB_MULTIPOLYGON` (polygonal parts
@@ -552,7 +553,13 @@ def write_layer(
             return None
         raise QgsProcessingException(alg.invalidSinkError(parameters, param))
     names = list(columns)
-    for i, geom in enumerate(layer.geometries):
+    geometries = layer.geometries
+    if getattr(geometries, "ndim", 1) == 2 and geometries.dtype != object:
+        import shapely
+
+        # a point layer given as its (n, 3) coordinates, the core's fast form (core.io.write_layers)
+        geometries = shapely.points(geometries)
+    for i, geom in enumerate(geometries):
         feat = QgsFeature(fields)
         g = _qgs_geometry(geom, geometry_type)
         if g is not None:
@@ -561,7 +568,7 @@ def write_layer(
         if not sink.addFeature(feat, FAST_INSERT):
             err = sink.lastError() if hasattr(sink, "lastError") else ""
             raise QgsProcessingException(
-                f"{param}: cannot write feature {i + 1} of {len(layer.geometries)}"
+                f"{param}: cannot write feature {i + 1} of {len(geometries)}"
                 + (f" ({one_line(err)})" if err else "")
             )
     # Flush now: file sinks are closed when the last reference goes away.

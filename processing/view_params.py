@@ -239,14 +239,12 @@ class ViewParameters(ViewParameterNames):
         options.check()
         return options
 
-    def read_scoring(self, parameters, context):
-        """The core ``ViewPlanOptions`` of :meth:`declare` ``(scoring=True)``'s parameters
-        (the planning ones at their defaults: they do not score)."""
-        from ..core.planviews import ViewPlanOptions
-
+    def _scoring_values(self, parameters, context) -> dict:
+        """The ``ViewPlanOptions`` keywords that score views: camera, GSD/DISTANCE, TH, DMAX,
+        SEED and the evaluation points (shared by :meth:`read` and :meth:`read_scoring`)."""
         alg = self.alg
         distance = optional_double(alg, parameters, self.DISTANCE, context)
-        options = ViewPlanOptions(
+        return dict(
             camera=self.camera(parameters, context),
             gsd=None if distance is not None else alg.parameterAsDouble(parameters, self.GSD, context),
             distance=distance,
@@ -256,6 +254,13 @@ class ViewParameters(ViewParameterNames):
             evaluation_spacing=alg.parameterAsDouble(parameters, self.EVALUATION_SPACING, context),
             ground_margin=alg.parameterAsDouble(parameters, self.GROUND_MARGIN, context),
         )
+
+    def read_scoring(self, parameters, context):
+        """The core ``ViewPlanOptions`` of :meth:`declare` ``(scoring=True)``'s parameters
+        (the planning ones at their defaults: they do not score)."""
+        from ..core.planviews import ViewPlanOptions
+
+        options = ViewPlanOptions(**self._scoring_values(parameters, context))
         options.resolved_distance()
         if not options.t_h > 0:
             raise InputError(f"{self.TH}: the reconstructability threshold must be > 0, got {options.t_h:g}")
@@ -269,19 +274,11 @@ class ViewParameters(ViewParameterNames):
         from ..core.viewpoints import ViewOptions
 
         alg = self.alg
-        distance = optional_double(alg, parameters, self.DISTANCE, context)
         options = ViewPlanOptions(
-            camera=self.camera(parameters, context),
-            gsd=None if distance is not None else alg.parameterAsDouble(parameters, self.GSD, context),
-            distance=distance,
+            **self._scoring_values(parameters, context),
             overlap=alg.parameterAsDouble(parameters, self.OVERLAP, context),
-            t_h=alg.parameterAsDouble(parameters, self.TH, context),
-            d_max=optional_double(alg, parameters, self.DMAX, context),
-            seed=alg.parameterAsInt(parameters, self.SEED, context),
             spacing_factor=alg.parameterAsDouble(parameters, self.VIEW_SPACING, context),
             constraint_spacing=alg.parameterAsDouble(parameters, self.CONSTRAINT_SPACING, context),
-            evaluation_spacing=alg.parameterAsDouble(parameters, self.EVALUATION_SPACING, context),
-            ground_margin=alg.parameterAsDouble(parameters, self.GROUND_MARGIN, context),
             max_memory_gb=optional_double(alg, parameters, self.MEMORY_BUDGET, context),
             views=ViewOptions(max_agl=alg.parameterAsDouble(parameters, self.MAX_AGL, context)),
             optimize=OptimizeOptions(

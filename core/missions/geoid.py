@@ -16,7 +16,7 @@ import numpy as np
 
 from ..errors import InputError
 
-__all__ = ["Geoid", "find_geoid", "load_geoid", "GEOID_SEARCH"]
+__all__ = ["Geoid", "find_geoid", "optional_geoid", "load_geoid", "GEOID_SEARCH"]
 
 #: where :func:`find_geoid` looks for an EGM96 grid when none is given
 GEOID_SEARCH = (
@@ -167,3 +167,14 @@ def find_geoid(path=None) -> Geoid:
             return load_geoid(cand)
     raise InputError("absolute heights need an EGM96 geoid grid and none was found: install proj-data "
                      "(egm96_15.gtx) or give --geoid PATH, or use --height-ref relative")
+
+
+def optional_geoid(path=None) -> Geoid | None:
+    """The grid at ``path`` (an unreadable one is an error), else the system's when installed,
+    else None: for reading missions, where only a change of datum needs one."""
+    if path:
+        return load_geoid(path)
+    try:
+        return find_geoid(None)
+    except InputError:
+        return None

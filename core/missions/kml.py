@@ -43,6 +43,7 @@ import xml.etree.ElementTree as ET
 
 from ..errors import InputError, OutputError
 from .model import ACTIONS, HEIGHT_REFS, Mission, MissionItem
+from .safe import child, finite_number, local_name
 
 __all__ = ["KML_NS", "kml_document", "write_kml", "read_kml", "read_foreign_kml"]
 
@@ -321,15 +322,7 @@ class _Fields:
 
     def opt(self, key: str) -> float | None:
         s = self._raw(key)
-        if s == "":
-            return None
-        try:
-            v = float(s)
-        except ValueError:
-            raise InputError(f"{self.path}: {self.where}: ExtendedData {key!r} = {s!r} is not a number") from None
-        if not math.isfinite(v):
-            raise InputError(f"{self.path}: {self.where}: ExtendedData {key!r} = {s!r} is not finite")
-        return v
+        return None if s == "" else finite_number(s, f"{self.path}: {self.where}: ExtendedData {key!r} =")
 
     def integer(self, key: str) -> int:
         v = self.num(key)
@@ -436,29 +429,17 @@ def read_kml(path, data: bytes | None = None) -> list[Mission]:
 
 # -- foreign KML ------------------------------------------------------------------------------
 def _loc(e: ET.Element) -> str:
-    return e.tag.rsplit("}", 1)[-1]
-
-
-def _sub_local(e: ET.Element | None, name: str) -> ET.Element | None:
-    return None if e is None else next((c for c in e if _loc(c) == name), None)
+    return local_name(e.tag)
 
 
 def _sub_text(e: ET.Element | None, name: str) -> str | None:
-    c = _sub_local(e, name)
+    c = child(e, name)
     return None if c is None or c.text is None else c.text.strip()
 
 
 def _sub_num(e: ET.Element | None, name: str, path) -> float | None:
     s = _sub_text(e, name)
-    if s in (None, ""):
-        return None
-    try:
-        v = float(s)
-    except ValueError:
-        raise InputError(f"{path}: <{name}> {s!r} is not a number") from None
-    if not math.isfinite(v):
-        raise InputError(f"{path}: <{name}> {s!r} is not finite")
-    return v
+    return None if s in (None, "") else finite_number(s, f"{path}: <{name}>")
 
 
 def _marked_photo(pm: ET.Element) -> bool:
@@ -515,10 +496,10 @@ def read_foreign_kml(path, root: ET.Element) -> Mission:
     """
     rows = []  # (lon, lat, alt, mode, heading, pitch, photo)
     for pm in (e for e in root.iter() if _loc(e) == "Placemark"):
-        pt = _sub_local(pm, "Point")
-        view = _sub_local(pm, "Camera")
+        pt = child(pm, "Point")
+        view = child(pm, "Camera")
         if view is None:
-            view = _sub_local(pm, "LookAt")
+            view = child(pm, "LookAt")
         heading = _sub_num(view, "heading", path)
         tilt = _sub_num(view, "tilt", path)
         photo = (heading is not None or tilt is not None) or _marked_photo(pm)

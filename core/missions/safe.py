@@ -16,6 +16,7 @@ Every refusal is an :class:`~ovp_planner.core.errors.InputError` of one line nam
 
 from __future__ import annotations
 
+import math
 import os
 import re
 import zipfile
@@ -23,7 +24,8 @@ from xml.etree import ElementTree as ET
 
 from ..errors import InputError
 
-__all__ = ["MAX_KMZ_BYTES", "MAX_FILE_BYTES", "parse_xml", "open_kmz", "read_limited"]
+__all__ = ["MAX_KMZ_BYTES", "MAX_FILE_BYTES", "parse_xml", "open_kmz", "read_limited", "local_name", "child",
+           "finite_number"]
 
 #: most uncompressed bytes read from one KMZ (all entries together); real DJI exports are < 1 MB
 MAX_KMZ_BYTES = 100 * 1024 * 1024
@@ -62,6 +64,27 @@ def parse_xml(data: bytes, what) -> ET.Element:
         return ET.fromstring(data)
     except ET.ParseError as exc:
         raise InputError(f"{what} is not well-formed XML: {exc}") from None
+
+
+def local_name(tag: str) -> str:
+    """``tag`` without its ``{namespace}``: KML 2.2, WPML 1.0.x and Google's extensions alike."""
+    return tag.rsplit("}", 1)[-1]
+
+
+def child(el: ET.Element | None, name: str) -> ET.Element | None:
+    """The first child of ``el`` (None-safe) whose local name is ``name``, in any namespace."""
+    return None if el is None else next((c for c in el if local_name(c.tag) == name), None)
+
+
+def finite_number(text: str, what: str) -> float:
+    """``text`` as a finite float; ``what`` names the field in the one-line error."""
+    try:
+        v = float(text)
+    except ValueError:
+        raise InputError(f"{what} {text!r} is not a number") from None
+    if not math.isfinite(v):
+        raise InputError(f"{what} {text!r} is not finite")
+    return v
 
 
 def read_limited(path, what=None, limit: int = MAX_FILE_BYTES) -> bytes:

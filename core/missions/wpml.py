@@ -62,6 +62,7 @@ import numpy as np
 
 from ..errors import InputError, OutputError
 from .model import Mission, MissionItem
+from .safe import child, finite_number, local_name
 
 __all__ = [
     "WPML_NS",
@@ -588,25 +589,12 @@ def write_kmz(mission: Mission, path, drone: str, camera: str, *, create_time_ms
 
 
 # -- reader --------------------------------------------------------------------------------
-def _local(tag: str) -> str:
-    return tag.rsplit("}", 1)[-1]
-
-
-def _child(el, name: str):
-    if el is None:
-        return None
-    for c in el:
-        if _local(c.tag) == name:
-            return c
-    return None
-
-
 def _children(el, name: str) -> list:
-    return [] if el is None else [c for c in el if _local(c.tag) == name]
+    return [] if el is None else [c for c in el if local_name(c.tag) == name]
 
 
 def _text(el, name: str, path, default=None):
-    c = _child(el, name) if el is not None else None
+    c = child(el, name) if el is not None else None
     if c is None or c.text is None:
         if default is not None:
             return default
@@ -615,14 +603,7 @@ def _text(el, name: str, path, default=None):
 
 
 def _float(el, name: str, path, default=None) -> float:
-    s = _text(el, name, path, None if default is None else str(default))
-    try:
-        v = float(s)
-    except ValueError:
-        raise InputError(f"{path}: <wpml:{name}> {s!r} is not a number") from None
-    if not math.isfinite(v):
-        raise InputError(f"{path}: <wpml:{name}> {s!r} is not finite")
-    return v
+    return finite_number(_text(el, name, path, None if default is None else str(default)), f"{path}: <wpml:{name}>")
 
 
 @dataclass
@@ -640,7 +621,7 @@ def _marks(folder, path, template: bool) -> list[_Mark]:
     out = []
     speed0 = _float(folder, "autoFlightSpeed", path, 5.0)
     for pm in _children(folder, "Placemark"):
-        pt = _child(pm, "Point")
+        pt = child(pm, "Point")
         coords = _text(pt, "coordinates", path) if pt is not None else ""
         try:
             lon, lat = (float(v) for v in coords.replace(" ", "").split(",")[:2])
@@ -676,11 +657,11 @@ def _aircraft_headings(marks: list[_Mark], global_hp, path) -> list[float | None
     """
     out: list[float | None] = []
     for k, m in enumerate(marks):
-        hp = _child(m.pm, "waypointHeadingParam")
+        hp = child(m.pm, "waypointHeadingParam")
         if hp is None or _text(m.pm, "useGlobalHeadingParam", path, "0") == "1":
             hp = global_hp if global_hp is not None else hp
         mode = _text(hp, "waypointHeadingMode", path, "followWayline") if hp is not None else "followWayline"
-        if mode in ("smoothTransition", "fixed") and _child(hp, "waypointHeadingAngle") is not None:
+        if mode in ("smoothTransition", "fixed") and child(hp, "waypointHeadingAngle") is not None:
             out.append(_float(hp, "waypointHeadingAngle", path) % 360.0)
         elif mode == "fixed":
             out.append(out[-1] if out else None)  # keeps the heading it had
@@ -712,7 +693,7 @@ def _groups(marks: list[_Mark], path) -> list[_Group]:
     out = []
     for m in marks:
         for grp in _children(m.pm, "actionGroup"):
-            trig = _child(grp, "actionTrigger")
+            trig = child(grp, "actionTrigger")
             kind = _text(trig, "actionTriggerType", path, "reachPoint")
             if kind not in ("reachPoint", "betweenAdjacentPoints", "multipleTiming", "multipleDistance"):
                 raise InputError(f"{path}: actionTriggerType {kind!r} at waypoint {m.index} is not read "
@@ -725,7 +706,7 @@ def _groups(marks: list[_Mark], path) -> list[_Group]:
             end = int(_float(grp, "actionGroupEndIndex", path, start))
             if not 0 <= start <= end < len(marks):
                 raise InputError(f"{path}: action group indexes {start}..{end} are outside the {len(marks)} waypoints")
-            acts = [(_text(a, "actionActuatorFunc", path), _child(a, "actionActuatorFuncParam"))
+            acts = [(_text(a, "actionActuatorFunc", path), child(a, "actionActuatorFuncParam"))
                     for a in _children(grp, "action")]
             out.append(_Group(start, end, kind, param, acts))
     return out
@@ -774,7 +755,7 @@ class _Gimbal:
             elif func in ("takePhoto", "orientedShoot"):
                 if func == "orientedShoot":
                     self.pitch = _float(par, "gimbalPitchRotateAngle", path, self.pitch if self.pitch is not None else 0.0)
-                    if _child(par, "aircraftHeading") is not None:
+                    if child(par, "aircraftHeading") is not None:
                         self.heading = _float(par, "aircraftHeading", path) % 360.0
                         self.gyaw = None
                 head = self.gyaw if self.gyaw is not None else self.heading
@@ -832,7 +813,7 @@ def _shots(marks: list[_Mark], headings: list[float | None], path) -> tuple[list
 def _payload_name(cfg, drone_name: str, path) -> str | None:
     """Our camera preset for the file's ``payloadEnumValue`` when exactly one preset has it
     (the M3E's integrated camera for an M3E without payloadInfo), else None."""
-    pinfo = _child(cfg, "payloadInfo")
+    pinfo = child(cfg, "payloadInfo")
     enum = int(_float(pinfo, "payloadEnumValue", path, -1)) if pinfo is not None else -1
     names = [k for k, v in WPML_PAYLOADS.items() if v is not None and v.enum == enum]
     if len(names) == 1:
@@ -877,7 +858,7 @@ def read_kmz(path, entries: dict[str, bytes] | None = None) -> Mission:
         raise InputError(f"{path}: no {WAYLINES} in the KMZ; not a DJI WPML mission")
     wl_root = parse_xml(entries[WAYLINES], f"{path}: {WAYLINES}")
     tpl_root = parse_xml(entries[TEMPLATE], f"{path}: {TEMPLATE}") if TEMPLATE in entries else None
-    doc = _child(wl_root, "Document")
+    doc = child(wl_root, "Document")
     folders = _children(doc, "Folder") if doc is not None else []
     if not folders:
         raise InputError(f"{path}: waylines.wpml has no wayline Folder; not a DJI WPML mission")
@@ -888,14 +869,14 @@ def read_kmz(path, entries: dict[str, bytes] | None = None) -> Mission:
     marks = _marks(folder, path, template=False)
     if len(marks) < 1:
         raise InputError(f"{path}: the wayline has no waypoint; not a mission")
-    cfg = _child(doc, "missionConfig")
+    cfg = child(doc, "missionConfig")
     speed = _float(folder, "autoFlightSpeed", path)
-    dinfo = _child(cfg, "droneInfo")
+    dinfo = child(cfg, "droneInfo")
     drone_enum = int(_float(dinfo, "droneEnumValue", path, -1)) if dinfo is not None else -1
     drone_name = next((k for k, v in WPML_DRONES.items() if v is not None and v.enum == drone_enum), "")
 
     def ref_point(c):
-        rp = _child(c, "takeOffRefPoint")
+        rp = child(c, "takeOffRefPoint")
         if rp is None or not (rp.text or "").strip():
             return None
         try:
@@ -910,13 +891,13 @@ def read_kmz(path, entries: dict[str, bytes] | None = None) -> Mission:
     ref = ref_point(cfg)
     global_hp = None
     if tpl_root is not None:
-        tdoc = _child(tpl_root, "Document")
-        tfolder = _child(tdoc, "Folder") if tdoc is not None else None
+        tdoc = child(tpl_root, "Document")
+        tfolder = child(tdoc, "Folder") if tdoc is not None else None
         if tfolder is None:
             raise InputError(f"{path}: template.kml has no Folder")
         if _text(tfolder, "templateId", path) != _text(folder, "templateId", path):
             raise InputError(f"{path}: template.kml and waylines.wpml have different templateIds")
-        tmode = _text(_child(tfolder, "waylineCoordinateSysParam"), "heightMode", path)
+        tmode = _text(child(tfolder, "waylineCoordinateSysParam"), "heightMode", path)
         if (tmode == "relativeToStartPoint") != (mode == "relativeToStartPoint"):
             raise InputError(f"{path}: template heightMode {tmode} does not match waylines executeHeightMode {mode}")
         tmarks = _marks(tfolder, path, template=True)
@@ -926,8 +907,8 @@ def read_kmz(path, entries: dict[str, bytes] | None = None) -> Mission:
             same_h = abs(a.h - (b.h if mode == "relativeToStartPoint" else b.ell)) < 2e-3
             if abs(a.lat - b.lat) > 1e-7 or abs(a.lon - b.lon) > 1e-7 or not same_h:
                 raise InputError(f"{path}: template.kml and waylines.wpml disagree at waypoint {a.index}")
-        ref = ref_point(_child(tdoc, "missionConfig")) or ref
-        global_hp = _child(tfolder, "globalWaypointHeadingParam")
+        ref = ref_point(child(tdoc, "missionConfig")) or ref
+        global_hp = child(tfolder, "globalWaypointHeadingParam")
 
     lat0, lon0 = (ref[0], ref[1]) if ref is not None else (marks[0].lat, marks[0].lon)
     if mode == "relativeToStartPoint":

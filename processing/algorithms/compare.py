@@ -77,9 +77,7 @@ class CompareAlgorithm(OvpAlgorithm):
         from ...core.io import atomic_output_dir
         from ...core.report import ReportOptions, load_plan, write_report
 
-        files = self.parameterAsFileList(parameters, self.PLANS, context) if hasattr(
-            self, "parameterAsFileList") else self.parameterAsLayerList(parameters, self.PLANS, context)
-        files = [str(f) for f in files]
+        files = [str(f) for f in self.parameterAsFileList(parameters, self.PLANS, context)]
         if len(files) < 1:
             raise InputError(f"{self.PLANS}: give the report.json of at least one plan folder")
         dirs = [f if os.path.isdir(f) else os.path.dirname(os.path.abspath(f)) for f in files]

@@ -146,7 +146,7 @@ class EvaluateAlgorithm(SiteParameterNames, ViewParameterNames, OvpAlgorithm):
 
         from ...core.evaluate import format_level_table
         from ...core.missions.export import site_vertical_datum
-        from ...core.missions.geoid import find_geoid
+        from ...core.missions.geoid import optional_geoid
         from ...core.score import (
             ScoreOptions,
             camera_of_missions,
@@ -172,14 +172,7 @@ class EvaluateAlgorithm(SiteParameterNames, ViewParameterNames, OvpAlgorithm):
         d = options.resolved_distance()
         d_max = float(options.d_max) if options.d_max is not None else 2.0 * d
         tolerance = self.parameterAsDouble(parameters, self.HOME_TOLERANCE, context)
-        geoid_path = self.parameterAsFile(parameters, self.GEOID, context)
-        if geoid_path:
-            geoid = find_geoid(geoid_path)
-        else:
-            try:
-                geoid = find_geoid(None)
-            except InputError:
-                geoid = None
+        geoid = optional_geoid(self.parameterAsFile(parameters, self.GEOID, context))
         site_params = SiteParameters(self)
         inputs, site_options = site_params.read(parameters, context, feedback)
         datum = DATUMS[self.parameterAsEnum(parameters, self.VERTICAL_DATUM, context)]
@@ -220,7 +213,7 @@ class EvaluateAlgorithm(SiteParameterNames, ViewParameterNames, OvpAlgorithm):
             layer = result.layers.get(name)
             if layer is None:
                 continue
-            dest = qgis_io.write_layer(self, parameters, param, context, _shapely_layer(layer),
+            dest = qgis_io.write_layer(self, parameters, param, context, layer,
                                        geometry_type=wkb, optional=True)
             if dest is not None:
                 results[param] = dest
@@ -236,16 +229,3 @@ class EvaluateAlgorithm(SiteParameterNames, ViewParameterNames, OvpAlgorithm):
         results[self.FACADE_LEVEL_I_PERCENT] = float(facade["I"]["percent"]) if facade else 0.0
         results[self.AUDIT_OK] = bool(audit["ok"])
         return results
-
-
-def _shapely_layer(layer):
-    """``layer`` with shapely geometries (the core gives point layers as ``(n, 3)`` coordinates)."""
-    import numpy as np
-    import shapely
-
-    from ...core.site import Layer
-
-    g = layer.geometries
-    if isinstance(g, np.ndarray) and g.dtype != object and g.ndim == 2:
-        return Layer(list(shapely.points(g)), layer.columns, layer.crs_wkt)
-    return layer
