@@ -110,3 +110,8 @@ class OvpProvider(QgsProcessingProvider):
         self.addAlgorithm(FullPipelineAlgorithm())
         self.addAlgorithm(EvaluateAlgorithm())
         self.addAlgorithm(CompareAlgorithm())
+        # the shipped Graphical Modeler models (processing/models/*.model3), as ovp:<name>
+        from .models import load_models
+
+        for model in load_models():
+            self.addAlgorithm(model)
