@@ -17,6 +17,7 @@ import numpy as np
 import shapely
 
 from .errors import InputError, OutputError
+from .gpkg_styles import write_default_styles
 from .sources import Footprints, Raster
 
 __all__ = [
@@ -121,6 +122,7 @@ def write_layers(path: str, layers: dict[str, tuple[list, dict[str, list], str]]
     except ImportError:
         for name, (geoms, cols, crs) in layers.items():
             gpd.GeoDataFrame(cols, geometry=list(geoms), crs=crs).to_file(path, layer=name, driver="GPKG", engine="fiona")
+        write_default_styles(path, layers)
         return
     try:  # Arrow batches where pyarrow is there: another 1.4x on 400k points
         import pyarrow  # noqa: F401
@@ -140,6 +142,8 @@ def write_layers(path: str, layers: dict[str, tuple[list, dict[str, list], str]]
             g = geoms if isinstance(geoms, np.ndarray) else np.asarray(list(geoms), dtype=object)
             df = gpd.GeoDataFrame(cols, geometry=gpd.GeoSeries(g if len(g) else shapely.points(np.zeros((0, 2))), crs=crs))
             pyogrio.write_dataframe(df, path, layer=name, driver="GPKG", use_arrow=arrow)
+    # the plugin's styles as the layers' defaults: QGIS opens site.gpkg styled
+    write_default_styles(path, layers)
 
 
 def _as_xyz(geoms) -> np.ndarray | None:
