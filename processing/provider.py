@@ -2,60 +2,20 @@
 
 from __future__ import annotations
 
-import importlib
 import os
 
 from qgis.core import QgsMessageLog, QgsProcessingProvider
 from qgis.PyQt.QtCore import QCoreApplication
 from qgis.PyQt.QtGui import QIcon
 
+from ..ovp_plugin.deps import REQUIRED_PACKAGES, missing_packages
 from .compat import LOG_WARNING
-from .native import binding_problems, preload_bundled_wheels
 
 __all__ = ["OvpProvider", "REQUIRED_PACKAGES", "missing_packages"]
-
-#: (import name, minimum major version) of what the core needs in QGIS's Python.  Some are
-#: imported lazily by the core, so they are checked here rather than left to fail mid-run.
-REQUIRED_PACKAGES: list[tuple[str, int]] = [
-    ("numpy", 1),
-    ("shapely", 2),
-    ("pyproj", 3),
-    ("scipy", 1),
-    ("trimesh", 4),
-    ("pymavlink", 2),
-]
 
 LOG_TAG = "OVP Planner"
 
 _ICON = os.path.join(os.path.dirname(__file__), os.pardir, "ovp_plugin", "icons", "ovp.svg")
-
-
-def _major(version: str) -> int:
-    try:
-        return int(str(version).split(".")[0])
-    except ValueError:
-        return 0
-
-
-def missing_packages() -> list[str]:
-    """Required packages that cannot be imported, are too old or are mis-bound, one line each.
-
-    Imports shapely/pyproj wheels so that they keep their bundled GEOS/PROJ inside QGIS
-    executables first (:mod:`.native`).
-    """
-    preload_bundled_wheels()
-    missing = []
-    for name, major in REQUIRED_PACKAGES:
-        try:
-            mod = importlib.import_module(name)
-        except ImportError:
-            missing.append(name if major <= 1 else f"{name}>={major}")
-            continue
-        if _major(getattr(mod, "__version__", "0")) < major:
-            missing.append(f"{name}>={major} (found {mod.__version__})")
-    if not missing:
-        missing.extend(binding_problems())
-    return missing
 
 
 class OvpProvider(QgsProcessingProvider):
