@@ -7,6 +7,12 @@ import math
 import numba
 import numpy as np
 
+#: two points conflict in the Poisson disk only when their normals' dot product exceeds this
+#: (:func:`ovp_planner.core.sampling.poisson_disk`): perpendicular faces (two walls at a
+#: corner, a wall and the ground) come out of a reprojection with dot products of +-1e-10,
+#: whose sign would otherwise decide which samples survive
+SAME_SIDE_DOT = 1e-6
+
 
 def threads() -> int:
     """How many threads the parallel kernels may use (numba's setting, ``NUMBA_NUM_THREADS``)."""
@@ -71,7 +77,7 @@ def poisson_darts(P, N, order, radius, sorted_idx, cell_keys, cell_start, lo, ny
                         ddy = P[i, 1] - P[j, 1]
                         ddz = P[i, 2] - P[j, 2]
                         if ddx * ddx + ddy * ddy + ddz * ddz <= r2 and (
-                            N[i, 0] * N[j, 0] + N[i, 1] * N[j, 1] + N[i, 2] * N[j, 2] > 0.0
+                            N[i, 0] * N[j, 0] + N[i, 1] * N[j, 1] + N[i, 2] * N[j, 2] > SAME_SIDE_DOT
                         ):
                             free = False
                             break

@@ -31,6 +31,8 @@ __all__ = [
     "choose_frame",
     "transformer",
     "transform_xy",
+    "snap",
+    "SNAP_M",
     "WGS84",
 ]
 
@@ -120,6 +122,18 @@ def transform_xy(src: CRS, dst: CRS, x, y) -> tuple[np.ndarray, np.ndarray]:
     return tx, ty
 
 
+#: the grid (m) that local polygon vertices are snapped to (:meth:`LocalFrame.geometry_from_crs`)
+SNAP_M = 1e-3
+_SNAP_DECIMALS = 3
+
+
+def snap(xy: np.ndarray) -> np.ndarray:
+    """Local coordinates rounded to :data:`SNAP_M`; the frame's origin is whole metres, so the
+    grid is the same in every CRS the inputs come in."""
+    # decimals, not x / SNAP_M * SNAP_M: -30.0 stays -30.0 (the nearest double to each mm)
+    return np.round(np.asarray(xy, dtype=float), _SNAP_DECIMALS)
+
+
 @dataclass(frozen=True)
 class LocalFrame:
     """A projected metre CRS and an origin; local = projected - origin.
@@ -162,11 +176,19 @@ class LocalFrame:
 
     # -- shapely helpers ----------------------------------------------------------------
     def geometry_from_crs(self, crs: CRS, geom):
-        """A shapely geometry in ``crs`` moved into the local frame (2D)."""
+        """A shapely geometry in ``crs`` moved into the local frame (2D), its vertices snapped
+        to :data:`SNAP_M` (1 mm).
+
+        The snap makes a site the same whatever CRS its polygons come in: the same footprints
+        in UTM, in EPSG:4326 or in Web Mercator differ in the local frame by a few micrometres
+        of round trip, enough to flip a ground grid's cell count or a triangulation and so move
+        every random sample and view after it (up to metres in the missions).  On a 1 mm grid
+        aligned with the frame's whole-metre origin they are the same numbers.
+        """
         import shapely
 
         def fn(coords: np.ndarray) -> np.ndarray:
-            return self.from_crs(crs, coords[:, 0], coords[:, 1])[:, :2]
+            return snap(self.from_crs(crs, coords[:, 0], coords[:, 1])[:, :2])
 
         return shapely.transform(geom, fn)
 

@@ -51,6 +51,10 @@ ROOF, FACADE, GROUND_SURFACE, ELEVATED = 0, 1, 2, 3
 
 # A roof slopes less than 60 degrees; anything steeper (or facing down) is a facade.
 _ROOF_NZ = 0.5
+# Points conflict in the Poisson disk when their normals' dot product exceeds this, not 0:
+# perpendicular faces (walls at a corner, a wall and the ground) are +-1e-10 from 0 after a
+# reprojection, and that sign must not choose the samples (the same site in another CRS).
+SAME_SIDE_DOT = 1e-6  # = _kernels.SAME_SIDE_DOT (numba caches its kernels by their own file)
 # Outward offset of the hidden-surface test (m): well above float noise, well below any
 # building's thickness.
 _HIDDEN_OFFSET = 0.05
@@ -217,7 +221,7 @@ def poisson_disk(pts: SurfacePoints, radius: float, rng: np.random.Generator) ->
     tree = cKDTree(pts.points)
     pairs = tree.query_pairs(radius, output_type="ndarray")
     if len(pairs):
-        same_side = np.einsum("ij,ij->i", pts.normals[pairs[:, 0]], pts.normals[pairs[:, 1]]) > 0.0
+        same_side = np.einsum("ij,ij->i", pts.normals[pairs[:, 0]], pts.normals[pairs[:, 1]]) > SAME_SIDE_DOT
         pairs = pairs[same_side]
     order = rng.permutation(n)
     rank = np.empty(n, dtype=np.int64)
