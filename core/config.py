@@ -82,7 +82,7 @@ class SiteOptions:
     nodata_holes: str = "highest"
     #: DSM/mesh cells less than this (m) above the ground are ground, not obstacles
     obstacle_min_height: float = 1.0
-    # ---- outlier pits of a DSM (core/roughmodel.py, pit rule)
+    # ---- outlier pits of a DSM (core/roughmodel/heightfield.py, pit rule)
     #: a DSM cell lower by more than this (m) than the pit_percentile-th percentile of its
     #: pit_window x pit_window neighbourhood (nodata counting as high) and than the median
     #: of the neighbourhood's valid cells is a pit: nodata for the ground and roof estimates

@@ -86,8 +86,8 @@ def build_site(inputs: SiteInputs, options: SiteOptions | None = None, progress=
         view_distance = ViewPlanOptions(camera=camera_preset("P1")).resolved_distance()
     cityjson_buffer = None
     if inputs.cityjson is not None:
-        from .cityjson import DEFAULT_KIND, from_cityjson
         from .obstacles import _default_buffer
+        from .roughmodel.cityjson import DEFAULT_KIND, from_cityjson
 
         if inputs.footprints is not None or inputs.mesh is not None:
             raise InputError("give CityJSON (--cityjson) or footprints (--footprints) or a mesh (--mesh), not two of them")

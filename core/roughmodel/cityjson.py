@@ -39,24 +39,31 @@ Two models (``as_``)
       overhang).
 """
 
-from __future__ import annotations
 
-import json
-import math
-import os
-import re
-from dataclasses import dataclass, field
+from __future__ import annotations
 
 import numpy as np
 import shapely
-from pyproj import CRS
 
-from .config import SiteOptions, tol
-from .errors import InputError
-from .geo import LocalFrame, choose_frame, horizontal_crs, parse_crs
-from .grid import Grid, rasterize_triangles_max
-from .progress import as_progress
-from .roughmodel import (
+from ..config import SiteOptions, tol
+from ..errors import InputError
+from ..geo import LocalFrame, choose_frame, horizontal_crs
+from ..grid import Grid, rasterize_triangles_max
+from ..progress import as_progress
+from ..sources import Raster
+from .cityjson_read import (
+    VERSIONS,
+    CityJSON,
+    _available_lods,
+    _label,
+    _Member,
+    _other_objects,
+    _select,
+    lod_number,
+    read_cityjson,
+    reference_system,
+)
+from .model import (
     GROUND,
     Building,
     FeatureReport,
@@ -70,7 +77,7 @@ from .roughmodel import (
     _resample,
     ground_boxes,
 )
-from .sources import Raster
+from .triangulate import triangulate_surfaces
 
 __all__ = [
     "VERSIONS",
@@ -84,395 +91,13 @@ __all__ = [
     "from_cityjson",
 ]
 
-#: the CityJSON versions read (``version`` "X.Y", or "X.Y.Z" of the same X.Y)
-VERSIONS = ("1.0", "1.1", "2.0")
 #: what ``--cityjson-as`` may ask for, and its default
 MODEL_KINDS = ("mesh", "boxes")
 DEFAULT_KIND = "mesh"
-#: children that belong to their building's model
-PART_TYPES = ("BuildingPart", "BuildingInstallation")
-#: nesting depth of the surfaces in ``boundaries``: surfaces, shells, solids
-_DEPTH = {"MultiSurface": 0, "CompositeSurface": 0, "Solid": 1, "MultiSolid": 2, "CompositeSolid": 2}
 #: a part whose lowest vertex is this much (m) above its building's ground keeps its own bottom
 RAISED_PART = 2.0
 #: faces facing down within this (m) of their part's lowest vertex are its floor: not in the mesh
 _FLOOR_TOL = 0.05
-
-
-@dataclass
-class CityJSON:
-    """A parsed CityJSON file.
-
-    Attributes
-    ----------
-    name : str
-        the path, for messages
-    version : str
-    vertices : (n, 3) float
-        real-world coordinates (``transform`` applied)
-    objects : dict
-        the ``CityObjects``
-    crs : pyproj.CRS or None
-        from ``metadata.referenceSystem``
-    """
-
-    name: str
-    version: str
-    vertices: np.ndarray
-    objects: dict
-    crs: CRS | None = None
-    notes: list[str] = field(default_factory=list)
-
-
-def _label(path: str) -> str:
-    return f"CityJSON {os.path.basename(path)!r}"
-
-
-def reference_system(value, what: str) -> CRS:
-    """The CRS of a ``referenceSystem`` value: an OGC URL or URN, ``EPSG:n``, or anything
-    :func:`~.geo.parse_crs` takes."""
-    text = str(value).strip()
-    # OGC's URL and URN forms name the authority and code last; PROJ reads them too, but not
-    # every PROJ a QGIS ships does, so they become "AUTH:code" here.
-    m = re.search(r"/def/crs/([A-Za-z]+)/[^/]*/([\w.]+)/?$", text) or re.search(
-        r"^urn:ogc:def:crs:([A-Za-z]+):[^:]*:([\w.]+)$", text, re.IGNORECASE
-    )
-    if m:
-        text = f"{m.group(1).upper()}:{m.group(2)}"
-    return parse_crs(text, what)
-
-
-def lod_number(lod) -> float:
-    """A CityJSON ``lod`` ("1.2", "2", 2, 1.3) as a number; NaN when it is none."""
-    if isinstance(lod, bool):
-        return math.nan
-    if isinstance(lod, (int, float)):
-        return float(lod)
-    m = re.search(r"\d+(?:\.\d+)?", str(lod or ""))
-    return float(m.group(0)) if m else math.nan
-
-
-def _lod_text(lod) -> str:
-    v = lod_number(lod)
-    return f"{v:g}" if np.isfinite(v) else str(lod)
-
-
-def read_cityjson(path: str) -> CityJSON:
-    """Read and check a CityJSON file (type, version, vertices, transform, CRS).
-
-    Raises :class:`InputError` (one line naming the file) for a missing or unreadable file,
-    malformed JSON, another type (e.g. a ``CityJSONFeature`` line) or an unknown version.
-    """
-    label = _label(path)
-    if not os.path.isfile(path):
-        raise InputError(f"{label} does not exist; give the path of a .json or .city.json file (--cityjson)")
-    try:
-        with open(path, encoding="utf-8-sig") as f:
-            doc = json.load(f)
-    except json.JSONDecodeError as exc:
-        raise InputError(
-            f"{label} is not valid JSON (line {exc.lineno}, column {exc.colno}: {exc.msg}); give a CityJSON file"
-        ) from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(f"{label} cannot be read ({exc}); give a CityJSON file") from None
-    if not isinstance(doc, dict) or doc.get("type") != "CityJSON":
-        kind = doc.get("type") if isinstance(doc, dict) else type(doc).__name__
-        raise InputError(f"{label} is not a CityJSON file (type {kind!r}, not 'CityJSON'); give a CityJSON file")
-    version = str(doc.get("version", ""))
-    if ".".join(version.split(".")[:2]) not in VERSIONS:
-        raise InputError(
-            f"{label}: CityJSON version {version!r} is not supported; give CityJSON "
-            f"{', '.join(VERSIONS[:-1])} or {VERSIONS[-1]} (cjio's upgrade converts older files)"
-        )
-    objects = doc.get("CityObjects")
-    if not isinstance(objects, dict):
-        raise InputError(f"{label} has no CityObjects; give a CityJSON file with buildings")
-    try:
-        vertices = np.asarray(doc.get("vertices", []), dtype=float).reshape(-1, 3)
-        tr = doc.get("transform")
-        if tr is not None:
-            vertices = vertices * np.asarray(tr["scale"], dtype=float) + np.asarray(tr["translate"], dtype=float)
-    except (ValueError, TypeError, KeyError) as exc:
-        raise InputError(f"{label}: malformed vertices or transform ({exc}); fix the file") from None
-    crs = None
-    meta = doc.get("metadata") or {}
-    rs = meta.get("referenceSystem") if isinstance(meta, dict) else None
-    if rs:
-        crs = reference_system(rs, f"{label} metadata.referenceSystem")
-    return CityJSON(path, version, vertices, objects, crs)
-
-
-# ---------------------------------------------------------------------------------------------
-# geometry
-
-
-def _exterior_surfaces(geom: dict):
-    """``(surface, semantic type or None, shell number)`` of a geometry's exterior shells."""
-    depth = _DEPTH[geom["type"]]
-    b = geom.get("boundaries") or []
-    sem = geom.get("semantics") or {}
-    types = [s.get("type") if isinstance(s, dict) else None for s in sem.get("surfaces") or []]
-    values = sem.get("values")
-    if depth == 0:
-        shells = [(b, values)]
-    elif depth == 1:
-        # only the exterior shell: the interior ones are cavities, not what a drone meets
-        shells = [(b[0], values[0] if values else None)] if b else []
-    else:
-        shells = [(s[0], values[k][0] if values and values[k] else None) for k, s in enumerate(b) if s]
-    for n, (surfaces, vals) in enumerate(shells):
-        for k, surface in enumerate(surfaces):
-            v = vals[k] if isinstance(vals, list) and k < len(vals) else None
-            t = types[v] if isinstance(v, int) and 0 <= v < len(types) else None
-            yield surface, t, n
-
-
-def _clean_ring(ring) -> np.ndarray:
-    """A ring's vertex indices without a closing repeat or consecutive duplicates."""
-    r = np.asarray(ring, dtype=np.int64).ravel()
-    if len(r) > 1:
-        r = r[r != np.roll(r, 1)]
-    return r
-
-
-def _plane_basis(normal: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Unit ``u, w : (m, 3)`` with ``u x w = normal``: plan coordinates in each surface's plane."""
-    a = np.where(np.abs(normal[:, [0]]) < 0.9, [[1.0, 0.0, 0.0]], [[0.0, 1.0, 0.0]])
-    u = np.cross(normal, a)
-    u /= np.linalg.norm(u, axis=1, keepdims=True)
-    return u, np.cross(normal, u)
-
-
-def _newell(P: np.ndarray) -> np.ndarray:
-    """Unnormalised Newell normals ``(m, 3)`` of rings ``P : (m, n, 3)`` (twice the vector area)."""
-    Q = P - P.mean(axis=1, keepdims=True)
-    return np.cross(Q, np.roll(Q, -1, axis=1)).sum(axis=1)
-
-
-def triangulate_surfaces(vertices: np.ndarray, surfaces: list) -> tuple[np.ndarray, np.ndarray]:
-    """Triangles of planar 3D polygons with holes, wound like their exterior rings.
-
-    Parameters
-    ----------
-    vertices : (n, 3) float
-    surfaces : list of list of (k,) int
-        per surface its rings (exterior first, then holes) as vertex indices
-
-    Returns
-    -------
-    triangles : (t, 3) int
-        vertex indices; each triangle's normal points like its surface's (Newell) normal,
-        which CityJSON orients outward
-    surface : (t,) int
-        the surface of each triangle
-
-    Convex rings without holes (most of a city model's walls and roofs) are fanned, all rings
-    of one length at once; the others go through earcut, one surface at a time.  Degenerate
-    rings and triangles are dropped.
-    """
-    import mapbox_earcut
-
-    V = np.asarray(vertices, dtype=float)
-    by_len: dict[int, list] = {}
-    complex_: list = []
-    for s, rings in enumerate(surfaces):
-        clean = [_clean_ring(r) for r in rings]
-        if not clean or len(clean[0]) < 3:
-            continue
-        holes = [r for r in clean[1:] if len(r) >= 3]
-        if holes:
-            complex_.append((s, [clean[0], *holes]))
-        else:
-            by_len.setdefault(len(clean[0]), []).append((s, clean[0]))
-    tris, owner = [], []
-    # each surface's normal from its exterior ring (the triangles' own may point either way)
-    ring_n = np.zeros((len(surfaces), 3))
-    for n, items in by_len.items():
-        sid = np.array([s for s, _ in items], dtype=np.int64)
-        R = np.vstack([r for _, r in items])
-        P = V[R]
-        N = _newell(P)
-        norm = np.linalg.norm(N, axis=1)
-        ok = norm > 1e-12
-        sid, R, P, N = sid[ok], R[ok], P[ok], N[ok] / norm[ok, None]
-        ring_n[sid] = N
-        if n == 3:
-            tris.append(R)
-            owner.append(sid)
-            continue
-        u, w = _plane_basis(N)
-        Q = P - P.mean(axis=1, keepdims=True)
-        xy = np.stack([np.einsum("mnk,mk->mn", Q, u), np.einsum("mnk,mk->mn", Q, w)], axis=-1)
-        e = np.roll(xy, -1, axis=1) - xy
-        turn = e[:, :, 0] * np.roll(e, -1, axis=1)[:, :, 1] - e[:, :, 1] * np.roll(e, -1, axis=1)[:, :, 0]
-        scale = np.einsum("mnk,mnk->mn", e, e).max(axis=1)
-        # counter-clockwise about the normal by construction: convex when no turn is clockwise
-        convex = (turn >= -1e-9 * scale[:, None]).all(axis=1)
-        if convex.any():
-            k = np.arange(1, n - 1)
-            Rc = R[convex]
-            fan = np.stack([np.repeat(Rc[:, :1], n - 2, axis=1), Rc[:, k], Rc[:, k + 1]], axis=-1)
-            tris.append(fan.reshape(-1, 3))
-            owner.append(np.repeat(sid[convex], n - 2))
-        for j in np.nonzero(~convex)[0]:
-            complex_.append((int(sid[j]), [R[j]]))
-    for s, rings in complex_:
-        idx = np.concatenate(rings)
-        P = V[idx]
-        N = _newell(V[rings[0]][None])[0]
-        nn = np.linalg.norm(N)
-        if nn <= 1e-12:
-            continue
-        ring_n[s] = N
-        u, w = _plane_basis((N / nn)[None])
-        Q = P - P.mean(axis=0)
-        xy = np.column_stack([Q @ u[0], Q @ w[0]])
-        ends = np.cumsum([len(r) for r in rings]).astype(np.uint32)
-        t = np.asarray(mapbox_earcut.triangulate_float64(xy, ends), dtype=np.int64).reshape(-1, 3)
-        if len(t):
-            tris.append(idx[t])
-            owner.append(np.full(len(t), s, dtype=np.int64))
-    if not tris:
-        return np.zeros((0, 3), dtype=np.int64), np.zeros(0, dtype=np.int64)
-    T = np.vstack(tris).astype(np.int64)
-    S = np.concatenate(owner)
-    # Wind every triangle like its surface: earcut's winding is its own, and a fan of a ring
-    # with collinear points leaves slivers that are dropped here.
-    tri = V[T]
-    cross = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
-    area2 = np.linalg.norm(cross, axis=1)
-    keep = area2 > 1e-10
-    T, S, cross = T[keep], S[keep], cross[keep]
-    flip = np.einsum("ij,ij->i", cross, ring_n[S]) < 0
-    T[flip] = T[flip][:, [0, 2, 1]]
-    return T, S
-
-
-# ---------------------------------------------------------------------------------------------
-# buildings
-
-
-@dataclass
-class _Member:
-    """One object's chosen geometry: surfaces (rings of vertex indices) and their types."""
-
-    oid: str
-    lod: str
-    surfaces: list
-    semantic: list
-    shell: list
-
-
-def _geometries(obj: dict, lod: float | None, oid: str, report: FeatureReport) -> list[tuple[float, dict]]:
-    out = []
-    for g in obj.get("geometry") or []:
-        if not isinstance(g, dict):
-            continue
-        if g.get("type") == "GeometryInstance":
-            report.add("geometry template not read", oid)
-            continue
-        if g.get("type") not in _DEPTH:
-            continue
-        v = lod_number(g.get("lod"))
-        if not np.isfinite(v):
-            report.add("geometry without a LoD not read", oid)
-            continue
-        if lod is None or v <= lod + 1e-9:
-            out.append((v, g))
-    return out
-
-
-def _best(geoms: list[tuple[float, dict]]):
-    if not geoms:
-        return None
-    top = max(v for v, _ in geoms)
-    return top, [g for v, g in geoms if v == top][0]
-
-
-def _member(oid: str, geom: dict, label: str) -> _Member:
-    surfaces, semantic, shell = [], [], []
-    try:
-        for surface, t, n in _exterior_surfaces(geom):
-            surfaces.append(surface)
-            semantic.append(t)
-            shell.append(n)
-    except (TypeError, IndexError, KeyError) as exc:
-        raise InputError(f"{label}: malformed boundaries of {oid!r} ({type(exc).__name__}: {exc}); fix the file") from None
-    return _Member(oid, _lod_text(geom.get("lod")), surfaces, semantic, shell)
-
-
-def _children(objects: dict) -> dict[str, list[str]]:
-    """Children of every object, from ``children`` and from the children's ``parents``."""
-    kids: dict[str, list[str]] = {}
-    for oid, obj in objects.items():
-        for c in obj.get("children") or []:
-            kids.setdefault(oid, []).append(c)
-        for p in obj.get("parents") or []:
-            kids.setdefault(p, []).append(oid)
-    return {k: list(dict.fromkeys(v)) for k, v in kids.items()}
-
-
-def _parts(oid: str, objects: dict, kids: dict, seen: set) -> list[str]:
-    out = []
-    for c in kids.get(oid, []):
-        if c in seen or c not in objects:
-            continue
-        seen.add(c)
-        if objects[c].get("type") in PART_TYPES:
-            out.append(c)
-            out.extend(_parts(c, objects, kids, seen))
-    return out
-
-
-def _select(city: CityJSON, lod: float | None, report: FeatureReport) -> list[tuple[str, list[_Member]]]:
-    """The buildings and the geometry each is represented by (the module's LoD rule)."""
-    label = _label(city.name)
-    objects = city.objects
-    kids = _children(objects)
-    out = []
-    for oid, obj in objects.items():
-        if not isinstance(obj, dict) or obj.get("type") != "Building":
-            continue
-        own = _best(_geometries(obj, lod, oid, report))
-        parts, installs = [], []
-        for pid in _parts(oid, objects, kids, {oid}):
-            best = _best(_geometries(objects[pid], lod, pid, report))
-            if best is not None:
-                (parts if objects[pid].get("type") == "BuildingPart" else installs).append((pid, best))
-        part_lod = max((b[0] for _, b in parts), default=None)
-        if part_lod is not None and (own is None or part_lod >= own[0]):
-            members = [_member(pid, g, label) for pid, (_, g) in parts]
-        elif own is not None:
-            members = [_member(oid, own[1], label)]
-        else:
-            members = []
-        members += [_member(pid, g, label) for pid, (_, g) in installs]
-        if not members:
-            report.add("skipped: no geometry" + (f" at LoD <= {lod:g}" if lod is not None else ""), oid)
-            continue
-        out.append((oid, members))
-    return out
-
-
-def _other_objects(objects: dict) -> dict[str, int]:
-    skip = {"Building", *PART_TYPES}
-    counts: dict[str, int] = {}
-    for obj in objects.values():
-        t = obj.get("type") if isinstance(obj, dict) else None
-        if t not in skip:
-            counts[str(t)] = counts.get(str(t), 0) + 1
-    return counts
-
-
-def _available_lods(objects: dict) -> list[str]:
-    vals = {
-        lod_number(g.get("lod"))
-        for o in objects.values()
-        if isinstance(o, dict) and o.get("type") in ("Building", *PART_TYPES)
-        for g in o.get("geometry") or []
-        if isinstance(g, dict) and g.get("type") in _DEPTH
-    }
-    return [f"{v:g}" for v in sorted(v for v in vals if np.isfinite(v))]
 
 
 def _ground_grid(points: np.ndarray, values: np.ndarray, bounds, cell: float) -> Grid:
@@ -527,21 +152,24 @@ def from_cityjson(
     prog = as_progress(progress)
     kind = as_ or DEFAULT_KIND
     if kind not in MODEL_KINDS:
-        raise InputError(f"--cityjson-as must be {' or '.join(MODEL_KINDS)}, got {kind!r}")
+        raise InputError(f"{{cityjson_as}} must be {' or '.join(MODEL_KINDS)}, got {kind!r}", param="cityjson_as")
     if lod is not None and not (np.isfinite(lod) and lod >= 0):
-        raise InputError(f"--lod must be a number >= 0 (e.g. 1.2 or 2.2), got {lod!r}")
+        raise InputError(f"{{lod}} must be a number >= 0 (e.g. 1.2 or 2.2), got {lod!r}", param="lod")
     city = read_cityjson(path)
     label = _label(path)
     report = FeatureReport()
     if crs is not None and str(crs).strip():
-        given = reference_system(crs, "--cityjson-crs")
+        given = reference_system(crs, "{cityjson_crs}")
         if city.crs is not None and given != city.crs:
             report.notes.append(f"{label}: --cityjson-crs {given.name} replaces the file's {city.crs.name}")
         src_crs = given
     elif city.crs is not None:
         src_crs = city.crs
     else:
-        raise InputError(f"{label} has no CRS (metadata.referenceSystem); give --cityjson-crs CRS (e.g. EPSG:7415)")
+        raise InputError(
+            f"{label} has no CRS (metadata.referenceSystem); give {{cityjson_crs}} CRS (e.g. EPSG:7415)",
+            param="cityjson_crs",
+        )
     prog(0.05)
 
     selected = _select(city, lod, report)
@@ -550,7 +178,8 @@ def from_cityjson(
         if lod is not None and lods:
             raise InputError(
                 f"{label} has no building geometry at LoD <= {lod:g} (it has LoD {', '.join(lods)}); "
-                f"give --lod {lods[0]} or more"
+                f"give {{lod}} {lods[0]} or more",
+                param="lod",
             )
         others = _other_objects(city.objects)
         found = ", ".join(f"{n} {t}" for t, n in others.items()) or "no city objects"

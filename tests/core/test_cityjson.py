@@ -15,14 +15,14 @@ import numpy as np
 import pytest
 import shapely
 from ovp_planner.core import cli
-from ovp_planner.core.cityjson import (
+from ovp_planner.core.errors import InputError
+from ovp_planner.core.roughmodel import GROUND
+from ovp_planner.core.roughmodel.cityjson import (
     from_cityjson,
     lod_number,
     reference_system,
     triangulate_surfaces,
 )
-from ovp_planner.core.errors import InputError
-from ovp_planner.core.roughmodel import GROUND
 from ovp_planner.core.site import SiteInputs, build_site
 from ovp_planner.core.sources import Raster
 
