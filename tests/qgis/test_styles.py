@@ -95,7 +95,8 @@ def check_style(layer: QgsVectorLayer, output: str, *, allow_empty: bool = False
         assert zones <= set(colours), "one colour per zone (drone)"
         assert len({colours[z] for z in zones}) == len(zones), "two drones share a colour"
         if output == "flights":
-            assert any(sl.layerType() == "MarkerLine" for sl in r.categories()[0].symbol().symbolLayers()), "arrows"
+            cats = r.categories()  # held: a category's symbol lives as long as the list
+            assert any(sl.layerType() == "MarkerLine" for sl in cats[0].symbol().symbolLayers()), "arrows"
         else:
             assert layer.labelsEnabled() and layer.labeling() is not None
             text = layer.labeling().settings().fieldName
@@ -105,11 +106,16 @@ def check_style(layer: QgsVectorLayer, output: str, *, allow_empty: bool = False
     if HAS_3D:
         r3 = layer.renderer3D()
         assert r3 is not None, f"{output}: no 3D renderer"
+        assert r3.type() in ("vector", "rulebased"), r3.type()
         if output == "buildings":
-            from qgis.core import QgsAbstract3DSymbol
+            from qgis.PyQt.QtXml import QDomDocument
 
-            props = r3.symbol().dataDefinedProperties()
-            assert props.property(QgsAbstract3DSymbol.PropertyExtrusionHeight).expressionString() == '"height_m"'
+            doc = QDomDocument()
+            layer.exportNamedStyle(doc)
+            xml = doc.toString()
+            r3d = xml[xml.index("<renderer-3d"):xml.index("</renderer-3d>")]
+            # extruded by their height from their ground (the Polygon3D symbol's data-defined properties)
+            assert 'name="extrusionHeight"' in r3d and "height_m" in r3d and "ground_m" in r3d, r3d
 
 
 def default_style(path: str, table: str) -> tuple[str, str] | None:
