@@ -15,8 +15,8 @@ except ImportError:
 
 pytestmark = pytest.mark.qgis
 
-ALGORITHMS = ["ovp:compare", "ovp:evaluate", "ovp:exportmissions", "ovp:fullpipeline", "ovp:planflights", "ovp:planviews",
-              "ovp:roughmodel", "ovp:trajectories", "ovp:zones"]
+ALGORITHMS = ["ovp:compare", "ovp:evaluate", "ovp:exportmissions", "ovp:fullpipeline", "ovp:ovp_pipeline",
+              "ovp:planflights", "ovp:planviews", "ovp:roughmodel", "ovp:trajectories", "ovp:zones"]
 
 
 def _registry():
@@ -61,7 +61,8 @@ def test_algorithm_parameters(ovp_plugin):
         "MESH_CRS", "MESH_ORIGIN", "MESH_METADATA", "CITYJSON", "CITYJSON_CRS", "LOD", "CITYJSON_AS",
         "MARGIN", "MIN_AGL", "FLIGHT_AREA", "EXTENT_BUFFER", "BUILDINGS", "SAFE_ZONE", "MESH_OUTPUT",
     }
-    assert set(params) == expected
+    # other parameters may be added (new options); these keep their names
+    assert expected <= set(params)
     assert params["STOREY_HEIGHT"].defaultValue() == 3
     assert params["MARGIN"].defaultValue() == 5
     assert params["MIN_AGL"].defaultValue() == 10
@@ -95,23 +96,89 @@ def test_algorithm_parameters(ovp_plugin):
     assert type(clone) is type(alg) and clone is not alg
 
 
-def test_init_gui_with_iface_stub_adds_action_and_unload_removes_it(qgis_processing, qgis_iface):
+def test_init_gui_with_iface_stub_adds_actions_and_unload_removes_them(qgis_processing, qgis_iface):
     import ovp_planner
+    from ovp_planner.ovp_plugin.plugin import STAGES
 
     plugin = ovp_planner.classFactory(qgis_iface)
     plugin.initGui()
     try:
         assert _registry().providerById("ovp") is not None, "initGui must call initProcessing"
-        assert len(plugin.actions) == 1
-        action = plugin.actions[0]
-        assert action.text() == "OVP Planner tools"
-        assert not action.icon().isNull()
+        actions = {a.objectName(): a for a in plugin.actions}
+        plan = actions["ovpPlanSite"]
+        assert plan.text() == "Plan a site…" and plan.isEnabled() and not plan.icon().isNull()
+        assert actions["ovpPlannerOpenToolbox"].text() == "Open in the Processing toolbox"
+        assert "ovpCheckDependencies" in actions
+        # the sub-menu: every stage, by its algorithm's display name
+        assert [a.toolTip() for a in plugin.stage_actions.values()] == [f"ovp:{n}" for n in STAGES]
+        assert plugin.stage_actions["roughmodel"].text() == "Rough model and safe-flying zone"
+        assert all(a.isEnabled() for a in plugin.stage_actions.values())
+        assert plugin.menu.actions()[: len(STAGES)] == list(plugin.stage_actions.values())
         # Without a Processing toolbox the action warns instead of failing.
         assert plugin.open_toolbox() is False
+        # nothing is missing here: no dependency message
+        assert plugin.dependency_message is None
     finally:
         plugin.unload()
-    assert plugin.actions == []
+    assert plugin.actions == [] and plugin.stage_actions == {} and plugin.menu is None
     assert _registry().providerById("ovp") is None
+
+
+def test_menu_toolbar_and_unload_with_real_widgets(qgis_processing, monkeypatch):
+    """Menus and the toolbar button open the dialog and each stage's Processing dialog;
+    unload leaves no menu entry, toolbar widget, message or provider behind."""
+    import ovp_planner
+    from ovp_planner.ovp_plugin.plugin import STAGES
+
+    import processing
+
+    from .fake_iface import FakeIface
+
+    opened = []
+    monkeypatch.setattr(processing, "execAlgorithmDialog", lambda alg_id, params=None: opened.append(alg_id))
+    iface = FakeIface()
+    plugin = ovp_planner.classFactory(iface)
+    try:
+        plugin.initProcessing()
+        plugin.initGui()
+        (menu_name,) = iface.menus
+        assert [a.text() for a in iface.menus[menu_name]] == ["Plan a site…", "Algorithms", "Python dependencies…"]
+        assert iface.menus[menu_name][1].menu() is plugin.menu
+        (toolbar_action,) = iface.toolbar.actions()
+        button = iface.toolbar.widgetForAction(toolbar_action)
+        assert button is plugin.tool_button and button.menu() is plugin.menu
+        for name in STAGES:
+            plugin.stage_actions[name].trigger()
+        assert opened == [f"ovp:{n}" for n in STAGES]
+        button.defaultAction().trigger()  # the toolbar button: "Plan a site…"
+        dialog = plugin.dialog
+        assert dialog is not None and dialog.isVisible()
+        assert dialog.camera.count() > 1 and dialog.drone.count() > 1
+        plugin.open_dialog()
+        assert plugin.dialog is dialog  # one dialog, kept between openings
+    finally:
+        plugin.unload()
+    assert iface.menus == {} and iface.toolbar.actions() == []
+    assert plugin.dialog is None and plugin.tool_button is None
+    assert _registry().providerById("ovp") is None
+    iface.close()
+
+
+def test_init_processing_does_no_gui_work(qgis_processing):
+    """qgis_process: classFactory(None) + initProcessing only, and nothing touches an iface."""
+    import ovp_planner
+
+    class NoIface:
+        def __getattr__(self, name):
+            raise AssertionError(f"initProcessing used iface.{name}")
+
+    plugin = ovp_planner.classFactory(NoIface())
+    try:
+        plugin.initProcessing()
+        assert _registry().providerById("ovp") is not None
+    finally:
+        plugin.iface = None
+        plugin.unload()
 
 
 def _visible_algorithms(toolbox) -> list[str]:
@@ -147,7 +214,7 @@ def test_action_opens_processing_toolbox_filtered_to_provider(qgis_processing, q
     plugin.initGui()
     try:
         assert len(_visible_algorithms(toolbox)) > 50  # native, gdal, ... before filtering
-        plugin.actions[0].trigger()
+        next(a for a in plugin.actions if a.objectName() == "ovpPlannerOpenToolbox").trigger()
         assert toolbox.searchBox.text() == TOOLBOX_FILTER == "ovp:"
         assert toolbox.isVisible() or not toolbox.isHidden()
         assert sorted(_visible_algorithms(toolbox)) == ALGORITHMS
@@ -158,10 +225,11 @@ def test_action_opens_processing_toolbox_filtered_to_provider(qgis_processing, q
 
 
 def test_missing_dependency_loads_no_algorithms_and_logs(qgis_processing, monkeypatch):
+    from ovp_planner.ovp_plugin import deps
     from ovp_planner.processing import provider as provider_mod
 
     monkeypatch.setattr(
-        provider_mod, "REQUIRED_PACKAGES", [*provider_mod.REQUIRED_PACKAGES, ("ovp_no_such_package", 1)]
+        deps, "REQUIREMENTS", (*deps.REQUIREMENTS, deps.Requirement("ovp_no_such_package", "ovp-no-such-package", "1"))
     )
     messages = []
 
@@ -181,7 +249,7 @@ def test_missing_dependency_loads_no_algorithms_and_logs(qgis_processing, monkey
         _registry().removeProvider("ovp")
     ours = [m for m, tag in messages if tag == provider_mod.LOG_TAG]
     assert len(ours) == 1, messages
-    assert "ovp_no_such_package" in ours[0]
+    assert "ovp-no-such-package (not installed)" in ours[0]
     assert "\n" not in ours[0]
 
 
@@ -191,4 +259,4 @@ def test_missing_packages_reports_old_shapely(monkeypatch):
 
     assert missing_packages() == []
     monkeypatch.setattr(shapely, "__version__", "1.8.5")
-    assert missing_packages() == ["shapely>=2 (found 1.8.5)"]
+    assert missing_packages() == ["shapely>=2.0 (found 1.8.5)"]
