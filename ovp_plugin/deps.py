@@ -350,12 +350,6 @@ def all_commands(specs: list[str]) -> list[tuple[str, str]]:
 # ---------------------------------------------------------------------------------------------
 # QGIS widgets (imported lazily: the check above runs without QGIS)
 
-def _tr(text: str) -> str:
-    from qgis.PyQt.QtCore import QCoreApplication
-
-    return QCoreApplication.translate("DependencyMessage", text)
-
-
 def _level(name: str):
     from qgis.core import Qgis
 
@@ -431,6 +425,11 @@ class DependencyMessage:
 
     TITLE = "OVP Planner"
 
+    def tr(self, text: str) -> str:  # the class name is the translation context
+        from qgis.PyQt.QtCore import QCoreApplication
+
+        return QCoreApplication.translate("DependencyMessage", text)
+
     def __init__(self, bar, problems: list[Problem], parent=None):
         self.bar = bar
         self.problems = list(problems)
@@ -446,17 +445,17 @@ class DependencyMessage:
     def text(self) -> str:
         required = [p for p in self.problems if p.required]
         if required:
-            head = _tr("Python packages missing in QGIS's Python, the OVP Planner algorithms are not loaded: {0}.")
+            head = self.tr("Python packages missing in QGIS's Python, the OVP Planner algorithms are not loaded: {0}.")
             names = ", ".join(p.text for p in required)
             optional = [p for p in self.problems if not p.required]
             if optional:
-                names += "; " + _tr("optional: {0}").format(", ".join(p.text for p in optional))
+                names += "; " + self.tr("optional: {0}").format(", ".join(p.text for p in optional))
         else:
-            head = _tr("Optional Python packages are not installed (OVP Planner works, slower or without some inputs): {0}.")
+            head = self.tr("Optional Python packages are not installed (OVP Planner works, slower or without some inputs): {0}.")
             names = ", ".join(f"{p.text}: {self._purpose(p)}" for p in self.problems)
         text = head.format(names)
         if self.argv:
-            text += " " + _tr("Install them with: {0}").format(command_line(self.argv))
+            text += " " + self.tr("Install them with: {0}").format(command_line(self.argv))
         return text
 
     @staticmethod
@@ -476,12 +475,12 @@ class DependencyMessage:
         item = QgsMessageBar.createMessage(self.TITLE, self.text())
         item.setObjectName("ovpDependencyMessage")
         if self.argv:
-            self.install_button = QPushButton(_tr("Install"), item)
+            self.install_button = QPushButton(self.tr("Install"), item)
             self.install_button.setObjectName("ovpInstallDependencies")
             self.install_button.setToolTip(command_line(self.argv))
             self.install_button.clicked.connect(self.install)
             item.layout().addWidget(self.install_button)
-        details = QPushButton(_tr("Details"), item)
+        details = QPushButton(self.tr("Details"), item)
         details.setObjectName("ovpDependencyDetails")
         details.clicked.connect(self.show_details)
         item.layout().addWidget(details)
@@ -505,19 +504,19 @@ class DependencyMessage:
 
     # -----------------------------------------------------------------------------------------
     def details_text(self) -> str:
-        lines = [_tr("OVP Planner needs these Python packages in QGIS's own Python:"), ""]
+        lines = [self.tr("OVP Planner needs these Python packages in QGIS's own Python:"), ""]
         for p in self.problems:
-            kind = _tr("required") if p.required else _tr("optional")
+            kind = self.tr("required") if p.required else self.tr("optional")
             lines.append(f"  {p.text} [{kind}]")
         if self.specs:
-            lines += ["", _tr("Install them into your user site-packages, then restart QGIS:")]
+            lines += ["", self.tr("Install them into your user site-packages, then restart QGIS:")]
             for where, cmd in all_commands(self.specs):
                 lines += [f"  {where}:", f"    {cmd}"]
         if any(p.pip is None for p in self.problems):
-            lines += ["", _tr("Problems without a pip line need a package built for this QGIS "
+            lines += ["", self.tr("Problems without a pip line need a package built for this QGIS "
                               "(e.g. from your distribution).")]
         if self.installer is not None and self.installer.output:
-            lines += ["", _tr("pip output:"), self.installer.output[-4000:]]
+            lines += ["", self.tr("pip output:"), self.installer.output[-4000:]]
         return "\n".join(lines)
 
     def show_details(self) -> None:
@@ -526,7 +525,7 @@ class DependencyMessage:
         box = QMessageBox(self.parent)
         box.setWindowTitle(self.TITLE)
         box.setIcon(QMessageBox.Warning)
-        box.setText(_tr("Python dependencies of OVP Planner"))
+        box.setText(self.tr("Python dependencies of OVP Planner"))
         box.setDetailedText(self.details_text())
         box.setInformativeText(command_line(self.argv) if self.argv else "")
         box.open()
@@ -540,7 +539,7 @@ class DependencyMessage:
         self.installer.finished.connect(self._installed)
         if self.install_button is not None:
             self.install_button.setEnabled(False)
-            self.install_button.setText(_tr("Installing…"))
+            self.install_button.setText(self.tr("Installing…"))
         self.installer.start()
 
     def _installed(self, ok: bool, output: str) -> None:
@@ -551,12 +550,12 @@ class DependencyMessage:
             self.bar.popWidget(self.item)
         self.item = None
         if ok:
-            text = _tr("The Python packages are installed ({0}). Restart QGIS to load OVP Planner's algorithms.").format(
+            text = self.tr("The Python packages are installed ({0}). Restart QGIS to load OVP Planner's algorithms.").format(
                 ", ".join(self.specs))
             level = _level("Success")
         else:
             last = next((ln for ln in reversed(output.splitlines()) if ln.strip()), "")
-            text = _tr("pip failed: {0}. Run this command yourself: {1}").format(last, command_line(self.argv))
+            text = self.tr("pip failed: {0}. Run this command yourself: {1}").format(last, command_line(self.argv))
             level = _level("Critical")
         item = QgsMessageBar.createMessage(self.TITLE, text)
         item.setObjectName("ovpDependencyInstalled")

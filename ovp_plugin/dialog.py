@@ -293,7 +293,7 @@ class PlanSiteDialog(QDialog):
             self.append_log(problem, "error")
             return False
         stamp = time.strftime("%Y-%m-%d %H:%M:%S")
-        self.run_name = self.tr("OVP plan {0}").format(stamp)
+        self.run_name = f"OVP plan {stamp}"  # the group's name, the same in every language
         base = os.path.join(self.output_dir.filePath().strip(), "ovp_plan_" + time.strftime("%Y%m%d_%H%M%S"))
         folder, n = base, 1
         while os.path.exists(folder):  # two runs within a second: never write into the last one
@@ -357,7 +357,7 @@ class PlanSiteDialog(QDialog):
         """Add the layer outputs, styled, to a new group ``OVP plan <time>``; zoom to them."""
         project = QgsProject.instance()
         root = project.layerTreeRoot()
-        self.group = root.insertGroup(0, self.run_name or self.tr("OVP plan"))
+        self.group = root.insertGroup(0, self.run_name or "OVP plan")
         self.layers = []
         try:
             from .styles import apply_style
