@@ -108,47 +108,47 @@ class BaselineOptions:
     def resolved_pattern(self) -> str:
         p = default_pattern(self.camera) if self.pattern is None else str(self.pattern).strip().lower()
         if p not in PATTERNS:
-            raise InputError(f"--pattern {self.pattern!r} is not one of {', '.join(PATTERNS)}")
+            raise InputError(f"{{pattern}} {self.pattern!r} is not one of {', '.join(PATTERNS)}", param="pattern")
         return p
 
     def check(self) -> None:
         """One-line errors for impossible options, before any planning."""
         for name, v in (("forward", self.forward), ("side", self.side)):
             if not 0.0 < v < 1.0:
-                raise InputError(f"--overlap: the {name} overlap must be between 0 and 100 %, got {100 * v:g} %")
+                raise InputError(f"{{overlap}}: the {name} overlap must be between 0 and 100 %, got {100 * v:g} %", param="overlap")
         if self.buffer is not None and not self.buffer >= 0:
-            raise InputError(f"--buffer must be >= 0 m, got {self.buffer:g}")
+            raise InputError(f"{{buffer}} must be >= 0 m, got {self.buffer:g}", param="buffer")
         if not 0.0 < self.tilt_deg < 90.0:
             raise InputError(f"oblique tilt must be between 0 and 90 degrees, got {self.tilt_deg:g}")
         if self.max_agl is not None and not self.max_agl > 0:
-            raise InputError(f"--max-agl must be > 0 m, got {self.max_agl:g}")
+            raise InputError(f"{{max_agl}} must be > 0 m, got {self.max_agl:g}", param="max_agl")
         if self.d_max is not None and not self.d_max > 0:
-            raise InputError(f"--dmax must be > 0 m, got {self.d_max:g}")
+            raise InputError(f"{{dmax}} must be > 0 m, got {self.d_max:g}", param="dmax")
         if not self.evaluation_spacing > 0:
-            raise InputError(f"--evaluation-spacing must be > 0 m, got {self.evaluation_spacing:g}")
+            raise InputError(f"{{evaluation_spacing}} must be > 0 m, got {self.evaluation_spacing:g}", param="evaluation_spacing")
         self.camera.distance_for_gsd(self.gsd)  # a one-line error for a GSD <= 0
         self.resolved_pattern()
         # the nadir photo needs the gimbal at -90, the obliques at -(90 - tilt)
         pitch = -(90.0 - self.tilt_deg)
         if self.camera.pitch_min_deg > -90.0 + 1e-9 or pitch > self.camera.pitch_max_deg + 1e-9:
-            raise InputError(f"camera {self.camera.name} cannot pitch to -90 and {pitch:g} degrees; choose another --camera")
+            raise InputError(f"camera {self.camera.name} cannot pitch to -90 and {pitch:g} degrees; choose another {{camera}}", param="camera")
 
 
 def parse_overlap(text: str) -> tuple[float, float]:
     """``"F,S"`` in percent (``"80,70"``) -> fractions ``(0.8, 0.7)``; one-line errors otherwise."""
-    hint = "give --overlap F,S in percent, e.g. 80,70"
+    hint = "give {overlap} F,S in percent, e.g. 80,70"
     parts = str(text).replace(" ", "").split(",")
     if len(parts) != 2:
-        raise InputError(f"--overlap {text!r}: needs a forward and a side overlap; {hint}")
+        raise InputError(f"{{overlap}} {text!r}: needs a forward and a side overlap; {hint}", param="overlap")
     try:
         f, s = (float(v) for v in parts)
     except ValueError:
-        raise InputError(f"--overlap {text!r}: not numbers; {hint}") from None
+        raise InputError(f"{{overlap}} {text!r}: not numbers; {hint}", param="overlap") from None
     for name, v in (("forward", f), ("side", s)):
         if not (math.isfinite(v) and 0.0 < v < 100.0):
-            raise InputError(f"--overlap {text!r}: the {name} overlap must be above 0 and below 100 %; {hint}")
+            raise InputError(f"{{overlap}} {text!r}: the {name} overlap must be above 0 and below 100 %; {hint}", param="overlap")
     if f <= 1.0 and s <= 1.0:
-        raise InputError(f"--overlap {text!r}: the overlaps are percentages, not fractions; {hint}")
+        raise InputError(f"{{overlap}} {text!r}: the overlaps are percentages, not fractions; {hint}", param="overlap")
     return f / 100.0, s / 100.0
 
 
@@ -244,7 +244,7 @@ def flight_height(site: Site, opts: BaselineOptions, region) -> dict:
         buffer = h * tan if opts.buffer is None else float(opts.buffer)
         area = _grid_area(site, region, buffer)
         if area.is_empty:
-            raise InputError("the grid area is empty: the site lies outside the flyable area; check --flight-area")
+            raise InputError("the grid area is empty: the site lies outside the flyable area; check {flight_area}", param="flight_area")
         g = _grid_window(zone.ground, area.bounds)
         ground = float(np.median(g)) if g.size else 0.0
         top, what = _zone_top(zone, area)
@@ -343,11 +343,11 @@ def baseline_grid(site: Site, opts: BaselineOptions) -> BaselineGrid:
     d = fh["nadir_distance_m"]
     max_agl = z - fh["lowest_ground_z"]
     if opts.max_agl is not None and max_agl > opts.max_agl + 1e-9:
-        why = (f"raised to clear {fh['raised_for']}" if fh["raised_for"] else f"the nadir distance for --gsd {opts.gsd:g}")
+        why = (f"raised to clear {fh['raised_for']}" if fh["raised_for"] else f"the nadir distance for {{gsd}} {opts.gsd:g}")
         raise InputError(
-            f"the grid flies {max_agl:.1f} m above the lowest ground under it ({why}), above --max-agl "
-            f"{opts.max_agl:g}; give a finer --gsd or raise --max-agl"
-        )
+            f"the grid flies {max_agl:.1f} m above the lowest ground under it ({why}), above {{max_agl}} "
+            f"{opts.max_agl:g}; give a finer {{gsd}} or raise {{max_agl}}"
+        , param="max_agl")
     # the nadir footprint at the flight height above the reference ground: long side across
     w_across, w_along = (float(v) for v in cam.footprint_at(H))
     line_sp, photo_sp = w_across * (1.0 - opts.side), w_along * (1.0 - opts.forward)
@@ -357,7 +357,7 @@ def baseline_grid(site: Site, opts: BaselineOptions) -> BaselineGrid:
     dropped = int((~keep).sum())
     pos, line = pos[keep], line[keep]
     if len(pos) == 0:
-        raise InputError("the grid has no station outside the safe-flying zone; check --flight-area and --buffer")
+        raise InputError("the grid has no station outside the safe-flying zone; check {flight_area} and {buffer}", param="flight_area")
     s = len(pos)
     oblique = -(90.0 - opts.tilt_deg)
     dirs = np.array([0.0, 0.0, 90.0, 180.0, 270.0])  # nadir, then forward, right, back, left

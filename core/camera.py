@@ -127,7 +127,7 @@ class Camera:
         """Camera-to-surface distance (m) that gives the GSD ``gsd_m`` (m/px): d_GSD of eq. 4."""
         g = float(gsd_m)
         if not (g > 0 and math.isfinite(g)):
-            raise InputError(f"gsd must be > 0 m per pixel, got {gsd_m}")
+            raise InputError(f"{{gsd}} must be > 0 m per pixel, got {gsd_m}", param="gsd")
         return g * self.focal_mm / self.pixel_mm
 
     def footprint_at(self, distance_m) -> tuple:
@@ -143,7 +143,7 @@ class Camera:
         """
         o = float(overlap)
         if not 0.0 < o < 1.0:
-            raise InputError(f"overlap must be in (0, 1), got {overlap}")
+            raise InputError(f"{{overlap}} must be in (0, 1), got {overlap}", param="overlap")
         d_prj = 2.0 * np.asarray(distance_m, dtype=float) * math.tan(self.fov / 2.0)
         return d_prj * (1.0 - o)
 
@@ -178,7 +178,7 @@ def camera_preset(name: str) -> Camera:
     for cam_name, cam in CAMERAS.items():
         if cam_name.upper() == key:
             return cam
-    raise InputError(f"unknown camera {name!r}: use one of {', '.join(CAMERAS)} or Camera.custom(...)")
+    raise InputError(f"unknown {{camera}} {name!r}: use one of {', '.join(CAMERAS)} or a custom camera", param="camera")
 
 
 #: five-lens oblique cameras: one trigger takes a nadir image and four obliques tilted this far

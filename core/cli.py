@@ -13,7 +13,8 @@ import sys
 import time
 
 from .config import SiteOptions
-from .errors import Cancelled, OvpError
+from .errors import Cancelled, InputError, OvpError, option_flag
+from .options import COMMAND_GROUPS, GROUP_TITLES, add_arguments, check_rules, coerce, group, render
 from .progress import Progress
 
 __all__ = ["main", "build_parser", "add_site_arguments", "site_from_args"]
@@ -21,135 +22,48 @@ __all__ = ["main", "build_parser", "add_site_arguments", "site_from_args"]
 PROG = "ovp"
 
 
-def _floats(n_allowed: tuple[int, ...], what: str):
-    def parse(text: str) -> tuple[float, ...]:
-        try:
-            vals = tuple(float(v) for v in text.replace(" ", "").split(","))
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{what} must be comma-separated numbers, got {text!r}") from None
-        if len(vals) not in n_allowed:
-            raise argparse.ArgumentTypeError(f"{what} takes {' or '.join(map(str, n_allowed))} numbers, got {text!r}")
-        return vals
-
-    return parse
-
-
 def add_site_arguments(p: argparse.ArgumentParser) -> None:
-    """The site input flags shared by ``roughmodel``, ``views`` and ``plan``."""
-    g = p.add_argument_group("site inputs (footprints [+ DSM/DTM], a DSM alone, a mesh, or CityJSON [+ DTM])")
-    g.add_argument("--footprints", metavar="PATH", help="building footprints (any OGR vector: GPKG, GeoJSON, Shapefile)")
-    g.add_argument("--layer", metavar="NAME", help="layer of a multi-layer footprint file")
-    g.add_argument("--height-field", metavar="NAME", help="height attribute (default: detect height, HEIGHT, building:height, building:levels, ...)")
-    g.add_argument("--default-height", type=float, metavar="M", help="height for footprints without one (default: skip them)")
-    g.add_argument("--storey-height", type=float, default=3.0, metavar="M", help="metres per storey for level counts (default 3)")
-    g.add_argument("--ground-elevation", type=float, metavar="M", help="ground height when there is no DTM (default 0, or from the DSM)")
-    g.add_argument("--dsm", metavar="PATH", help="digital surface model raster: roofs per footprint, or a height-field model alone")
-    g.add_argument("--dtm", metavar="PATH", help="digital terrain model raster: the ground")
-    g.add_argument("--tiers", action="store_true", help="split footprints whose DSM roof has several levels into stacked boxes")
-    g.add_argument("--mesh", metavar="PATH", help="rough model mesh (OBJ, PLY, GLB/glTF, STL)")
-    g.add_argument("--mesh-crs", metavar="CRS", help="CRS of the mesh coordinates (e.g. EPSG:32649)")
-    g.add_argument("--mesh-origin", type=_floats((3,), "--mesh-origin"), metavar="X,Y,Z", help="offset added to the mesh coordinates, in --mesh-crs")
-    g.add_argument("--mesh-metadata", metavar="XML", help="ContextCapture-style metadata.xml with SRS and SRSOrigin")
-    g.add_argument(
-        "--mesh-similarity", type=_floats((5, 7), "--mesh-similarity"), metavar="S,RZ,TX,TY,TZ",
-        help="similarity transform for BIM/CAD meshes: scale, rotation about z (deg), translation; "
-        "or 7 numbers S,RX,RY,RZ,TX,TY,TZ",
-    )
-    g.add_argument("--mesh-up", choices=("auto", "z", "y"), default="auto", help="mesh up axis (auto: Y for glTF/GLB)")
-    g.add_argument("--cityjson", metavar="PATH",
-                   help="CityJSON 1.0/1.1/2.0 file: its Building objects (and their BuildingParts) are the rough model")
-    g.add_argument("--cityjson-crs", metavar="CRS",
-                   help="CRS of the CityJSON vertices when metadata.referenceSystem is missing (e.g. EPSG:7415); wins over the file's")
-    g.add_argument("--lod", type=float, metavar="L",
-                   help="CityJSON: per building the highest LoD <= L (e.g. 1.2, 2.2; default: the highest it has)")
-    g.add_argument("--cityjson-as", choices=("mesh", "boxes"),
-                   help="CityJSON model: mesh (default; the surfaces as they are) or boxes (one per building part, "
-                        "up to its highest vertex)")
-    z = p.add_argument_group("safe-flying zone")
-    z.add_argument("--margin", type=float, default=5.0, metavar="M", help="horizontal dilation of the rough model (default 5)")
-    z.add_argument("--margin-vertical", type=float, metavar="M", help="vertical dilation (default: --margin)")
-    z.add_argument("--min-agl", type=float, default=10.0, metavar="M", help="minimum flying height above ground (default 10)")
-    z.add_argument("--extent-buffer", type=float, metavar="M",
-                   help="without a DSM or mesh, flights stay within M of the footprints (default: the viewing distance + margin + 1)")
-    z.add_argument("--nodata-holes", choices=("highest", "nofly"), default="highest",
-                   help="nodata holes inside a DSM or mesh: obstacles as high as the highest cell around them "
-                        "(default), or no-fly columns")
-    z.add_argument("--flight-area", metavar="PATH",
-                   help="polygon layer of the allowed flight area (default: the area the data covers, less the margin); "
-                        "where it reaches beyond the data, flights keep --min-agl above the highest known obstacle within 50 m")
+    """The site input and safe-zone flags shared by ``roughmodel``, ``views``, ``plan``, ...
+    (the ``site`` and ``safe_zone`` groups of :mod:`.options`)."""
+    for name in ("site", "safe_zone"):
+        add_arguments(p.add_argument_group(GROUP_TITLES[name]), group(name))
 
 
 def add_view_arguments(p: argparse.ArgumentParser) -> None:
-    """Camera and view-planning flags of ``views`` and ``plan``."""
-    c = p.add_argument_group("camera (a preset, or a custom camera by its parameters)")
-    c.add_argument("--camera", metavar="NAME", help="preset: P1, FC6310R, PSDK102S, IXM-RS150F, M3E (default P1)")
-    c.add_argument("--focal-mm", type=float, metavar="F", help="custom camera: focal length (mm)")
-    c.add_argument("--sensor-mm", type=_floats((2,), "--sensor-mm"), metavar="W,H", help="custom camera: sensor size (mm)")
-    c.add_argument("--image-px", type=_floats((2,), "--image-px"), metavar="W,H", help="custom camera: image size (pixels)")
-    c.add_argument("--pitch-range", type=_floats((2,), "--pitch-range"), metavar="MIN,MAX", help="custom camera: gimbal pitch limits (deg, default -90,30)")
-    v = p.add_argument_group("view planning")
-    g = v.add_mutually_exclusive_group()
-    g.add_argument("--gsd", type=float, metavar="M", help="target ground sampling distance in metres per pixel (default 0.01)")
-    g.add_argument("--distance", type=float, metavar="M", help="viewing distance instead of a GSD (m)")
-    v.add_argument("--overlap", type=float, default=0.85, metavar="F", help="image overlap for the Poisson-disk size, in (0, 1) (default 0.85)")
-    v.add_argument("--th", type=float, default=3.0, metavar="T", help="reconstructability every constraint point needs (default 3.0)")
-    v.add_argument("--dmax", type=float, metavar="M", help="farthest distance that counts (default 2 x viewing distance)")
-    v.add_argument("--seed", type=int, default=0, metavar="N", help="random seed (default 0)")
-    v.add_argument("--view-spacing", type=float, default=0.5, metavar="F", help="initial views at F x the disk size D (default 0.5; 1 = the paper's density)")
-    v.add_argument("--constraint-spacing", type=float, default=2.0, metavar="M", help="spacing of the points the optimiser keeps reconstructable (default 2)")
-    v.add_argument("--ground-constraint-spacing", type=float, metavar="M", help="spacing of constraint points on open ground (default: --constraint-spacing; 4 plans faster, with more ground below level I)")
-    v.add_argument("--evaluation-spacing", type=float, default=1.5, metavar="M", help="spacing of the independent evaluation points (default 1.5)")
-    v.add_argument("--ground-margin", type=float, default=20.0, metavar="M", help="sample ground within this distance of buildings (default 20)")
-    v.add_argument("--max-agl", type=float, default=200.0, metavar="M", help="highest view above the ground (default 200)")
-    v.add_argument("--no-substitution", action="store_true", help="skip the optimiser's step 2")
-    v.add_argument("--optimize-rounds", type=int, default=2, metavar="N",
-                   help="run step 1 again after step 2, then step 2, up to N times (default 2; 0 = one pass)")
-    e = p.add_argument_group("zones in parallel (Dask distributed, the 'dask' extra)")
-    e.add_argument("--workers", type=int, metavar="N",
-                   help="Dask worker processes for the zones (default: a local cluster of one per core when Dask is "
-                        "installed and the site is large; 0 = plan the zones one after another in this process)")
-    e.add_argument("--threads-per-worker", type=int, metavar="N", help="threads of each worker (default 1)")
-    e.add_argument("--scheduler", metavar="ADDRESS", help="use a running Dask scheduler (tcp://host:8786) instead of a local cluster")
-    e.add_argument("--zone-halo", type=float, default=0.0, metavar="M",
-                   help="a zone's optimiser may also keep views made for model points up to M outside it (default 0: "
-                        "its own only; the next zones' views count for its border points once the zones are merged)")
-    e.add_argument("--memory-budget", dest="memory_budget", type=float, metavar="GB",
-                   help="memory the run may take (default 60 %% of the RAM); a zone whose visibility (estimated before "
-                        "allocating) exceeds its share is split into smaller parts")
+    """Camera, view-planning and parallel flags of ``views`` and ``plan``."""
+    add_arguments(p.add_argument_group(GROUP_TITLES["camera"]), group("camera"))
+    add_arguments(p.add_argument_group(GROUP_TITLES["view"]), group("view"), exclusive=[("gsd", "distance")])
+    add_arguments(p.add_argument_group(GROUP_TITLES["parallel"]), group("parallel"))
 
 
-def add_flight_arguments(p: argparse.ArgumentParser) -> None:
-    """Drone, zoning and flight flags of ``plan``."""
-    f = p.add_argument_group("zones and flights")
-    f.add_argument("--drones", type=int, default=1, metavar="N", help="number of drones = zones (default 1)")
-    f.add_argument("--drone", default="M300", metavar="NAME", help="drone preset: P4RTK, M300, M350, M3E, QUAD (default M300)")
-    f.add_argument("--zones", metavar="PATH", help="your own zone polygons (a vector layer) instead of automatic zones")
-    f.add_argument("--takeoff", metavar="PATH|LON,LAT", help="take-off point(s): a point layer (one per zone, or one for all) or LON,LAT")
-    f.add_argument("--endurance-min", type=float, metavar="M", help="battery endurance in minutes (default from the drone preset)")
-    f.add_argument("--reserve-min", type=float, metavar="M", help="battery reserve at landing in minutes (default from the preset)")
-    f.add_argument("--speed", type=float, metavar="M/S", help="cruise speed (default from the preset, 5 m/s)")
-    f.add_argument("--photo-interval", type=float, default=3.0, metavar="S", help="seconds between interpolated photos (default 3)")
-    f.add_argument("--shot-time", type=float, default=2.0, metavar="S", help="hover per view for the shot (default 2)")
-    f.add_argument("--subzone-area", type=float, default=20000.0, metavar="M2", help="building footprint per sub-zone (default 20000 m²)")
+def add_flight_arguments(p: argparse.ArgumentParser, flights=None) -> None:
+    """Drone, zoning and flight flags of ``plan`` (``flights``: variants of the group's options)."""
+    add_arguments(p.add_argument_group(GROUP_TITLES["flights"]), flights or group("flights"))
     add_mission_arguments(p)
 
 
 def add_mission_arguments(p: argparse.ArgumentParser) -> None:
     """Mission-file flags of ``plan`` (formats, autopilot, height reference)."""
-    m = p.add_argument_group("mission files")
-    m.add_argument("--formats", default="auto", metavar="LIST",
-                   help="mission formats, comma-separated: kml, wpml (DJI KMZ), plan (QGroundControl), wpl "
-                        "(QGC WPL 110), or all; default auto = all the drone and camera can fly (wpml only for "
-                        "DJI drone/payload presets)")
-    m.add_argument("--firmware", default="px4", choices=("px4", "ardupilot"), help="autopilot of the .plan/.waypoints files (default px4)")
-    m.add_argument("--height-ref", default="relative", choices=("relative", "egm96", "wgs84"),
-                   help="heights in the mission files: relative to the take-off point's ground (default), egm96 "
-                        "(orthometric/AMSL) or wgs84 (ellipsoidal; DJI WPML and KML only). Absolute heights need "
-                        "the vertical datum of the site's heights and an EGM96 geoid grid")
-    m.add_argument("--vertical-datum", choices=("egm96", "wgs84"),
-                   help="datum of the site's heights (DSM/DTM/footprint/mesh); default: from a compound or 3D input CRS, else unknown")
-    m.add_argument("--geoid", metavar="PATH",
-                   help="EGM96 geoid grid (.gtx or GeoTIFF; default /usr/share/proj/egm96_15.gtx from Debian's proj-data)")
+    add_arguments(p.add_argument_group(GROUP_TITLES["missions"]), group("missions"))
+
+
+def check_args(a: argparse.Namespace, groups) -> None:
+    """Every option of ``groups`` that ``a`` has, checked by :func:`.options.coerce` (types,
+    ranges, choices) and the cross-option rules: the checks Processing runs too."""
+    given = {}
+    for name in groups:
+        for opt in group(name):
+            if not hasattr(a, opt.name) or opt.name in ("camera", "drone"):  # the presets check these
+                continue
+            value = getattr(a, opt.name)
+            given[opt.name] = value
+            if opt.multiple or opt.kind in ("folders", "text", "vector", "raster", "file", "crs", "field"):
+                continue
+            if opt.kind == "floats" and value is not None:
+                continue  # parsed by argparse through the same coerce
+            coerce(opt, value)
+    given["mesh_up"] = None if getattr(a, "mesh_up", "auto") == "auto" else a.mesh_up
+    check_rules(given)
 
 
 def mission_args(a: argparse.Namespace, inputs, camera_name: str):
@@ -185,7 +99,6 @@ def write_flight_outputs(site, plan, fplan, fopts, out: str, settings, report: d
 
 def flight_options_from_args(a: argparse.Namespace, site):
     from .drones import drone_preset
-    from .errors import InputError
     from .plan import FlightPlanOptions
     from .trajectory import FlightOptions
     from .zones import ZoneOptions
@@ -199,12 +112,12 @@ def flight_options_from_args(a: argparse.Namespace, site):
     if changes:
         drone = drone.with_(**changes)
     if a.drones < 1:
-        raise InputError(f"number of drones must be >= 1, got {a.drones}; give --drones N")
+        raise InputError(f"number of drones must be >= 1, got {a.drones}; give {{drones}} N", param="drones")
     if not a.photo_interval > 0:
-        raise InputError(f"--photo-interval must be > 0 s, got {a.photo_interval}")
+        raise InputError(f"{{photo_interval}} must be > 0 s, got {a.photo_interval}", param="photo_interval")
     if a.speed is not None and not drone.min_speed <= a.speed <= drone.max_speed:
-        raise InputError(f"--speed {a.speed:g} m/s is outside the {drone.name}'s range "
-                         f"{drone.min_speed:g}-{drone.max_speed:g} m/s; give a speed in that range")
+        raise InputError(f"{{speed}} {a.speed:g} m/s is outside the {drone.name}'s range "
+                         f"{drone.min_speed:g}-{drone.max_speed:g} m/s; give a speed in that range", param="speed")
     frame = site.model.frame
     zones = None
     if a.zones:
@@ -227,16 +140,15 @@ def flight_options_from_args(a: argparse.Namespace, site):
 
 
 def _read_takeoffs(text: str, frame) -> list:
-    from .errors import InputError
 
     parts = text.replace(" ", "").split(",")
     if len(parts) == 2 and not os.path.exists(text):
         try:
             lon, lat = float(parts[0]), float(parts[1])
         except ValueError:
-            raise InputError(f"--takeoff {text!r}: give LON,LAT in degrees or a point layer") from None
+            raise InputError(f"{{takeoff}} {text!r}: give LON,LAT in degrees or a point layer", param="takeoff") from None
         if not (-180 <= lon <= 180 and -90 <= lat <= 90):
-            raise InputError(f"--takeoff {text!r}: LON,LAT out of range")
+            raise InputError(f"{{takeoff}} {text!r}: LON,LAT out of range", param="takeoff")
         return [frame.from_wgs84([lon], [lat])[0, :2]]
     import fiona
     import shapely
@@ -244,29 +156,28 @@ def _read_takeoffs(text: str, frame) -> list:
     from .geo import parse_crs
 
     if not os.path.exists(text):
-        raise InputError(f"--takeoff {text!r} is neither LON,LAT nor an existing point layer")
+        raise InputError(f"{{takeoff}} {text!r} is neither LON,LAT nor an existing point layer", param="takeoff")
     try:
         with fiona.open(text) as src:
             crs = parse_crs(src.crs_wkt, f"take-off layer {text!r}")
             pts = [shapely.geometry.shape(f.geometry) for f in src if f.geometry is not None]
     except fiona.errors.FionaError as exc:
-        raise InputError(f"take-off layer {text!r} cannot be read ({exc})") from None
+        raise InputError(f"take-off layer {text!r} cannot be read ({exc})", param="takeoff") from None
     pts = [p for p in pts if p.geom_type == "Point"]
     if not pts:
-        raise InputError(f"take-off layer {text!r} has no points")
+        raise InputError(f"take-off layer {text!r} has no points", param="takeoff")
     return [frame.from_crs(crs, [p.x], [p.y])[0, :2] for p in pts]
 
 
 def camera_from_args(a: argparse.Namespace):
     from .camera import Camera, camera_preset
-    from .errors import InputError
 
     custom = [a.focal_mm is not None, a.sensor_mm is not None, a.image_px is not None]
     if any(custom):
         if not all(custom):
-            raise InputError("a custom camera needs --focal-mm, --sensor-mm and --image-px together")
+            raise InputError("a custom camera needs {focal_mm}, {sensor_mm} and {image_px} together", param="focal_mm")
         if a.camera:
-            raise InputError("give --camera NAME or a custom camera (--focal-mm ...), not both")
+            raise InputError("give {camera} NAME or a custom camera ({focal_mm} ...), not both", param="camera")
         pitch = a.pitch_range or (-90.0, 30.0)
         return Camera.custom(a.focal_mm, sensor_mm=a.sensor_mm, image_px=tuple(int(v) for v in a.image_px), pitch=pitch)
     return camera_preset(a.camera or "P1")
@@ -298,13 +209,12 @@ def plan_options_from_args(a: argparse.Namespace):
 
 
 def engine_options_from_args(a: argparse.Namespace):
-    from .errors import InputError
     from .parallel import EngineOptions
 
     if a.memory_budget is not None and not a.memory_budget > 0:
-        raise InputError(f"--memory-budget must be > 0 GB, got {a.memory_budget:g}")
+        raise InputError(f"{{memory_budget}} must be > 0 GB, got {a.memory_budget:g}", param="memory_budget")
     if not a.zone_halo >= 0:
-        raise InputError(f"--zone-halo must be >= 0 m, got {a.zone_halo:g}")
+        raise InputError(f"{{zone_halo}} must be >= 0 m, got {a.zone_halo:g}", param="zone_halo")
     opts = EngineOptions(workers=a.workers, threads_per_worker=a.threads_per_worker, scheduler=a.scheduler)
     opts.check()
     return opts
@@ -334,32 +244,29 @@ def options_from_args(a: argparse.Namespace) -> SiteOptions:
 
 def site_from_args(a: argparse.Namespace):
     """Read the inputs named by the site flags into :class:`~.site.SiteInputs`."""
-    from .errors import InputError
     from .io import read_footprints, read_raster
     from .roughmodel import similarity_matrix
     from .site import SiteInputs
 
     cityjson = getattr(a, "cityjson", None)
     if not (a.footprints or a.dsm or a.mesh or cityjson):
-        raise InputError("no site input: give --footprints PATH, --dsm PATH, --mesh PATH or --cityjson PATH")
+        raise InputError("no site input: give {footprints} PATH, {dsm} PATH, {mesh} PATH or {cityjson} PATH",
+                         param="footprints")
     if a.footprints and a.mesh:
-        raise InputError("give --footprints or --mesh, not both")
-    if cityjson and (a.footprints or a.mesh):
-        raise InputError(f"give --cityjson or {'--footprints' if a.footprints else '--mesh'}, not both")
-    for flag in ("cityjson_crs", "lod", "cityjson_as"):
-        if getattr(a, flag, None) is not None and not cityjson:
-            raise InputError(f"--{flag.replace('_', '-')} needs --cityjson PATH")
+        raise InputError("give {footprints} or {mesh}, not both", param="footprints")
+    check_rules({name: getattr(a, name, None) for name in (
+        "cityjson", "footprints", "mesh", "cityjson_crs", "lod", "cityjson_as")})
     if cityjson and a.dsm and getattr(a, "cityjson_as", None) != "boxes":
-        raise InputError("a DSM with CityJSON adds obstacles to boxes only: give --cityjson-as boxes, or leave out --dsm")
+        raise InputError("a DSM with CityJSON adds obstacles to boxes only: give {cityjson_as} boxes, or leave out {dsm}",
+                         param="cityjson_as")
     if cityjson and not os.path.isfile(cityjson):
-        raise InputError(f"CityJSON {cityjson!r} does not exist; give the path of a .json or .city.json file (--cityjson)")
+        raise InputError(f"CityJSON {cityjson!r} does not exist; give the path of a .json or .city.json file ({{cityjson}})",
+                         param="cityjson")
     if a.mesh and not (a.mesh_metadata or a.mesh_crs):
-        raise InputError(f"mesh {a.mesh!r} has no CRS: give --mesh-crs CRS with --mesh-origin X,Y,Z, or --mesh-metadata XML")
-    if a.mesh_metadata and a.mesh_origin:
-        raise InputError("give --mesh-origin or --mesh-metadata, not both")
-    for flag in ("mesh_crs", "mesh_origin", "mesh_metadata", "mesh_similarity"):
-        if getattr(a, flag) is not None and not a.mesh:
-            raise InputError(f"--{flag.replace('_', '-')} needs --mesh PATH")
+        raise InputError(f"mesh {a.mesh!r} has no CRS: give {{mesh_crs}} CRS with {{mesh_origin}} X,Y,Z, or {{mesh_metadata}} XML",
+                         param="mesh_crs")
+    check_rules({name: getattr(a, name) for name in (
+        "mesh", "mesh_origin", "mesh_metadata", "mesh_crs", "mesh_similarity")})
     sim = None
     if a.mesh_similarity is not None:
         v = a.mesh_similarity
@@ -368,13 +275,13 @@ def site_from_args(a: argparse.Namespace):
     dsm = read_raster(a.dsm, "DSM") if a.dsm else None
     dtm = read_raster(a.dtm, "DTM") if a.dtm else None
     if a.mesh and not os.path.isfile(a.mesh):
-        raise InputError(f"mesh {a.mesh!r} does not exist")
+        raise InputError(f"mesh {a.mesh!r} does not exist", param="mesh")
     if a.mesh_metadata and not os.path.isfile(a.mesh_metadata):
-        raise InputError(f"mesh metadata {a.mesh_metadata!r} does not exist")
+        raise InputError(f"mesh metadata {a.mesh_metadata!r} does not exist", param="mesh_metadata")
     area = None
     if a.flight_area:
         if not os.path.exists(a.flight_area):
-            raise InputError(f"--flight-area {a.flight_area!r} does not exist; give a polygon layer")
+            raise InputError(f"{{flight_area}} {a.flight_area!r} does not exist; give a polygon layer", param="flight_area")
         area = read_footprints(a.flight_area)
     return SiteInputs(
         footprints=fp, dsm=dsm, dtm=dtm, mesh=a.mesh, mesh_crs=a.mesh_crs,
@@ -493,6 +400,7 @@ def cmd_views(a: argparse.Namespace) -> int:
     from .site import build_site
 
     check_output_dir(a.out, a.overwrite)
+    check_args(a, COMMAND_GROUPS["views"])
     options = plan_options_from_args(a)
     options.resolved_distance()
     engine = engine_options_from_args(a)  # the engine flags are checked before any planning
@@ -518,6 +426,7 @@ def cmd_plan(a: argparse.Namespace) -> int:
     from .site import build_site
 
     check_output_dir(a.out, a.overwrite)
+    check_args(a, COMMAND_GROUPS["plan"])
     options = plan_options_from_args(a)
     options.resolved_distance()
     engine = engine_options_from_args(a)  # the engine flags are checked before any planning
@@ -572,6 +481,7 @@ def cmd_roughmodel(a: argparse.Namespace) -> int:
     from .site import build_site
 
     check_output_dir(a.out, a.overwrite)
+    check_args(a, COMMAND_GROUPS["roughmodel"])
     timings: dict[str, float] = {}
     bar = _Bar(a.quiet, "rough model")
     try:
@@ -601,7 +511,7 @@ def _summary(site, out: str, plan=None) -> None:
         f"frame: {site.model.frame.crs.name}, origin {site.model.frame.origin}",
         f"safe zone: margin {site.zone.margin} m, vertical {site.zone.margin_v} m, min AGL {site.zone.min_agl} m",
         *site.model.report.lines(),
-        *(site.obstacles.notes if site.obstacles is not None else []),
+        *(render(n) for n in (site.obstacles.notes if site.obstacles is not None else [])),
     ]
     if plan is not None:
         from .evaluate import format_level_table
@@ -783,7 +693,8 @@ def main(argv: list[str] | None = None) -> int:
         sys.stderr.write(f"{PROG}: cancelled\n")
         return 130
     except OvpError as exc:
-        msg = " ".join(str(exc).split())
+        # options named in the message ({gsd}) as this front-end's flags (--gsd)
+        msg = " ".join((exc.render(option_flag) if isinstance(exc, InputError) else render(str(exc))).split())
         sys.stderr.write(f"{PROG}: error: {msg}\n")
         return 1
     finally:

@@ -15,6 +15,7 @@ __all__ = ["add_parser", "cmd_baseline", "baseline_options_from_args"]
 def add_parser(subparsers) -> argparse.ArgumentParser:
     """Register ``baseline`` on the ``ovp`` sub-command parsers."""
     from .cli import add_flight_arguments, add_output_arguments, add_site_arguments
+    from .options import GROUP_TITLES, add_arguments, group
 
     p = subparsers.add_parser(
         "baseline", help="the classic oblique grid (penta camera or five passes) to compare OVP against",
@@ -26,40 +27,27 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
         "subzones, flights, waypoints) and OUT/missions/.",
     )
     add_site_arguments(p)
-    c = p.add_argument_group("oblique grid")
-    c.add_argument("--camera", default="P1", metavar="NAME",
-                   help="preset: P1, M3E, FC6310R (one camera), PSDK102S, IXM-RS150F (five lenses) (default P1, as ovp plan)")
-    c.add_argument("--pattern", choices=("penta", "single"),
-                   help="penta: nadir + 4 obliques from every station in one pass; single: a nadir pass and four "
-                        "oblique passes (gimbal -45°) (default: penta for PSDK102S and IXM-RS150F, else single)")
-    c.add_argument("--gsd", type=float, default=0.01, metavar="M",
-                   help="nadir GSD on the ground in metres per pixel (default 0.01, as ovp plan)")
-    c.add_argument("--overlap", default="80,70", metavar="F,S",
-                   help="forward and side overlap in percent (default 80,70, the usual grid defaults; the paper's "
-                        "oblique flights used 85,85)")
-    c.add_argument("--line-heading", type=float, metavar="DEG",
-                   help="heading of the lines, degrees clockwise from north (default: along the site's longest side)")
-    c.add_argument("--buffer", type=float, metavar="M",
-                   help="how far the grid reaches beyond the buildings (default: the flight height x tan 45°, so "
-                        "the obliques see the outer facades)")
-    c.add_argument("--max-agl", type=float, default=200.0, metavar="M", help="highest flight above the ground (default 200)")
-    e = p.add_argument_group("evaluation (as ovp plan: same seed, same points)")
-    e.add_argument("--th", type=float, default=3.0, metavar="T", help="reconstructability threshold of level I (default 3.0)")
-    e.add_argument("--dmax", type=float, metavar="M", help="farthest distance that counts (default 2 x the GSD's viewing distance)")
-    e.add_argument("--seed", type=int, default=0, metavar="N", help="random seed of the evaluation points (default 0)")
-    e.add_argument("--evaluation-spacing", type=float, default=1.5, metavar="M", help="spacing of the evaluation points (default 1.5)")
-    e.add_argument("--ground-margin", type=float, default=20.0, metavar="M", help="ground sampled within this distance of buildings (default 20)")
-    add_flight_arguments(p)
-    # a grid is flown on the move, as grid apps fly it (the camera points the same way along a
-    # pass): no hover per photo unless asked, so the flight times compare honestly with ovp plan's
-    for act in p._actions:
-        if act.dest == "shot_time":
-            act.default, act.help = 0.0, "hover per photo (default 0: photos on the move, as grid apps fly)"
-        elif act.dest == "photo_interval":
-            act.help = "not used: a grid's photos are its stations, none in between"
+    add_arguments(p.add_argument_group(GROUP_TITLES["baseline"]), group("baseline"))
+    add_arguments(p.add_argument_group(GROUP_TITLES["baseline_evaluation"]), group("baseline_evaluation"))
+    add_flight_arguments(p, baseline_flights())
     add_output_arguments(p)
     p.set_defaults(func=cmd_baseline)
     return p
+
+
+def baseline_flights():
+    """The flight options of ``ovp baseline``: a grid is flown on the move, as grid apps fly it
+    (the camera points the same way along a pass), so no hover per photo unless asked and the
+    flight times compare honestly with ovp plan's; its photos are its stations."""
+    from dataclasses import replace
+
+    from .options import group
+
+    changes = {
+        "shot_time": {"default": 0.0, "help": "Hover per photo (0: photos on the move, as grid apps fly)."},
+        "photo_interval": {"help": "Not used: a grid's photos are its stations, none in between."},
+    }
+    return tuple(replace(o, **changes.get(o.name, {})) for o in group("flights"))
 
 
 def baseline_options_from_args(a: argparse.Namespace):
@@ -95,6 +83,7 @@ def cmd_baseline(a: argparse.Namespace) -> int:
     from .cli import (
         _Bar,
         _zone_lines,
+        check_args,
         flight_options_from_args,
         mission_args,
         options_from_args,
@@ -103,10 +92,12 @@ def cmd_baseline(a: argparse.Namespace) -> int:
         write_site,
     )
     from .io import atomic_output_dir, check_output_dir, write_json
+    from .options import COMMAND_GROUPS
     from .progress import Progress
     from .site import build_site
 
     check_output_dir(a.out, a.overwrite)
+    check_args(a, COMMAND_GROUPS["baseline"])
     opts = baseline_options_from_args(a)  # every grid flag checked before reading the site
     timings: dict[str, float] = {}
     bar = _Bar(a.quiet, "baseline")

@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 import argparse
-import math
 import os
 import sys
 
 from .errors import InputError
+from .options import coerce, option
 
 __all__ = ["add_parser", "cmd_compare"]
 
@@ -15,6 +15,7 @@ __all__ = ["add_parser", "cmd_compare"]
 def add_parser(subparsers) -> argparse.ArgumentParser:
     """Register ``compare`` on the ``ovp`` sub-command parsers."""
     from .cli import add_output_arguments
+    from .options import add_arguments, group
 
     p = subparsers.add_parser(
         "compare", help="offline HTML report comparing plans (levels, maps, zones, trade-off)",
@@ -24,13 +25,7 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
         "(Table 7), histograms of h and the level-I-against-photos trade-off. Writes "
         "OUT/report.html and OUT/figures/*.png (opens offline) and prints the path of report.html.",
     )
-    p.add_argument("--plans", nargs="+", required=True, metavar="DIR",
-                   help="plan folders (each with report.json and site.gpkg)")
-    p.add_argument("--names", metavar="A,B,...",
-                   help="one label per plan (default: the folder names); KIND:LABEL also sets the "
-                   "family drawn as one line in the trade-off curve")
-    p.add_argument("--th", type=float, metavar="T",
-                   help="reference t_h of the levels (default: the first plan's t_h)")
+    add_arguments(p, group("compare"))
     add_output_arguments(p)
     p.set_defaults(func=cmd_compare)
     return p
@@ -44,9 +39,9 @@ def cmd_compare(a: argparse.Namespace) -> int:
     if a.names is not None:
         names = [s.strip() for s in a.names.split(",")]
         if len(names) != len(a.plans) or not all(names):
-            raise InputError(f"--names must give one non-empty label per plan ({len(a.plans)}), got {a.names!r}")
-    if a.th is not None and not (a.th > 0 and math.isfinite(a.th)):
-        raise InputError(f"--th must be a number > 0, got {a.th:g}")
+            raise InputError(f"{{names}} must give one non-empty label per plan ({len(a.plans)}), got {a.names!r}",
+                             param="names")
+    coerce(option("th", "compare"), a.th)
     check_output_dir(a.out, a.overwrite)
     # every folder is read before anything is written: a bad one leaves no output
     plans = [load_plan(d, n) for d, n in zip(a.plans, names)]

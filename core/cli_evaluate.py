@@ -38,38 +38,31 @@ _DESCRIPTION = (
 def add_parser(subparsers) -> argparse.ArgumentParser:
     """Register ``ovp evaluate`` on the ``ovp`` subparsers."""
     from .cli import add_output_arguments, add_site_arguments, add_view_arguments
+    from .options import add_arguments, group
 
     e = subparsers.add_parser("evaluate", help="score any mission files or camera poses against a site (coverage, holes, safety)",
                               description=_DESCRIPTION)
     add_site_arguments(e)
     add_view_arguments(e)
+    opts = {o.name: o for o in group("evaluate")}
     g = e.add_argument_group("poses to evaluate (one of)")
-    src = g.add_mutually_exclusive_group(required=True)
-    src.add_argument("--mission", action="append", metavar="FILE|DIR",
-                     help="mission file (.kmz, .plan, .waypoints, .kml) or a folder of them; repeatable")
-    src.add_argument("--views", metavar="GPKG", help="a views layer (PointZ + heading_deg, pitch_deg) as ovp views/plan write it")
-    g.add_argument("--views-layer", default="views", metavar="NAME", help="layer of --views (default views)")
-    h = e.add_argument_group("mission heights and safety")
-    h.add_argument("--vertical-datum", choices=("egm96", "wgs84"),
-                   help="datum of the site's heights (default: from a compound or 3D input CRS, else taken as the missions')")
-    h.add_argument("--geoid", metavar="PATH",
-                   help="EGM96 geoid grid for missions whose absolute heights are in another datum than the site's "
-                        "(default /usr/share/proj/egm96_15.gtx)")
-    h.add_argument("--home-tolerance", type=float, default=2.0, metavar="M",
-                   help="a declared home height further than M from the site's ground at home is flagged (default 2)")
-    h.add_argument("--fail-unsafe", action="store_true", help="exit with status 3 when the audit finds a problem")
+    add_arguments(g.add_mutually_exclusive_group(required=True), [opts["mission"], opts["views"]])
+    add_arguments(g, [opts["views_layer"]])
+    add_arguments(e.add_argument_group("mission heights and safety"),
+                  [opts[n] for n in ("vertical_datum", "geoid", "home_tolerance", "fail_unsafe")])
     add_output_arguments(e)
     e.set_defaults(func=cmd_evaluate)
     return e
 
 
 def cmd_evaluate(a: argparse.Namespace) -> int:
-    from .cli import _Bar, options_from_args, plan_options_from_args, site_from_args
-    from .errors import InputError
+    from .cli import _Bar, check_args, options_from_args, plan_options_from_args, site_from_args
+    from .errors import InputError, option_flag
     from .evaluate import format_level_table
     from .io import atomic_output_dir, check_output_dir, read_footprints, write_json, write_layers
     from .missions.export import site_vertical_datum
     from .missions.geoid import optional_geoid
+    from .options import COMMAND_GROUPS
     from .progress import Progress
     from .score import (
         ScoreOptions,
@@ -81,8 +74,7 @@ def cmd_evaluate(a: argparse.Namespace) -> int:
     from .site import build_site
 
     check_output_dir(a.out, a.overwrite)
-    if not a.home_tolerance >= 0:
-        raise InputError(f"--home-tolerance must be >= 0 m, got {a.home_tolerance:g}")
+    check_args(a, COMMAND_GROUPS["evaluate"])
     sopts = ScoreOptions(home_tolerance_m=a.home_tolerance)
     vopts = plan_options_from_args(a)
     missions = []
@@ -90,10 +82,11 @@ def cmd_evaluate(a: argparse.Namespace) -> int:
         for path in a.mission:
             missions += read_mission_files(path)
     elif not os.path.isfile(a.views):
-        raise InputError(f"--views {a.views!r} does not exist; give the site.gpkg of ovp views or ovp plan")
+        raise InputError(f"{{views}} {a.views!r} does not exist; give the site.gpkg of ovp views or ovp plan", param="views")
     camera, camera_from = camera_of_missions(missions, vopts.camera)
     if camera_from == "mission" and a.camera and a.camera.upper() != camera.name.upper():
-        sys.stderr.write(f"ovp: note: the missions' DJI payload is {camera.name}; --camera {a.camera} is not used\n")
+        sys.stderr.write(f"ovp: note: the missions' DJI payload is {camera.name}; {option_flag('camera')} {a.camera} "
+                         "is not used\n")
     import dataclasses
 
     vopts = dataclasses.replace(vopts, camera=camera)

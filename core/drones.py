@@ -40,7 +40,8 @@ class Drone:
     def __post_init__(self) -> None:
         if not self.endurance_min > self.reserve_min >= 0:
             raise InputError(
-                f"drone {self.name!r}: endurance {self.endurance_min} min must exceed the reserve {self.reserve_min} min"
+                f"drone {self.name!r}: endurance {self.endurance_min} min ({{endurance_min}}) must exceed the reserve "
+                f"{self.reserve_min} min ({{reserve_min}})", param="endurance_min"
             )
         for name in ("cruise_speed", "max_speed", "climb_speed", "descent_speed"):
             if not getattr(self, name) > 0:
@@ -75,7 +76,7 @@ def drone_key(name: str) -> str:
     """The preset key of ``name``, case-insensitive (``p4rtk`` → ``P4RTK``)."""
     key = str(name).strip().upper().replace(" ", "").replace("-", "")
     if key not in DRONES:
-        raise InputError(f"unknown drone {name!r}; presets are {', '.join(DRONES)}")
+        raise InputError(f"unknown {{drone}} {name!r}; presets are {', '.join(DRONES)}", param="drone")
     return key
 
 

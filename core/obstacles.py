@@ -92,14 +92,19 @@ class Obstacles:
     stats: dict = field(default_factory=dict)
     notes: list[str] = field(default_factory=list)
 
-    def summary(self) -> dict:
+    def summary(self, name=None) -> dict:
+        """The model in figures; ``name`` renders the options its notes name (default: CLI
+        flags, see :func:`.options.render`)."""
+        from .errors import option_flag
+        from .options import render
+
         return {
             "source": self.source or "boxes",
             "extent_m2": round(float(self.extent.area), 1),
             "flyable_m2": round(float(self.flyable.area), 1),
             "unknown_m2": round(float(self.unknown.area), 1),
             **self.stats,
-            "notes": list(self.notes),
+            "notes": [render(n, name or option_flag) for n in self.notes],
         }
 
 
@@ -248,7 +253,7 @@ def _rasterize_boxes(buildings, grid: Grid) -> np.ndarray:
 def _default_buffer(opts: SiteOptions, view_distance: float | None) -> float:
     if opts.extent_buffer is not None:
         if not opts.extent_buffer >= 0:
-            raise InputError(f"--extent-buffer must be >= 0 m, got {opts.extent_buffer}")
+            raise InputError(f"{{extent_buffer}} must be >= 0 m, got {opts.extent_buffer}", param="extent_buffer")
         return float(opts.extent_buffer)
     d = float(view_distance) if view_distance is not None else 0.0
     return d + float(opts.margin) + 1.0
@@ -305,12 +310,12 @@ def build_obstacles(model, opts: SiteOptions, dsm=None, flight_area=None, view_d
         stats["extent_buffer_m"] = round(buf, 3)
         notes.append(
             f"no DSM or mesh: obstacles other than the footprints' buildings are unknown; flights stay within "
-            f"{buf:.1f} m of the footprints (--extent-buffer) and rely on the boxes only"
+            f"{buf:.1f} m of the footprints ({{extent_buffer}}) and rely on the boxes only"
         )
     if flight_area is not None:
         fa = polygons_only(shapely.make_valid(flight_area))
         if fa.is_empty or fa.area <= 0:
-            raise InputError("--flight-area has no polygon with area; give a polygon layer")
+            raise InputError("{flight_area} has no polygon with area; give a polygon layer", param="flight_area")
         flyable = fa
         unknown = polygons_only(fa.difference(extent.buffer(-margin * _ARC - 0.01)), min_area=1.0)
         stats["flight_area_m2"] = round(float(fa.area), 1)
@@ -323,14 +328,14 @@ def build_obstacles(model, opts: SiteOptions, dsm=None, flight_area=None, view_d
     if flyable.is_empty:
         raise InputError(
             "the area the data covers is narrower than twice the margin: no room to fly; give a larger DSM, "
-            "a smaller --margin or a --flight-area"
-        )
+            "a smaller {margin} or a {flight_area}"
+        , param="margin")
     pseudo = None
     if not unknown.is_empty:
         pseudo = _unknown_ceiling(model, top, unknown, opts)
         notes.append(
             f"the flight area reaches {unknown.area / 1e4:.2f} ha beyond the data: there flights keep "
-            f"{opts.min_agl:g} m (--min-agl) above the highest known obstacle within {UNKNOWN_REACH:g} m"
+            f"{opts.min_agl:g} m ({{min_agl}}) above the highest known obstacle within {UNKNOWN_REACH:g} m"
         )
         if top is None:
             slack = pseudo.cell * math.sqrt(2.0)

@@ -56,7 +56,7 @@ class OptimizeOptions:
 
     def __post_init__(self) -> None:
         if not (isinstance(self.rounds, (int, np.integer)) and self.rounds >= 0):
-            raise InputError(f"--optimize-rounds must be an integer >= 0, got {self.rounds!r}")
+            raise InputError(f"{{optimize_rounds}} must be an integer >= 0, got {self.rounds!r}", param="optimize_rounds")
 
 
 @dataclass

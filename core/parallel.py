@@ -79,11 +79,11 @@ class EngineOptions:
 
     def check(self) -> None:
         if self.workers is not None and (isinstance(self.workers, bool) or self.workers < 0):
-            raise InputError(f"--workers must be >= 0, got {self.workers}")
+            raise InputError(f"{{workers}} must be >= 0, got {self.workers}", param="workers")
         if self.threads_per_worker is not None and self.threads_per_worker < 1:
-            raise InputError(f"--threads-per-worker must be >= 1, got {self.threads_per_worker}")
+            raise InputError(f"{{threads_per_worker}} must be >= 1, got {self.threads_per_worker}", param="threads_per_worker")
         if (self.workers or self.scheduler) and not have_dask():
-            flag = "--scheduler" if self.scheduler else "--workers"
+            flag = "{scheduler}" if self.scheduler else "{workers}"
             raise InputError(
                 f"{flag} needs Dask distributed: pip install 'ovp-planner[dask]', or leave out {flag} "
                 "to plan the zones one after another"
@@ -196,8 +196,8 @@ class Engine:
             try:
                 self.client = Client(o.scheduler, timeout="20s")
             except (OSError, TimeoutError) as exc:
-                raise InputError(f"--scheduler {o.scheduler!r}: no Dask scheduler answers there ({exc}); "
-                                 "give the address of a running scheduler (tcp://host:8786)") from None
+                raise InputError(f"{{scheduler}} {o.scheduler!r}: no Dask scheduler answers there ({exc}); "
+                                 "give the address of a running scheduler (tcp://host:8786)", param="scheduler") from None
             self.workers = len(self.client.scheduler_info().get("workers", {}))
             return
         _python_for_workers()
@@ -220,7 +220,7 @@ class Engine:
         except Exception as exc:  # a worker killed or out of memory while starting
             self.close()
             raise WorkerLost(f"the Dask workers did not start ({type(exc).__name__}: {exc}); rerun, or give "
-                             "--workers 0 to plan in this process") from None
+                             "{workers} 0 to plan in this process") from None
         self.workers = n
 
     def close(self) -> None:
@@ -321,7 +321,7 @@ class Engine:
                     except KilledWorker:
                         raise WorkerLost(
                             f"{names[i]}: every Dask worker that ran it died (killed, or out of memory); "
-                            "rerun, or give a smaller --memory-budget so that the zones are split smaller"
+                            "rerun, or give a smaller {memory_budget} so that the zones are split smaller"
                         ) from None
                     except FutureCancelledError:
                         raise WorkerLost(f"{names[i]}: the Dask cluster cancelled it (its workers went away); rerun") from None

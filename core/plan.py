@@ -142,7 +142,7 @@ def plan_zones(site: Site, views: Views, options: FlightPlanOptions, work: np.nd
     ``options.user_zones`` are checked and split into sub-zones instead.
     """
     if options.n_drones < 1:
-        raise InputError(f"number of drones must be >= 1, got {options.n_drones}; give --drones N")
+        raise InputError(f"number of drones must be >= 1, got {options.n_drones}; give {{drones}} N", param="drones")
     if len(views) == 0:
         raise InputError("no views to fly; plan views first")
     model = site.model
@@ -165,7 +165,7 @@ def plan_flights(site: Site, views: Views, options: FlightPlanOptions, progress=
     opts = options
     prog = as_progress(progress)
     if opts.n_drones < 1:
-        raise InputError(f"number of drones must be >= 1, got {opts.n_drones}; give --drones N")
+        raise InputError(f"number of drones must be >= 1, got {opts.n_drones}; give {{drones}} N", param="drones")
     if len(views) == 0:
         raise InputError("no views to fly; plan views first")
     if opts.max_view_shift is not None and not opts.max_view_shift >= 0:

@@ -73,10 +73,10 @@ class ViewPlanOptions:
     def resolved_distance(self) -> float:
         if self.distance is not None:
             if not self.distance > 0:
-                raise InputError(f"--distance must be > 0 m, got {self.distance}")
+                raise InputError(f"{{distance}} must be > 0 m, got {self.distance}", param="distance")
             return float(self.distance)
         if self.gsd is None or not self.gsd > 0:
-            raise InputError(f"--gsd must be > 0 m/px, got {self.gsd}")
+            raise InputError(f"{{gsd}} must be > 0 m/px, got {self.gsd}", param="gsd")
         return self.camera.distance_for_gsd(self.gsd)
 
 
@@ -122,7 +122,7 @@ MAX_UNSEEN = 0.5
 
 
 def _gsd_text(cam, d: float, opts) -> str:
-    return f"--gsd {opts.gsd:g}" if opts.distance is None and opts.gsd is not None else f"--distance {d:g}"
+    return f"{{gsd}} {opts.gsd:g}" if opts.distance is None and opts.gsd is not None else f"{{distance}} {d:g}"
 
 
 @dataclass
@@ -151,18 +151,18 @@ def _prepare(site: Site, opts: ViewPlanOptions, prog) -> _Prepared:
     if d <= zone.margin:
         raise InputError(
             f"GSD {cam.gsd_at(d) * 100:.2f} cm needs a viewing distance of {d:.1f} m, inside the "
-            f"safe-flying zone's {zone.margin:.1f} m margin; give a coarser --gsd or a smaller --margin"
-        )
+            f"safe-flying zone's {zone.margin:.1f} m margin; give a coarser {{gsd}} or a smaller {{margin}}"
+        , param="gsd")
     max_agl = opts.views.max_agl if opts.views is not None else None
     if max_agl is not None and d > 4.0 * max_agl + zone.margin:
         # nadir views far above the ceiling, and the facade views farther out than any site reaches
         raise InputError(
-            f"at {_gsd_text(cam, d, opts)} the camera is {d:,.0f} m away, above --max-agl {max_agl:g}; give a finer "
-            "--gsd (or --distance), or raise --max-agl"
-        )
+            f"at {_gsd_text(cam, d, opts)} the camera is {d:,.0f} m away, above {{max_agl}} {max_agl:g}; give a finer "
+            "{gsd} (or {distance}), or raise {max_agl}"
+        , param="max_agl")
     d_max = float(opts.d_max) if opts.d_max is not None else 2.0 * d
     if not d_max > 0:
-        raise InputError(f"--dmax must be > 0 m, got {d_max}")
+        raise InputError(f"{{dmax}} must be > 0 m, got {d_max}", param="dmax")
     params = ReconParams(d_max=d_max, t_h=opts.t_h)
     model = site.model
     timings: dict[str, float] = {}
@@ -190,8 +190,8 @@ def _prepare(site: Site, opts: ViewPlanOptions, prog) -> _Prepared:
     if len(init) == 0:
         raise InputError(
             f"no valid initial view: every view at {d:.1f} m is inside the safe-flying zone, above "
-            "the maximum height or outside the gimbal range; change --gsd/--distance or --margin"
-        )
+            "the maximum height or outside the gimbal range; change {gsd}/{distance} or {margin}"
+        , param="gsd")
     est = estimate_pairs(init, cp, cam, d_max, seed=int(seeds[3]))
     return _Prepared(d, disk, d_max, params, mp, cp, ep, init, est, timings, occ)
 
@@ -496,11 +496,11 @@ def plan_views(site: Site, options: ViewPlanOptions, progress=None, zoning=None,
         base = _site_gb(site, prep)
         conc = engine.concurrency
         allowance = (budget - base) / conc - (_WORKER_BASE_GB if engine.client is not None else 0.0)
-        budget_text = f"--memory-budget {budget:g} GB"
+        budget_text = f"{{memory_budget}} {budget:g} GB"
         if allowance <= 0:
             raise InputError(
-                f"{budget_text} is too small: the site itself takes about {base:.2f} GB; give a larger --memory-budget"
-            )
+                f"{budget_text} is too small: the site itself takes about {base:.2f} GB; give a larger {{memory_budget}}"
+            , param="memory_budget")
         t = time.perf_counter()
         tasks, names, polys = plan_parts(prep, zones, cam, allowance, budget_text, opts.halo, opts.part_pairs)
         timings["parts"] = time.perf_counter() - t
@@ -518,8 +518,8 @@ def plan_views(site: Site, options: ViewPlanOptions, progress=None, zoning=None,
         if len(final) == 0:
             raise InputError(
                 f"no view is left after the optimisation at {_gsd_text(cam, d, opts)} ({d:.1f} m): no constraint point can "
-                f"reach --th {params.t_h:g}; give a finer --gsd, a lower --th or a larger --dmax"
-            )
+                f"reach {{th}} {params.t_h:g}; give a finer {{gsd}}, a lower {{th}} or a larger {{dmax}}"
+            , param="th")
         t = time.perf_counter()
         h_eval, h_model = evaluate_parts(engine, shared, final, [ep, mp], polys, prog.sub(0.9, 0.99))
         timings["evaluate"] = time.perf_counter() - t
@@ -532,10 +532,10 @@ def plan_views(site: Site, options: ViewPlanOptions, progress=None, zoning=None,
     if unseen > MAX_UNSEEN:
         raise InputError(
             f"{100 * unseen:.1f} % of the evaluation points are unseen (more than {100 * MAX_UNSEEN:g} %) with "
-            f"{len(final)} views at {_gsd_text(cam, d, opts)} ({d:.1f} m away, --max-agl "
-            f"{f'{max_agl:g}' if max_agl is not None else 'none'}, --margin {zone.margin:g}); give a finer --gsd, a "
-            "smaller --margin or a higher --max-agl"
-        )
+            f"{len(final)} views at {_gsd_text(cam, d, opts)} ({d:.1f} m away, {{max_agl}} "
+            f"{f'{max_agl:g}' if max_agl is not None else 'none'}, {{margin}} {zone.margin:g}); give a finer {{gsd}}, a "
+            "smaller {margin} or a higher {max_agl}"
+        , param="max_agl")
     prog(1.0)
     parts = [
         {"part": n, "initial_views": len(tk.view_ids), "constraint_points": len(tk.point_ids), "views": len(r.kept),

@@ -150,7 +150,7 @@ def load_plan(path: str, name: str | None = None) -> PlanData:
     """
     import pyogrio
 
-    where = f"--plans {path!r}"
+    where = f"{{plans}} {path!r}"
     if not os.path.isdir(path):
         raise InputError(f"{where} is not a folder; {_USAGE}")
     rpath, gpath = os.path.join(path, "report.json"), os.path.join(path, "site.gpkg")
@@ -247,10 +247,10 @@ def reference_t_h(plans: list[PlanData], t_h: float | None) -> float:
     if t_h is None:
         t_h = plans[0].report.get("t_h")
         if not isinstance(t_h, (int, float)):
-            raise InputError(f"--plans {plans[0].path!r}: report.json has no t_h; give --th T")
+            raise InputError(f"{{plans}} {plans[0].path!r}: report.json has no t_h; give {{th}} T", param="plans")
     t = float(t_h)
     if not (t > 0 and math.isfinite(t)):
-        raise InputError(f"--th must be a number > 0, got {t_h!r}")
+        raise InputError(f"{{th}} must be a number > 0, got {t_h!r}", param="th")
     return t
 
 
@@ -683,7 +683,7 @@ def write_report(plans: list[PlanData], out_dir: str, options: ReportOptions | N
         the path of report.html
     """
     if not plans:
-        raise InputError("--plans: give at least one plan folder")
+        raise InputError("{plans}: give at least one plan folder", param="plans")
     opts = options or ReportOptions()
     t_h = reference_t_h(plans, opts.t_h)
     os.makedirs(os.path.join(out_dir, "figures"), exist_ok=True)

@@ -106,7 +106,7 @@ def read_mission_files(path) -> list:
 
     out = list(read_missions(path))
     if not out:
-        raise InputError(f"--mission {os.fspath(path)!r}: no mission in it; give a mission file or the folder ovp plan wrote")
+        raise InputError(f"{{mission}} {os.fspath(path)!r}: no mission in it; give a mission file or the folder ovp plan wrote", param="mission")
     return out
 
 
@@ -164,7 +164,7 @@ def _convert(h: np.ndarray, lat: np.ndarray, lon: np.ndarray, src: str | None, d
         n = np.asarray(geoid.height(lat, lon), dtype=float)
     if n is None or not np.isfinite(n).all():
         raise InputError(f"{what} are {src} and the site's heights {dst}: converting them needs an EGM96 geoid grid "
-                         "(--geoid PATH, or install proj-data)")
+                         "({geoid} PATH, or install proj-data)", param="geoid")
     return h + n if dst == "wgs84" else h - n
 
 
@@ -337,9 +337,9 @@ def evaluate_views(site, views: Views, camera, t_h: float, d_max: float, spacing
     from .reconstructability import ReconParams
 
     if not t_h > 0:
-        raise InputError(f"--th must be > 0, got {t_h}")
+        raise InputError(f"{{th}} must be > 0, got {t_h}", param="th")
     if not d_max > 0:
-        raise InputError(f"--dmax must be > 0 m, got {d_max}")
+        raise InputError(f"{{dmax}} must be > 0 m, got {d_max}", param="dmax")
     pts = points if points is not None else evaluation_sample(site, spacing, seed, ground_margin)
     if len(pts) == 0:
         raise InputError("the rough model has no surface to sample; check its heights and extent")

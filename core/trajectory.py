@@ -516,8 +516,8 @@ def build_flights(
     speed = float(opts.speed if opts.speed is not None else drone.cruise_speed)
     if not (drone.min_speed <= speed <= drone.max_speed):
         raise InputError(
-            f"speed {speed} m/s is outside {drone.name}'s range {drone.min_speed}-{drone.max_speed} m/s; give another --speed"
-        )
+            f"speed {speed} m/s is outside {drone.name}'s range {drone.min_speed}-{drone.max_speed} m/s; give another {{speed}}"
+        , param="speed")
     budget = drone.usable_s
     takeoff = np.asarray(takeoff, dtype=float)
     order = np.asarray(order, dtype=np.int64)
@@ -574,13 +574,13 @@ def build_flights(
             raise InputError(
                 f"a flight to view {int(order[i])} and back needs more than the {opts.max_waypoints} waypoints "
                 f"(or {opts.max_items} autopilot items) one mission may hold; give a take-off point closer to the "
-                "views (--takeoff)"
-            )
+                "views ({takeoff})"
+            , param="takeoff")
         if best is None:
             raise InputError(
                 f"endurance too short: {drone.name} has {budget / 60:.1f} min after the reserve, but the flight "
-                f"to view {int(order[i])} and back takes longer; raise --endurance-min or move the take-off point closer"
-            )
+                f"to view {int(order[i])} and back takes longer; raise {{endurance_min}} or move the take-off point closer"
+            , param="endurance_min")
         j, back_p, back_k, t = best
         path, kind, view = [out_p], list(out_k), [-1] * len(out_p)
         for k in range(i, j + 1):
@@ -700,7 +700,7 @@ def choose_takeoff(zone: SafeZone, area, view_xy: np.ndarray, spacing: float = 5
     if len(xy):
         xy = xy[_column_clear(zone, xy, height)]
     if not len(xy):
-        raise InputError("no open ground for a take-off point in the zone; give one with --takeoff")
+        raise InputError("no open ground for a take-off point in the zone; give one with {takeoff}", param="takeoff")
     c = np.asarray(view_xy, dtype=float).mean(axis=0) if len(view_xy) else np.array(area.centroid.coords[0])
     best = xy[np.argmin(np.hypot(xy[:, 0] - c[0], xy[:, 1] - c[1]))]
     return np.array([best[0], best[1], float(zone.ground.height_at([best[0]], [best[1]])[0])])
@@ -713,8 +713,8 @@ def validate_takeoff(zone: SafeZone, area, xy, height: float = 300.0, what: str 
         raise InputError(f"{what} is outside the site (or its zone); give a point inside it")
     if zone.outside_flyable(np.column_stack([xy, [0.0]]))[0]:
         raise InputError(
-            f"{what} is outside the area the data covers (less the margin); give a point inside it, or a --flight-area"
-        )
+            f"{what} is outside the area the data covers (less the margin); give a point inside it, or a {{flight_area}}"
+        , param="flight_area")
     if not _column_clear(zone, xy, height)[0]:
         raise InputError(
             f"{what} is inside, under or next to a building or another obstacle the inputs show (a tree, a mast: "

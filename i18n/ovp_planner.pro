@@ -2,8 +2,11 @@
 # Refresh the .ts files with i18n/update.sh; compile them with i18n/build.sh.
 SOURCES = ../ovp_plugin/plugin.py \
           ../processing/provider.py \
+          ../core/options.py \
           ../processing/site_params.py \
           ../processing/view_params.py \
+          ../processing/flight_params.py \
+          ../processing/mission_params.py \
           ../processing/algorithms/base.py \
           ../processing/algorithms/roughmodel.py \
           ../processing/algorithms/planviews.py \

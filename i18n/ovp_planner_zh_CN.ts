@@ -65,17 +65,17 @@ OUTPUT：存放 report.html 及其图件的文件夹（已存在时将被替换�
 <context>
     <name>EvaluateAlgorithm</name>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="62"/>
+        <location filename="../processing/algorithms/evaluate.py" line="60"/>
         <source>Evaluate missions or views</source>
         <translation>评估任务或视点</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="65"/>
+        <location filename="../processing/algorithms/evaluate.py" line="63"/>
         <source>Evaluation</source>
         <translation>评估</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="75"/>
+        <location filename="../processing/algorithms/evaluate.py" line="73"/>
         <source>Scores the photos of any mission, ours or another tool&apos;s, against the site&apos;s rough model, and checks the mission&apos;s safety before it is flown.
 
 Poses: a MISSION file (DJI WPML .kmz, also with waylines.wpml only; QGroundControl .plan, including survey items; QGC WPL 110 .waypoints; KML), a MISSION_FOLDER (such as the missions folder Export missions wrote: each flight read once), or a POSES layer of views (PointZ with heading_deg and pitch_deg, as Plan optimised views writes). Photos come from each format&apos;s own rules: gimbal pitch and heading as the format applies them, single photos and interval captures along the legs. The camera is the mission&apos;s DJI payload where the file names one, else CAMERA; a five-lens camera (PSDK102S, IXM-RS150F) takes five images per photo, nadir and four 45 degree obliques.
@@ -92,102 +92,87 @@ Outputs: Evaluation points (h, level I-VI, surface), Holes (groups of points bel
 输出：评估点（h、等级 I-VI、表面类型）、覆盖漏洞（低于 I 级的点群：屋顶和地面为多边形，立面为沿轮廓边的条带，并带高度）、照片、航线（任务的路径）以及 JSON 报告 REPORT（总体及按屋顶、立面、地面和高出地面物体分类的等级表、照片数、路径长度、飞行时间、安全审核）。审核以 0.5 m 间隔对每条航段采样并与障碍物模型比较，检查起飞点高度与场地地面的差（HOME_TOLERANCE）、起飞点是否在空旷地面上以及航点是否在数据范围内；不安全的任务会被报告（AUDIT_OK 为 false，每个问题一条警告），而不会被拒绝。远离场地的任务、未知文件、格式错误或不安全的 XML（拒绝 DTD 和实体）或超过 100 MB 的 KMZ 会报错停止，且不写出任何内容。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="104"/>
+        <location filename="../processing/algorithms/evaluate.py" line="102"/>
         <source>Mission file</source>
         <translation>任务文件</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="104"/>
+        <location filename="../processing/algorithms/evaluate.py" line="102"/>
         <source>Mission files (*.kmz *.kml *.plan *.waypoints *.txt)</source>
         <translation>任务文件 (*.kmz *.kml *.plan *.waypoints *.txt)</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="107"/>
+        <location filename="../processing/algorithms/evaluate.py" line="105"/>
         <source>Folder of mission files</source>
         <translation>任务文件所在文件夹</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="109"/>
+        <location filename="../processing/algorithms/evaluate.py" line="107"/>
         <source>Views layer (instead of missions)</source>
         <translation>视点图层（代替任务）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="114"/>
-        <source>Vertical datum of the site&apos;s heights</source>
-        <translation>场地高程的垂直基准</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/evaluate.py" line="116"/>
-        <source>EGM96 geoid grid (empty: the system&apos;s)</source>
-        <translation>EGM96 大地水准面格网（留空：使用系统自带的）</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/evaluate.py" line="118"/>
-        <source>Home height tolerance (m)</source>
-        <translation>起飞点高度容差（米）</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/evaluate.py" line="124"/>
+        <location filename="../processing/algorithms/evaluate.py" line="115"/>
         <source>Evaluation points</source>
         <translation>评估点</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="124"/>
+        <location filename="../processing/algorithms/evaluate.py" line="115"/>
         <source>Coverage holes</source>
         <translation>覆盖漏洞</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="135"/>
+        <location filename="../processing/algorithms/evaluate.py" line="126"/>
         <source>Photos</source>
         <translation>照片</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="124"/>
+        <location filename="../processing/algorithms/evaluate.py" line="115"/>
         <source>Flights</source>
         <translation>航线</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="132"/>
+        <location filename="../processing/algorithms/evaluate.py" line="123"/>
         <source>Report</source>
         <translation>报告</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="132"/>
+        <location filename="../processing/algorithms/evaluate.py" line="123"/>
         <source>JSON files (*.json)</source>
         <translation>JSON 文件 (*.json)</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="136"/>
+        <location filename="../processing/algorithms/evaluate.py" line="127"/>
         <source>Evaluation points at level I (%)</source>
         <translation>I 级评估点（%）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="137"/>
+        <location filename="../processing/algorithms/evaluate.py" line="128"/>
         <source>Facade points at level I (%)</source>
         <translation>I 级立面点（%）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="138"/>
+        <location filename="../processing/algorithms/evaluate.py" line="129"/>
         <source>Safety audit passed</source>
         <translation>安全审核通过</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="142"/>
+        <location filename="../processing/algorithms/evaluate.py" line="133"/>
         <source>Cancelled: no outputs were written.</source>
         <translation>已取消：未写出任何输出。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="170"/>
+        <location filename="../processing/algorithms/evaluate.py" line="161"/>
         <source>The missions&apos; DJI payload is {0}; CAMERA is not used.</source>
         <translation>任务的 DJI 负载为 {0}；不使用 CAMERA。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="196"/>
+        <location filename="../processing/algorithms/evaluate.py" line="187"/>
         <source>{0} photos ({1}) on {2} evaluation points (level I: h &gt;= {3}):</source>
         <translation>{0} 张照片（{1}），{2} 个评估点（I 级：h &gt;= {3}）：</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="205"/>
+        <location filename="../processing/algorithms/evaluate.py" line="196"/>
         <source>Unsafe: {0}</source>
         <translation>不安全：{0}</translation>
     </message>
@@ -195,17 +180,17 @@ Outputs: Evaluation points (h, level I-VI, surface), Holes (groups of points bel
 <context>
     <name>ExportMissionsAlgorithm</name>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="186"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="29"/>
         <source>Export missions</source>
         <translation>导出任务</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="189"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="32"/>
         <source>Missions</source>
         <translation>任务</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="199"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="42"/>
         <source>Writes the mission files of planned flights: one folder per zone (one drone), one file per flight and format, for the drone&apos;s app or ground station.
 
 WAYPOINTS: the Waypoints layer of Plan trajectories for views or Plan flights per drone (PointZ with absolute heights, or a z_m field; zone, flight, sequence, action, heading_deg and pitch_deg), in any CRS. Each flight&apos;s first waypoint is its take-off point on the ground.
@@ -230,12 +215,12 @@ DRONE（P4RTK、M300、M350、M3E、QUAD）与 CAMERA（P1、FC6310R、PSDK102S�
 输出：MISSIONS，即文件夹；FILE_COUNT，写入的文件数量。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="227"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="70"/>
         <source>Waypoints (from Plan trajectories or Plan flights)</source>
         <translation>航点（来自“规划视角航线”或“按无人机规划航线”）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="238"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="81"/>
         <source>Cancelled: no files were written.</source>
         <translation>已取消：未写入任何文件。</translation>
     </message>
@@ -243,102 +228,52 @@ DRONE（P4RTK、M300、M350、M3E、QUAD）与 CAMERA（P1、FC6310R、PSDK102S�
 <context>
     <name>FlightParameters</name>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="150"/>
-        <source>Number of drones (zones)</source>
-        <translation>无人机数量（分区数）</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/planflights.py" line="153"/>
-        <source>Drone</source>
-        <translation>无人机</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/planflights.py" line="156"/>
-        <source>Your own zones (polygons; empty: automatic)</source>
-        <translation>自定义分区（多边形；留空：自动）</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/planflights.py" line="166"/>
-        <source>Take-off points (one for all zones or one per zone)</source>
-        <translation>起飞点（所有分区共用一个或每个分区一个）</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/planflights.py" line="178"/>
-        <source>Battery endurance (min; empty: the drone&apos;s)</source>
-        <translation>电池续航（分钟；留空：按无人机预设）</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/planflights.py" line="182"/>
-        <source>Battery reserve at landing (min; empty: the drone&apos;s)</source>
-        <translation>降落时保留电量（分钟；留空：按无人机预设）</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/planflights.py" line="186"/>
-        <source>Cruise speed (m/s; empty: the drone&apos;s)</source>
-        <translation>巡航速度（米/秒；留空：按无人机预设）</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/planflights.py" line="190"/>
-        <source>Seconds between photos on survey legs</source>
-        <translation>测量航段上的拍照间隔（秒）</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/planflights.py" line="193"/>
-        <source>Hover per view for the shot (s)</source>
-        <translation>每个视角拍照悬停时间（秒）</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/planflights.py" line="196"/>
-        <source>Building footprint per sub-zone (m2)</source>
-        <translation>每个子分区的建筑占地面积（平方米）</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/planflights.py" line="209"/>
+        <location filename="../processing/flight_params.py" line="144"/>
         <source>Zones</source>
         <translation>分区</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="210"/>
+        <location filename="../processing/flight_params.py" line="145"/>
         <source>Sub-zones</source>
         <translation>子分区</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="211"/>
+        <location filename="../processing/flight_params.py" line="146"/>
         <source>Flights</source>
         <translation>航线</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="212"/>
+        <location filename="../processing/flight_params.py" line="147"/>
         <source>Waypoints</source>
         <translation>航点</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="213"/>
+        <location filename="../processing/flight_params.py" line="148"/>
         <source>Optimised views</source>
         <translation>优化视角</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="222"/>
+        <location filename="../processing/flight_params.py" line="157"/>
         <source>Report</source>
         <translation>报告</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="222"/>
+        <location filename="../processing/flight_params.py" line="157"/>
         <source>JSON files (*.json)</source>
         <translation>JSON 文件 (*.json)</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="231"/>
+        <location filename="../processing/flight_params.py" line="166"/>
         <source>Number of flights</source>
         <translation>航线数量</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="375"/>
+        <location filename="../processing/flight_params.py" line="284"/>
         <source>{0} optimised views; {1} % of the evaluation points at level I.</source>
         <translation>{0} 个优化视角；{1} % 的评估点达到 I 级。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="453"/>
+        <location filename="../processing/flight_params.py" line="362"/>
         <source>Zone {0}: {1} m2, {2} flights, {3} km, {4} min, {5} view and {6} interpolated images.</source>
         <translation>分区 {0}：{1} 平方米，{2} 条航线，{3} 公里，{4} 分钟，{5} 张视角影像和 {6} 张插值影像。</translation>
     </message>
@@ -385,93 +320,1026 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
 <context>
     <name>MissionParameters</name>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="77"/>
-        <source>Mission formats (empty: every one the drone can fly)</source>
-        <translation>任务格式（留空：无人机可飞行的所有格式）</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="88"/>
-        <source>Autopilot of the .plan and .waypoints files</source>
-        <translation>.plan 与 .waypoints 文件的飞控</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="90"/>
+        <location filename="../processing/mission_params.py" line="88"/>
         <source>Camera (the DJI WPML payload)</source>
         <translation>相机（DJI WPML 负载）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="91"/>
-        <source>Heights in the mission files</source>
-        <translation>任务文件中的高度</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="92"/>
-        <source>Vertical datum of the site&apos;s heights</source>
-        <translation>场地高度的垂直基准</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="94"/>
-        <source>EGM96 geoid grid (.gtx or GeoTIFF; empty: the system&apos;s)</source>
-        <translation>EGM96 大地水准面格网（.gtx 或 GeoTIFF；留空：系统自带）</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="94"/>
+        <location filename="../processing/mission_params.py" line="85"/>
         <source>Geoid grids (*.gtx *.tif *.tiff)</source>
         <translation>大地水准面格网 (*.gtx *.tif *.tiff)</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="105"/>
+        <location filename="../processing/mission_params.py" line="89"/>
         <source>Mission folder</source>
         <translation>任务文件夹</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="108"/>
+        <location filename="../processing/mission_params.py" line="92"/>
         <source>Number of mission files</source>
         <translation>任务文件数量</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="168"/>
+        <location filename="../processing/mission_params.py" line="152"/>
         <source>{0} mission files ({1}) for {2} flights in {3}.</source>
         <translation>已在 {3} 中为 {2} 条航线写入 {0} 个任务文件（{1}）。</translation>
     </message>
 </context>
 <context>
+    <name>OvpOptions</name>
+    <message>
+        <location filename="../core/options.py" line="42"/>
+        <source>Unit: {0}.</source>
+        <translation>单位：{0}。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="43"/>
+        <source>Default: {0}.</source>
+        <translation>默认：{0}。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="44"/>
+        <source>Optional.</source>
+        <translation>可选。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>Building footprints</source>
+        <translation>建筑轮廓</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>Building footprints: any OGR polygon layer (GPKG, GeoJSON, Shapefile).</source>
+        <translation>建筑轮廓：任意 OGR 面图层（GPKG、GeoJSON、Shapefile）。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>Layer of a multi-layer footprint file</source>
+        <translation>多图层轮廓文件中的图层</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>Layer of a multi-layer footprint file.</source>
+        <translation>多图层轮廓文件中的图层。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>Height field (empty: detect)</source>
+        <translation>高度字段（留空：自动识别）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>Attribute with the building height.</source>
+        <translation>存放建筑高度的属性字段。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>detect height, HEIGHT, building:height, building:levels, ...</source>
+        <translation>自动识别 height、HEIGHT、building:height、building:levels 等</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>Default height for footprints without one (m; empty: skip them)</source>
+        <translation>无高度轮廓的默认高度（米；留空：跳过这些轮廓）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>Height for footprints without one.</source>
+        <translation>无高度的轮廓所用的高度。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>skip them</source>
+        <translation>跳过这些轮廓</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>Storey height for storey fields (m)</source>
+        <translation>楼层字段的层高（米）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>Metres per storey for level counts.</source>
+        <translation>按层数计算高度时每层的米数。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>Ground elevation without a DTM (m)</source>
+        <translation>无 DTM 时的地面高程（米）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>Ground height when there is no DTM.</source>
+        <translation>没有 DTM 时的地面高度。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>0, or from the DSM</source>
+        <translation>0，或取自 DSM</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>Digital surface model (DSM)</source>
+        <translation>数字表面模型（DSM）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>Digital surface model raster: roofs per footprint, or a height-field model alone.</source>
+        <translation>数字表面模型栅格：每个轮廓的屋顶，或单独构成高度场模型。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>Digital terrain model (DTM)</source>
+        <translation>数字地形模型（DTM）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>Digital terrain model raster: the ground.</source>
+        <translation>数字地形模型栅格：地面。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>Tiers: split multi-level roofs (needs a DSM)</source>
+        <translation>分层：拆分多级屋顶（需要 DSM）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>Split footprints whose DSM roof has several levels into stacked boxes.</source>
+        <translation>将 DSM 屋顶有多个高度层的轮廓拆分为叠放的盒体。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>Mesh (OBJ, PLY, GLB, glTF, STL)</source>
+        <translation>网格（OBJ、PLY、GLB、glTF、STL）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>Rough model mesh (OBJ, PLY, GLB/glTF, STL).</source>
+        <translation>粗略模型网格（OBJ、PLY、GLB/glTF、STL）。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>Mesh CRS</source>
+        <translation>网格坐标参考系</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>CRS of the mesh coordinates (e.g. EPSG:32649).</source>
+        <translation>网格坐标的坐标参考系（例如 EPSG:32649）。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>Mesh origin X,Y,Z (in the mesh CRS)</source>
+        <translation>网格原点 X,Y,Z（网格坐标参考系中）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>Offset added to the mesh coordinates, in {mesh_crs}.</source>
+        <translation>加到网格坐标上的偏移量，单位为 {mesh_crs} 的坐标。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>Mesh metadata.xml (ContextCapture SRS and origin)</source>
+        <translation>网格 metadata.xml（ContextCapture 的 SRS 与原点）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>ContextCapture-style metadata.xml with SRS and SRSOrigin.</source>
+        <translation>含 SRS 与 SRSOrigin 的 ContextCapture 风格 metadata.xml。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>Mesh similarity transform S,RZ,TX,TY,TZ</source>
+        <translation>网格相似变换 S,RZ,TX,TY,TZ</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>Similarity transform for BIM/CAD meshes: scale, rotation about z (deg), translation; or 7 numbers S,RX,RY,RZ,TX,TY,TZ.</source>
+        <translation>BIM/CAD 网格的相似变换：比例、绕 z 轴旋转（度）、平移；或 7 个数 S,RX,RY,RZ,TX,TY,TZ。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>Mesh up axis</source>
+        <translation>网格向上轴</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>Mesh axis that points up (auto: Y for glTF/GLB, else Z).</source>
+        <translation>网格中指向上方的轴（auto：glTF/GLB 为 Y，其余为 Z）。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>CityJSON file (buildings; 1.0, 1.1, 2.0)</source>
+        <translation>CityJSON 文件（建筑物；1.0、1.1、2.0）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>CityJSON 1.0/1.1/2.0 file: its Building objects (and their BuildingParts) are the rough model; the ground is the lowest vertex of each building, or the DTM.</source>
+        <translation>CityJSON 1.0/1.1/2.0 文件：其 Building 对象（及其 BuildingPart）构成粗略模型；地面取每栋建筑的最低顶点，或取自 DTM。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>CityJSON CRS (when the file has no referenceSystem)</source>
+        <translation>CityJSON 坐标参考系（文件没有 referenceSystem 时）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>CRS of the CityJSON vertices when metadata.referenceSystem is missing (e.g. EPSG:7415); wins over the file&apos;s.</source>
+        <translation>CityJSON 缺少 metadata.referenceSystem 时其顶点的坐标参考系（例如 EPSG:7415）；优先于文件中的设置。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>CityJSON: highest LoD to use (e.g. 1.2 or 2.2; empty: the highest)</source>
+        <translation>CityJSON：使用的最高 LoD（如 1.2 或 2.2；留空：最高可用）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>CityJSON: per building the highest LoD up to this one (e.g. 1.2, 2.2).</source>
+        <translation>CityJSON：每栋建筑使用不超过此值的最高 LoD（例如 1.2、2.2）。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>the highest it has</source>
+        <translation>其最高 LoD</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>CityJSON model: mesh (the surfaces) or boxes (one per building part)</source>
+        <translation>CityJSON 模型：mesh（网格，即原表面）或 boxes（盒体，每个建筑部件一个）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="125"/>
+        <source>CityJSON model: mesh (the surfaces as they are) or boxes (one per building part, up to its highest vertex).</source>
+        <translation>CityJSON 模型：mesh（原样使用表面）或 boxes（每个建筑部件一个盒体，高至其最高顶点）。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="187"/>
+        <source>Safety margin around the model (m)</source>
+        <translation>模型周围的安全距离（米）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="187"/>
+        <source>Horizontal dilation of the rough model: the safety margin.</source>
+        <translation>粗略模型的水平膨胀量：安全距离。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="187"/>
+        <source>Vertical safety margin (m; empty: the margin)</source>
+        <translation>垂直安全距离（米；留空：同安全距离）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="187"/>
+        <source>Vertical dilation of the rough model.</source>
+        <translation>粗略模型的垂直膨胀量。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="187"/>
+        <source>Minimum flying height above ground (m)</source>
+        <translation>最低离地飞行高度（米）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="187"/>
+        <source>Minimum flying height above ground.</source>
+        <translation>离地最低飞行高度。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="187"/>
+        <source>Without a DSM or mesh, flights stay within this distance of the footprints (m; empty: the viewing distance + margin + 1 m)</source>
+        <translation>无 DSM 或网格时，航线与建筑轮廓保持在此距离以内（米；留空：观测距离 + 安全距离 + 1 米）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="187"/>
+        <source>Without a DSM or mesh, flights stay within this distance of the footprints.</source>
+        <translation>没有 DSM 或网格时，航线保持在轮廓的此距离以内。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="187"/>
+        <source>the viewing distance + margin + 1</source>
+        <translation>拍摄距离 + 安全距离 + 1</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="187"/>
+        <source>Nodata holes inside a DSM or mesh</source>
+        <translation>DSM 或网格内的无数据空洞</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="187"/>
+        <source>Nodata holes inside a DSM or mesh: obstacles as high as the highest cell around them, or no-fly columns.</source>
+        <translation>DSM 或网格内的无数据空洞：视为与周围最高像元等高的障碍物，或视为禁飞柱。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="187"/>
+        <source>Allowed flight area (optional)</source>
+        <translation>允许飞行区域（可选）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="187"/>
+        <source>Polygons that flights stay inside, instead of the area the data covers less the safety margin; where it reaches beyond the data, flights keep {min_agl} above the highest known obstacle within 50 m.</source>
+        <translation>航线须位于其内的多边形，取代数据覆盖范围减去安全距离的区域；超出数据范围处，航线在 50 米内已知最高障碍物之上保持 {min_agl}。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="362"/>
+        <source>Camera</source>
+        <translation>相机</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="213"/>
+        <source>Camera preset: P1, FC6310R, PSDK102S, IXM-RS150F, M3E, or a custom camera by its parameters.</source>
+        <translation>相机预设：P1、FC6310R、PSDK102S、IXM-RS150F、M3E，或按参数自定义相机。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="213"/>
+        <source>Custom camera: focal length (mm)</source>
+        <translation>自定义相机：焦距（毫米）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="213"/>
+        <source>Custom camera: focal length.</source>
+        <translation>自定义相机：焦距。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="213"/>
+        <source>Custom camera: sensor size (mm)</source>
+        <translation>自定义相机：传感器尺寸（毫米）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="213"/>
+        <source>Custom camera: sensor width and height.</source>
+        <translation>自定义相机：传感器宽度和高度。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="213"/>
+        <source>Custom camera: sensor width (mm)</source>
+        <translation>自定义相机：传感器宽度（毫米）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="213"/>
+        <source>Custom camera: sensor height (mm)</source>
+        <translation>自定义相机：传感器高度（毫米）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="213"/>
+        <source>Custom camera: image size (pixels)</source>
+        <translation>自定义相机：图像尺寸（像素）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="213"/>
+        <source>Custom camera: image width and height.</source>
+        <translation>自定义相机：图像宽度和高度。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="213"/>
+        <source>Custom camera: image width (pixels)</source>
+        <translation>自定义相机：图像宽度（像素）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="213"/>
+        <source>Custom camera: image height (pixels)</source>
+        <translation>自定义相机：图像高度（像素）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="213"/>
+        <source>Custom camera: gimbal pitch limits MIN,MAX (deg)</source>
+        <translation>自定义相机：云台俯仰范围 MIN,MAX（度）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="213"/>
+        <source>Custom camera: gimbal pitch limits.</source>
+        <translation>自定义相机：云台俯仰范围。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="362"/>
+        <source>Ground sampling distance (m per pixel)</source>
+        <translation>地面采样距离（米/像素）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="238"/>
+        <source>Target ground sampling distance.</source>
+        <translation>目标地面采样距离。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="238"/>
+        <source>Viewing distance (m; overrides the GSD)</source>
+        <translation>观测距离（米；覆盖 GSD）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="238"/>
+        <source>Viewing distance instead of a GSD.</source>
+        <translation>以拍摄距离代替 GSD。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="238"/>
+        <source>Image overlap (between 0 and 1)</source>
+        <translation>影像重叠度（0 到 1 之间）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="238"/>
+        <source>Image overlap for the Poisson-disk size, in (0, 1).</source>
+        <translation>用于泊松圆盘尺寸的影像重叠度，取值在 (0, 1) 内。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="238"/>
+        <source>Reconstructability threshold TH</source>
+        <translation>可重建性阈值 TH</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="238"/>
+        <source>Reconstructability every constraint point needs (level I).</source>
+        <translation>每个约束点所需的可重建性（I 级）。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="238"/>
+        <source>Farthest distance that counts (m; empty: twice the viewing distance)</source>
+        <translation>计入的最远距离（米；留空：观测距离的两倍）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="238"/>
+        <source>Farthest distance that counts.</source>
+        <translation>计入的最远距离。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="238"/>
+        <source>2 x viewing distance</source>
+        <translation>2 倍拍摄距离</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="238"/>
+        <source>Random seed</source>
+        <translation>随机种子</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="238"/>
+        <source>Random seed.</source>
+        <translation>随机种子。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="238"/>
+        <source>Initial view spacing (fraction of the disk size)</source>
+        <translation>初始视角间距（圆盘大小的比例）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="238"/>
+        <source>Initial views at this fraction of the disk size D (1 = the paper&apos;s density).</source>
+        <translation>初始视角间距为圆盘尺寸 D 的此比例（1 = 论文中的密度）。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="238"/>
+        <source>Constraint point spacing (m)</source>
+        <translation>约束点间距（米）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="238"/>
+        <source>Spacing of the points the optimiser keeps reconstructable.</source>
+        <translation>优化器保证可重建的点的间距。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="238"/>
+        <source>Ground constraint point spacing (m; empty: the constraint spacing)</source>
+        <translation>地面约束点间距（米；留空：同约束点间距）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="238"/>
+        <source>Spacing of constraint points on open ground (4 plans faster, with more ground below level I).</source>
+        <translation>开阔地面上约束点的间距（取 4 规划更快，但更多地面低于 I 级）。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="238"/>
+        <source>Evaluation point spacing (m)</source>
+        <translation>评估点间距（米）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="238"/>
+        <source>Spacing of the independent evaluation points.</source>
+        <translation>独立评估点的间距。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="238"/>
+        <source>Ground sampled around the buildings (m)</source>
+        <translation>建筑周围采样的地面范围（米）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="238"/>
+        <source>Sample the ground within this distance of the buildings.</source>
+        <translation>在建筑周围此距离内对地面采样。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="238"/>
+        <source>Highest view above the ground (m)</source>
+        <translation>视角离地最大高度（米）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="238"/>
+        <source>Highest view above the ground.</source>
+        <translation>视角离地的最高高度。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="238"/>
+        <source>Substitute better neighbouring views (step 2)</source>
+        <translation>替换为更好的相邻视角（第 2 步）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="238"/>
+        <source>Skip the optimiser&apos;s step 2 (substituting better neighbouring views).</source>
+        <translation>跳过优化器第 2 步（替换为更好的相邻视角）。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="238"/>
+        <source>Rounds of step 1 again after step 2, then step 2 (0: one pass)</source>
+        <translation>第 2 步之后再次执行第 1 步、再执行第 2 步的轮数（0：只执行一遍）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="238"/>
+        <source>Run step 1 again after step 2, then step 2, up to this many times (0 = one pass).</source>
+        <translation>第 2 步之后再运行第 1 步、然后第 2 步，最多重复此次数（0 = 只运行一遍）。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="284"/>
+        <source>Dask worker processes for the zones (empty: automatic; 0: in this process)</source>
+        <translation>规划各分区的 Dask 工作进程数（留空：自动；0：在本进程内）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="284"/>
+        <source>Dask worker processes for the zones (0 = plan the zones one after another in this process).</source>
+        <translation>用于各区域的 Dask 工作进程数（0 = 在本进程中逐个规划区域）。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="284"/>
+        <source>a local cluster of one per core when Dask is installed and the site is large</source>
+        <translation>已安装 Dask 且场地较大时，每个核心一个进程的本地集群</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="284"/>
+        <source>Threads of each Dask worker</source>
+        <translation>每个 Dask 工作进程的线程数</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="284"/>
+        <source>Threads of each Dask worker.</source>
+        <translation>每个 Dask 工作进程的线程数。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="284"/>
+        <source>Running Dask scheduler (tcp://host:8786; empty: a local cluster)</source>
+        <translation>正在运行的 Dask 调度器（tcp://host:8786；留空：本地集群）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="284"/>
+        <source>Use a running Dask scheduler (tcp://host:8786) instead of a local cluster.</source>
+        <translation>使用正在运行的 Dask 调度器（tcp://host:8786），而非本地集群。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="284"/>
+        <source>Zone halo (m)</source>
+        <translation>区域外延（米）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="284"/>
+        <source>A zone&apos;s optimiser may also keep views made for model points this far outside it (0: its own only; the next zones&apos; views count for its border points once the zones are merged).</source>
+        <translation>区域的优化器也可保留为区域外此距离内模型点生成的视角（0：仅限本区域；区域合并后，相邻区域的视角也计入其边界点）。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="284"/>
+        <source>Memory budget of the run (GB; empty: 60 % of the RAM)</source>
+        <translation>本次运行的内存预算（GB；留空：内存的 60 %）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="284"/>
+        <source>Memory the run may take; a zone whose visibility (estimated before allocating) exceeds its share is split into smaller parts.</source>
+        <translation>本次运行可用的内存；可见性（分配前估算）超出其份额的区域会被拆分为更小的部分。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="284"/>
+        <source>60 % of the RAM</source>
+        <translation>内存的 60 %</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="307"/>
+        <source>Number of drones (zones)</source>
+        <translation>无人机数量（分区数）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="307"/>
+        <source>Number of drones = zones.</source>
+        <translation>无人机数量 = 区域数量。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="307"/>
+        <source>Drone</source>
+        <translation>无人机</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="307"/>
+        <source>Drone preset: P4RTK, M300, M350, M3E, QUAD.</source>
+        <translation>无人机预设：P4RTK、M300、M350、M3E、QUAD。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="307"/>
+        <source>Your own zones (polygons; empty: automatic)</source>
+        <translation>自定义分区（多边形；留空：自动）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="307"/>
+        <source>Your own zone polygons (a vector layer) instead of automatic zones.</source>
+        <translation>用自己的区域多边形（矢量图层）代替自动划分的区域。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="307"/>
+        <source>Take-off points (one for all zones or one per zone)</source>
+        <translation>起飞点（所有分区共用一个或每个分区一个）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="307"/>
+        <source>Take-off point(s): a point layer (one per zone, or one for all) or LON,LAT.</source>
+        <translation>起飞点：点图层（每个区域一个，或全部共用一个）或 LON,LAT。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="307"/>
+        <source>Battery endurance (min; empty: the drone&apos;s)</source>
+        <translation>电池续航（分钟；留空：按无人机预设）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="307"/>
+        <source>Battery endurance.</source>
+        <translation>电池续航时间。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="307"/>
+        <source>from the drone preset</source>
+        <translation>取自无人机预设</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="307"/>
+        <source>Battery reserve at landing (min; empty: the drone&apos;s)</source>
+        <translation>降落时保留电量（分钟；留空：按无人机预设）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="307"/>
+        <source>Battery reserve at landing.</source>
+        <translation>降落时的电池余量。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="307"/>
+        <source>Cruise speed (m/s; empty: the drone&apos;s)</source>
+        <translation>巡航速度（米/秒；留空：按无人机预设）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="307"/>
+        <source>Cruise speed.</source>
+        <translation>巡航速度。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="307"/>
+        <source>Seconds between photos on survey legs</source>
+        <translation>测量航段上的拍照间隔（秒）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="307"/>
+        <source>Seconds between interpolated photos on survey legs.</source>
+        <translation>测量航段上插值拍照的间隔秒数。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="307"/>
+        <source>Hover per view for the shot (s)</source>
+        <translation>每个视角拍照悬停时间（秒）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="307"/>
+        <source>Hover per view for the shot.</source>
+        <translation>每个视角拍照时的悬停时间。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="307"/>
+        <source>Building footprint per sub-zone (m2)</source>
+        <translation>每个子分区的建筑占地面积（平方米）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="307"/>
+        <source>Building footprint per sub-zone.</source>
+        <translation>每个子区域的建筑占地面积。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="340"/>
+        <source>Mission formats (empty: every one the drone can fly)</source>
+        <translation>任务格式（留空：无人机可飞行的所有格式）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="340"/>
+        <source>Mission formats, comma-separated: kml, wpml (DJI KMZ), plan (QGroundControl), wpl (QGC WPL 110), or all; auto = all the drone and camera can fly (wpml only for DJI drone/payload presets).</source>
+        <translation>任务格式，以逗号分隔：kml、wpml（DJI KMZ）、plan（QGroundControl）、wpl（QGC WPL 110）或 all；auto = 该无人机和相机可执行的所有格式（wpml 仅适用于 DJI 无人机/负载预设）。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="340"/>
+        <source>Autopilot of the .plan and .waypoints files</source>
+        <translation>.plan 与 .waypoints 文件的飞控</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="340"/>
+        <source>Autopilot of the .plan/.waypoints files.</source>
+        <translation>.plan/.waypoints 文件所用的飞控。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="340"/>
+        <source>Heights in the mission files</source>
+        <translation>任务文件中的高度</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="340"/>
+        <source>Heights in the mission files: relative to the take-off point&apos;s ground, egm96 (orthometric/AMSL) or wgs84 (ellipsoidal; DJI WPML and KML only); absolute heights need the vertical datum of the site&apos;s heights and an EGM96 geoid grid.</source>
+        <translation>任务文件中的高度：相对起飞点地面、egm96（正高/海拔）或 wgs84（椭球高；仅 DJI WPML 和 KML）；绝对高度需要场地高度的垂直基准和 EGM96 大地水准面格网。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="393"/>
+        <source>Vertical datum of the site&apos;s heights</source>
+        <translation>场地高程的垂直基准</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="340"/>
+        <source>Datum of the site&apos;s heights (DSM/DTM/footprint/mesh).</source>
+        <translation>场地高度（DSM/DTM/轮廓/网格）的基准。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="340"/>
+        <source>from a compound or 3D input CRS, else unknown</source>
+        <translation>取自复合或三维输入坐标参考系，否则未知</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="340"/>
+        <source>EGM96 geoid grid (.gtx or GeoTIFF; empty: the system&apos;s)</source>
+        <translation>EGM96 大地水准面格网（.gtx 或 GeoTIFF；留空：系统自带）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="340"/>
+        <source>EGM96 geoid grid (.gtx or GeoTIFF).</source>
+        <translation>EGM96 大地水准面格网（.gtx 或 GeoTIFF）。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="362"/>
+        <source>Camera preset: P1, M3E, FC6310R (one camera), PSDK102S, IXM-RS150F (five lenses).</source>
+        <translation>相机预设：P1、M3E、FC6310R（单相机），PSDK102S、IXM-RS150F（五镜头）。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="362"/>
+        <source>Grid pattern</source>
+        <translation>网格模式</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="362"/>
+        <source>penta: nadir + 4 obliques from every station in one pass; single: a nadir pass and four oblique passes (gimbal -45°).</source>
+        <translation>penta：每个站点一次飞行拍摄垂直 + 4 个倾斜影像；single：一次垂直飞行加四次倾斜飞行（云台 -45°）。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="362"/>
+        <source>penta for PSDK102S and IXM-RS150F, else single</source>
+        <translation>PSDK102S 和 IXM-RS150F 为 penta，其余为 single</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="362"/>
+        <source>Nadir GSD on the ground, as ovp plan&apos;s.</source>
+        <translation>地面上的垂直 GSD，与 ovp plan 相同。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="362"/>
+        <source>Forward and side overlap F,S (%)</source>
+        <translation>航向和旁向重叠度 F,S（%）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="362"/>
+        <source>Forward and side overlap in percent (the usual grid defaults; the paper&apos;s oblique flights used 85,85).</source>
+        <translation>航向和旁向重叠度百分比（常用网格默认值；论文中的倾斜飞行用 85,85）。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="362"/>
+        <source>Heading of the grid lines (deg)</source>
+        <translation>网格航线方向（度）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="362"/>
+        <source>Heading of the lines, degrees clockwise from north.</source>
+        <translation>航线方向，自正北顺时针的度数。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="362"/>
+        <source>along the site&apos;s longest side</source>
+        <translation>沿场地最长边</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="362"/>
+        <source>Grid buffer beyond the buildings (m)</source>
+        <translation>网格超出建筑的缓冲距离（米）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="362"/>
+        <source>How far the grid reaches beyond the buildings.</source>
+        <translation>网格超出建筑的距离。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="362"/>
+        <source>the flight height x tan 45°, so the obliques see the outer facades</source>
+        <translation>飞行高度 x tan 45°，使倾斜影像能拍到外立面</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="362"/>
+        <source>Highest flight above the ground (m)</source>
+        <translation>离地最高飞行高度（米）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="362"/>
+        <source>Highest flight above the ground.</source>
+        <translation>离地最高飞行高度。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="393"/>
+        <source>Mission files</source>
+        <translation>任务文件</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="393"/>
+        <source>Mission file (.kmz, .plan, .waypoints, .kml) or a folder of them.</source>
+        <translation>任务文件（.kmz、.plan、.waypoints、.kml）或包含它们的文件夹。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="393"/>
+        <source>Views layer</source>
+        <translation>视角图层</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="393"/>
+        <source>A views layer (PointZ + heading_deg, pitch_deg) as ovp views/plan write it.</source>
+        <translation>视角图层（PointZ + heading_deg、pitch_deg），格式同 ovp views/plan 的输出。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="393"/>
+        <source>Layer of the views file</source>
+        <translation>视角文件中的图层</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="393"/>
+        <source>Layer of the views file.</source>
+        <translation>视角文件中的图层。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="393"/>
+        <source>Datum of the site&apos;s heights.</source>
+        <translation>场地高度的基准。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="393"/>
+        <source>from a compound or 3D input CRS, else taken as the missions&apos;</source>
+        <translation>取自复合或三维输入坐标参考系，否则采用任务的基准</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="393"/>
+        <source>EGM96 geoid grid (empty: the system&apos;s)</source>
+        <translation>EGM96 大地水准面格网（留空：使用系统自带的）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="393"/>
+        <source>EGM96 geoid grid for missions whose absolute heights are in another datum than the site&apos;s.</source>
+        <translation>用于绝对高度基准与场地不同的任务的 EGM96 大地水准面格网。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="393"/>
+        <source>Home height tolerance (m)</source>
+        <translation>起飞点高度容差（米）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="393"/>
+        <source>A declared home height further than this from the site&apos;s ground at home is flagged.</source>
+        <translation>声明的返航点高度与场地在该处的地面相差超过此值时予以标记。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="393"/>
+        <source>Exit with status 3 when the audit finds a problem</source>
+        <translation>审核发现问题时以状态 3 退出</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="393"/>
+        <source>Exit with status 3 when the audit finds a problem.</source>
+        <translation>审核发现问题时以状态 3 退出。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="419"/>
+        <source>Plan folders</source>
+        <translation>规划文件夹</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="419"/>
+        <source>Plan folders, each with report.json and site.gpkg.</source>
+        <translation>规划文件夹，每个包含 report.json 和 site.gpkg。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="419"/>
+        <source>Labels (comma-separated)</source>
+        <translation>标签（逗号分隔）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="419"/>
+        <source>One label per plan (default: the folder names); KIND:LABEL also sets the family drawn as one line in the trade-off curve.</source>
+        <translation>每个规划一个标签（默认：文件夹名）；KIND:LABEL 还设置在权衡曲线中画成一条线的类别。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="419"/>
+        <source>Reference threshold TH (empty: the first plan&apos;s)</source>
+        <translation>参考阈值 TH（留空：第一个规划的阈值）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="419"/>
+        <source>Reference t_h of the levels.</source>
+        <translation>各等级的参考 t_h。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="419"/>
+        <source>the first plan&apos;s t_h</source>
+        <translation>第一个规划的 t_h</translation>
+    </message>
+    <message>
+        <location filename="../processing/site_params.py" line="98"/>
+        <source>Meshes (*.obj *.ply *.glb *.gltf *.stl)</source>
+        <translation>网格文件 (*.obj *.ply *.glb *.gltf *.stl)</translation>
+    </message>
+    <message>
+        <location filename="../processing/site_params.py" line="99"/>
+        <source>Metadata (*.xml)</source>
+        <translation>元数据 (*.xml)</translation>
+    </message>
+    <message>
+        <location filename="../processing/site_params.py" line="100"/>
+        <source>CityJSON (*.json)</source>
+        <translation>CityJSON 文件 (*.json)</translation>
+    </message>
+</context>
+<context>
     <name>OvpPlugin</name>
     <message>
-        <location filename="../ovp_plugin/plugin.py" line="47"/>
+        <location filename="../ovp_plugin/plugin.py" line="88"/>
         <source>A Processing provider with the id &apos;ovp&apos; is already registered.</source>
         <translation>已注册 ID 为“ovp”的处理提供程序。</translation>
     </message>
     <message>
-        <location filename="../ovp_plugin/plugin.py" line="59"/>
-        <source>OVP Planner tools</source>
-        <translation>OVP Planner 工具</translation>
-    </message>
-    <message>
-        <location filename="../ovp_plugin/plugin.py" line="61"/>
+        <location filename="../ovp_plugin/plugin.py" line="126"/>
         <source>Open the Processing toolbox at the OVP Planner algorithms</source>
         <translation>打开处理工具箱并显示 OVP Planner 算法</translation>
     </message>
     <message>
-        <location filename="../ovp_plugin/plugin.py" line="68"/>
+        <location filename="../ovp_plugin/plugin.py" line="163"/>
         <source>&amp;OVP Planner</source>
         <translation>OVP 规划器(&amp;O)</translation>
     </message>
     <message>
-        <location filename="../ovp_plugin/plugin.py" line="105"/>
+        <location filename="../ovp_plugin/plugin.py" line="258"/>
         <source>The Processing plugin is not enabled: enable it to use OVP Planner.</source>
         <translation>处理插件未启用：请启用它以使用 OVP Planner。</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/plugin.py" line="77"/>
+        <source>OVP Planner algorithms are not loaded: {0}. Install command: {1}</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/plugin.py" line="107"/>
+        <source>Plan a site…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/plugin.py" line="107"/>
+        <source>Plan the flights and missions of a site in one dialog</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/plugin.py" line="113"/>
+        <source>Algorithms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/plugin.py" line="126"/>
+        <source>Open in the Processing toolbox</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/plugin.py" line="133"/>
+        <source>Python dependencies…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/plugin.py" line="133"/>
+        <source>Check the Python packages OVP Planner needs and install missing ones</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/plugin.py" line="207"/>
+        <source>Every Python package OVP Planner uses is installed.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
     <name>OvpProvider</name>
     <message>
-        <location filename="../processing/provider.py" line="74"/>
+        <location filename="../processing/provider.py" line="34"/>
         <source>OVP Planner: optimized views photogrammetry flight planning</source>
         <translation>OVP Planner：优化视角摄影测量航线规划</translation>
     </message>
     <message>
-        <location filename="../processing/provider.py" line="95"/>
+        <location filename="../processing/provider.py" line="55"/>
         <source>OVP Planner algorithms are not available: missing or unusable Python package(s) in QGIS&apos;s Python: {0}. Install them (pip) and restart QGIS.</source>
         <translation>OVP Planner 算法不可用：QGIS 的 Python 中缺少或无法使用以下 Python 包：{0}。请用 pip 安装后重启 QGIS。</translation>
     </message>
@@ -479,22 +1347,22 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
 <context>
     <name>PlanFlightsAlgorithm</name>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="477"/>
+        <location filename="../processing/algorithms/planflights.py" line="30"/>
         <source>Plan flights per drone</source>
         <translation>按无人机规划航线</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="480"/>
+        <location filename="../processing/algorithms/planflights.py" line="33"/>
         <source>Flights</source>
         <translation>航线</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="552"/>
+        <location filename="../processing/algorithms/planflights.py" line="105"/>
         <source>Cancelled: no outputs were written.</source>
         <translation>已取消：未写入任何输出。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="490"/>
+        <location filename="../processing/algorithms/planflights.py" line="43"/>
         <source>Plans the flights that take the optimised views of a site (OVP), per drone and per battery.
 
 Site and view inputs: the same as in Plan optimised views (the site, the safety margin and minimum height above ground, the flight area FLIGHT_AREA and EXTENT_BUFFER, the camera, GSD or DISTANCE, OVERLAP, TH and the advanced view parameters); with several drones or ZONES the site is zoned first and each zone&apos;s views, tours and flights are planned on their own (advanced: WORKERS Dask worker processes, MEMORY_BUDGET). Flights stay inside the flight area.
@@ -723,134 +1591,14 @@ Outputs: Buildings (footprints with feature_id, the input feature id or an objec
 <context>
     <name>SiteParameters</name>
     <message>
-        <location filename="../processing/site_params.py" line="114"/>
-        <source>Building footprints</source>
-        <translation>建筑轮廓</translation>
-    </message>
-    <message>
-        <location filename="../processing/site_params.py" line="119"/>
-        <source>Height field (empty: detect)</source>
-        <translation>高度字段（留空：自动识别）</translation>
-    </message>
-    <message>
-        <location filename="../processing/site_params.py" line="127"/>
-        <source>Default height for footprints without one (m; empty: skip them)</source>
-        <translation>无高度轮廓的默认高度（米；留空：跳过这些轮廓）</translation>
-    </message>
-    <message>
-        <location filename="../processing/site_params.py" line="136"/>
-        <source>Storey height for storey fields (m)</source>
-        <translation>楼层字段的层高（米）</translation>
-    </message>
-    <message>
-        <location filename="../processing/site_params.py" line="145"/>
-        <source>Digital surface model (DSM)</source>
-        <translation>数字表面模型（DSM）</translation>
-    </message>
-    <message>
-        <location filename="../processing/site_params.py" line="150"/>
-        <source>Digital terrain model (DTM)</source>
-        <translation>数字地形模型（DTM）</translation>
-    </message>
-    <message>
-        <location filename="../processing/site_params.py" line="155"/>
-        <source>Tiers: split multi-level roofs (needs a DSM)</source>
-        <translation>分层：拆分多级屋顶（需要 DSM）</translation>
-    </message>
-    <message>
-        <location filename="../processing/site_params.py" line="160"/>
-        <source>Mesh (OBJ, PLY, GLB, glTF, STL)</source>
-        <translation>网格（OBJ、PLY、GLB、glTF、STL）</translation>
-    </message>
-    <message>
-        <location filename="../processing/site_params.py" line="160"/>
-        <source>Meshes (*.obj *.ply *.glb *.gltf *.stl)</source>
-        <translation>网格文件 (*.obj *.ply *.glb *.gltf *.stl)</translation>
-    </message>
-    <message>
-        <location filename="../processing/site_params.py" line="169"/>
-        <source>Mesh CRS</source>
-        <translation>网格坐标参考系</translation>
-    </message>
-    <message>
-        <location filename="../processing/site_params.py" line="172"/>
-        <source>Mesh origin X,Y,Z (in the mesh CRS)</source>
-        <translation>网格原点 X,Y,Z（网格坐标参考系中）</translation>
-    </message>
-    <message>
-        <location filename="../processing/site_params.py" line="177"/>
-        <source>Mesh metadata.xml (ContextCapture SRS and origin)</source>
-        <translation>网格 metadata.xml（ContextCapture 的 SRS 与原点）</translation>
-    </message>
-    <message>
-        <location filename="../processing/site_params.py" line="177"/>
-        <source>Metadata (*.xml)</source>
-        <translation>元数据 (*.xml)</translation>
-    </message>
-    <message>
-        <location filename="../processing/site_params.py" line="227"/>
-        <source>Safety margin around the model (m)</source>
-        <translation>模型周围的安全距离（米）</translation>
-    </message>
-    <message>
-        <location filename="../processing/site_params.py" line="236"/>
-        <source>Minimum flying height above ground (m)</source>
-        <translation>最低离地飞行高度（米）</translation>
-    </message>
-    <message>
-        <location filename="../processing/site_params.py" line="437"/>
+        <location filename="../processing/site_params.py" line="272"/>
         <source>{0} model with {1} buildings, heights {2}-{3} m (median {4} m).</source>
         <translation>{0} 模型，含 {1} 栋建筑，高度 {2}-{3} 米（中位数 {4} 米）。</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="443"/>
+        <location filename="../processing/site_params.py" line="278"/>
         <source>{0} model without buildings.</source>
         <translation>{0} 模型，无建筑。</translation>
-    </message>
-    <message>
-        <location filename="../processing/site_params.py" line="245"/>
-        <source>Allowed flight area (optional)</source>
-        <translation>允许飞行区域（可选）</translation>
-    </message>
-    <message>
-        <location filename="../processing/site_params.py" line="253"/>
-        <source>Polygons that flights stay inside, instead of the area the data covers less the safety margin. Where the flight area reaches beyond the data, flights keep the minimum height above ground above the highest known obstacle within 50 m.</source>
-        <translation>航线保持在其内的多边形，取代数据覆盖范围减去安全距离的区域。飞行区域超出数据范围之处，航线在 50 米内已知最高障碍物之上保持最低离地高度。</translation>
-    </message>
-    <message>
-        <location filename="../processing/site_params.py" line="260"/>
-        <source>Without a DSM or mesh, flights stay within this distance of the footprints (m; empty: the viewing distance + margin + 1 m)</source>
-        <translation>无 DSM 或网格时，航线与建筑轮廓保持在此距离以内（米；留空：观测距离 + 安全距离 + 1 米）</translation>
-    </message>
-    <message>
-        <location filename="../processing/site_params.py" line="186"/>
-        <source>CityJSON file (buildings; 1.0, 1.1, 2.0)</source>
-        <translation>CityJSON 文件（建筑物；1.0、1.1、2.0）</translation>
-    </message>
-    <message>
-        <location filename="../processing/site_params.py" line="186"/>
-        <source>CityJSON (*.json)</source>
-        <translation>CityJSON 文件 (*.json)</translation>
-    </message>
-    <message>
-        <location filename="../processing/site_params.py" line="195"/>
-        <source>A 3D city model: its Building objects (with their BuildingParts) are the rough model, by their LoD1 or LoD2 surfaces; not with footprints or a mesh. The ground is the lowest vertex of each building, or the DTM.</source>
-        <translation>三维城市模型：其 Building 对象（连同其 BuildingPart）以 LoD1 或 LoD2 表面构成粗略模型；不能与建筑轮廓或网格同时使用。地面取各建筑的最低顶点，或取 DTM。</translation>
-    </message>
-    <message>
-        <location filename="../processing/site_params.py" line="202"/>
-        <source>CityJSON CRS (when the file has no referenceSystem)</source>
-        <translation>CityJSON 坐标参考系（文件没有 referenceSystem 时）</translation>
-    </message>
-    <message>
-        <location filename="../processing/site_params.py" line="209"/>
-        <source>CityJSON: highest LoD to use (e.g. 1.2 or 2.2; empty: the highest)</source>
-        <translation>CityJSON：使用的最高 LoD（如 1.2 或 2.2；留空：最高可用）</translation>
-    </message>
-    <message>
-        <location filename="../processing/site_params.py" line="218"/>
-        <source>CityJSON model: mesh (the surfaces) or boxes (one per building part)</source>
-        <translation>CityJSON 模型：mesh（网格，即原表面）或 boxes（盒体，每个建筑部件一个）</translation>
     </message>
 </context>
 <context>
@@ -921,114 +1669,6 @@ VIEWS：“规划优化视角”或“按无人机规划航线”的优化视角
 无人机：P4RTK（Phantom 4 RTK）、M300（Matrice 300 RTK）、M350（Matrice 350 RTK）、M3E（Mavic 3 Enterprise）、QUAD（PX4/ArduPilot 四旋翼）。
 
 输出，位于场地的投影米制坐标系：航线，带绝对高度的 LineStringZ（zone、subzone、flight、drone、length_m、time_min、views）；航点，PointZ（zone、flight、sequence、action：takeoff、climb、transit、detour、photo、return 或 land，heading_deg、pitch_deg、view_id：视角的 view_id 或 -1，z_m），即“导出任务”的输入；可选的 JSON 报告（zones[]，含每个分区的起飞点、长度、时间、影像与航线，无人机之间的间距，safety：安全审核，site：障碍物模型，耗时）。FLIGHT_COUNT 为航线数量。</translation>
-    </message>
-</context>
-<context>
-    <name>ViewParameters</name>
-    <message>
-        <location filename="../processing/view_params.py" line="132"/>
-        <source>Camera</source>
-        <translation>相机</translation>
-    </message>
-    <message>
-        <location filename="../processing/view_params.py" line="133"/>
-        <source>Ground sampling distance (m per pixel)</source>
-        <translation>地面采样距离（米/像素）</translation>
-    </message>
-    <message>
-        <location filename="../processing/view_params.py" line="134"/>
-        <source>Viewing distance (m; overrides the GSD)</source>
-        <translation>观测距离（米；覆盖 GSD）</translation>
-    </message>
-    <message>
-        <location filename="../processing/view_params.py" line="138"/>
-        <source>Image overlap (between 0 and 1)</source>
-        <translation>影像重叠度（0 到 1 之间）</translation>
-    </message>
-    <message>
-        <location filename="../processing/view_params.py" line="139"/>
-        <source>Reconstructability threshold TH</source>
-        <translation>可重建性阈值 TH</translation>
-    </message>
-    <message>
-        <location filename="../processing/view_params.py" line="140"/>
-        <source>Farthest distance that counts (m; empty: twice the viewing distance)</source>
-        <translation>计入的最远距离（米；留空：观测距离的两倍）</translation>
-    </message>
-    <message>
-        <location filename="../processing/view_params.py" line="144"/>
-        <source>Random seed</source>
-        <translation>随机种子</translation>
-    </message>
-    <message>
-        <location filename="../processing/view_params.py" line="157"/>
-        <source>Initial view spacing (fraction of the disk size)</source>
-        <translation>初始视角间距（圆盘大小的比例）</translation>
-    </message>
-    <message>
-        <location filename="../processing/view_params.py" line="160"/>
-        <source>Constraint point spacing (m)</source>
-        <translation>约束点间距（米）</translation>
-    </message>
-    <message>
-        <location filename="../processing/view_params.py" line="161"/>
-        <source>Evaluation point spacing (m)</source>
-        <translation>评估点间距（米）</translation>
-    </message>
-    <message>
-        <location filename="../processing/view_params.py" line="162"/>
-        <source>Ground sampled around the buildings (m)</source>
-        <translation>建筑周围采样的地面范围（米）</translation>
-    </message>
-    <message>
-        <location filename="../processing/view_params.py" line="165"/>
-        <source>Highest view above the ground (m)</source>
-        <translation>视角离地最大高度（米）</translation>
-    </message>
-    <message>
-        <location filename="../processing/view_params.py" line="166"/>
-        <source>Memory budget of the run (GB; empty: 60 % of the RAM)</source>
-        <translation>本次运行的内存预算（GB；留空：内存的 60 %）</translation>
-    </message>
-    <message>
-        <location filename="../processing/view_params.py" line="170"/>
-        <source>Dask worker processes for the zones (empty: automatic; 0: in this process)</source>
-        <translation>规划各分区的 Dask 工作进程数（留空：自动；0：在本进程内）</translation>
-    </message>
-    <message>
-        <location filename="../processing/view_params.py" line="176"/>
-        <source>Substitute better neighbouring views (step 2)</source>
-        <translation>替换为更好的相邻视角（第 2 步）</translation>
-    </message>
-    <message>
-        <location filename="../processing/view_params.py" line="194"/>
-        <source>Custom camera: focal length (mm)</source>
-        <translation>自定义相机：焦距（毫米）</translation>
-    </message>
-    <message>
-        <location filename="../processing/view_params.py" line="195"/>
-        <source>Custom camera: sensor width (mm)</source>
-        <translation>自定义相机：传感器宽度（毫米）</translation>
-    </message>
-    <message>
-        <location filename="../processing/view_params.py" line="198"/>
-        <source>Custom camera: sensor height (mm)</source>
-        <translation>自定义相机：传感器高度（毫米）</translation>
-    </message>
-    <message>
-        <location filename="../processing/view_params.py" line="201"/>
-        <source>Custom camera: image width (pixels)</source>
-        <translation>自定义相机：图像宽度（像素）</translation>
-    </message>
-    <message>
-        <location filename="../processing/view_params.py" line="205"/>
-        <source>Custom camera: image height (pixels)</source>
-        <translation>自定义相机：图像高度（像素）</translation>
-    </message>
-    <message>
-        <location filename="../processing/view_params.py" line="183"/>
-        <source>Rounds of step 1 again after step 2, then step 2 (0: one pass)</source>
-        <translation>第 2 步之后再次执行第 1 步、再执行第 2 步的轮数（0：只执行一遍）</translation>
     </message>
 </context>
 <context>

@@ -10,24 +10,13 @@ height above ground and the extent buffer of a footprints-only site).
 
 from __future__ import annotations
 
-from qgis.core import (
-    QgsProcessingAlgorithm,
-    QgsProcessingException,
-    QgsProcessingParameterBoolean,
-    QgsProcessingParameterCrs,
-    QgsProcessingParameterEnum,
-    QgsProcessingParameterFeatureSource,
-    QgsProcessingParameterField,
-    QgsProcessingParameterFile,
-    QgsProcessingParameterNumber,
-    QgsProcessingParameterRasterLayer,
-    QgsProcessingParameterString,
-)
+from qgis.core import QgsProcessingAlgorithm, QgsProcessingException
 from qgis.PyQt.QtCore import QCoreApplication
 
 from ..core.errors import InputError
+from ..core.options import QT_TRANSLATE_NOOP, check_rules, group, parameter_name, render
+from . import options as popt
 from . import qgis_io
-from .compat import FILE_BEHAVIOR_FILE, NUMBER_DOUBLE, SOURCE_VECTOR_POLYGON, set_advanced
 
 __all__ = [
     "SiteParameterNames", "SiteParameters", "MESH_EXTENSIONS", "CITYJSON_KINDS", "site_report",
@@ -41,13 +30,26 @@ CITYJSON_KINDS = ("mesh", "boxes")
 
 
 def obstacles_summary(obstacles) -> dict | None:
-    """``Obstacles.summary()`` with the Processing parameter names in its notes (the core's
-    name the command line's flags)."""
+    """``Obstacles.summary()`` with the Processing parameter names in its notes."""
     if obstacles is None:
         return None
-    summary = obstacles.summary()
-    summary["notes"] = [qgis_io.parameter_names(n) for n in summary.get("notes", [])]
-    return summary
+    return obstacles.summary(parameter_name)
+
+
+def _similarity(values):
+    """The 4 x 4 matrix of MESH_SIMILARITY's 5 or 7 numbers (``None`` when empty)."""
+    if values is None:
+        return None
+    from ..core.roughmodel import similarity_matrix
+
+    v = values
+    return similarity_matrix(v[0], (0.0, 0.0, v[1]), v[2:5]) if len(v) == 5 else similarity_matrix(v[0], v[1:4], v[4:7])
+
+
+def _crs_given(parameters, name):
+    """A CRS parameter's raw value when one was given (for the "needs" rules), else None."""
+    v = parameters.get(name)
+    return v if v not in (None, "") else None
 
 
 def site_report(site) -> dict:
@@ -57,12 +59,14 @@ def site_report(site) -> dict:
 
 
 class SiteParameterNames:
-    """The site parameter names as class constants (a mixin for the algorithms)."""
+    """The site parameter names as class constants (a mixin for the algorithms); they are the
+    :mod:`core.options` declarations' parameter names."""
 
     INPUT = "INPUT"
     HEIGHT_FIELD = "HEIGHT_FIELD"
     DEFAULT_HEIGHT = "DEFAULT_HEIGHT"
     STOREY_HEIGHT = "STOREY_HEIGHT"
+    GROUND_ELEVATION = "GROUND_ELEVATION"
     DSM = "DSM"
     DTM = "DTM"
     TIERS = "TIERS"
@@ -70,25 +74,31 @@ class SiteParameterNames:
     MESH_CRS = "MESH_CRS"
     MESH_ORIGIN = "MESH_ORIGIN"
     MESH_METADATA = "MESH_METADATA"
+    MESH_SIMILARITY = "MESH_SIMILARITY"
+    MESH_UP = "MESH_UP"
     CITYJSON = "CITYJSON"
     CITYJSON_CRS = "CITYJSON_CRS"
     LOD = "LOD"
     CITYJSON_AS = "CITYJSON_AS"
     MARGIN = "MARGIN"
+    MARGIN_VERTICAL = "MARGIN_VERTICAL"
     MIN_AGL = "MIN_AGL"
-    FLIGHT_AREA = "FLIGHT_AREA"
     EXTENT_BUFFER = "EXTENT_BUFFER"
+    NODATA_HOLES = "NODATA_HOLES"
+    FLIGHT_AREA = "FLIGHT_AREA"
 
     #: every site parameter, in dialog order
-    SITE_PARAMETERS = (
-        INPUT, HEIGHT_FIELD, DEFAULT_HEIGHT, STOREY_HEIGHT, DSM, DTM, TIERS, MESH, MESH_CRS,
-        MESH_ORIGIN, MESH_METADATA, CITYJSON, CITYJSON_CRS, LOD, CITYJSON_AS, MARGIN, MIN_AGL,
-        FLIGHT_AREA, EXTENT_BUFFER,
-    )
+    SITE_PARAMETERS = tuple(o.param for g in ("site", "safe_zone") for o in group(g) if o.param)
     #: those collapsed under "Advanced parameters"
-    SITE_ADVANCED = (
-        TIERS, STOREY_HEIGHT, MESH_CRS, MESH_ORIGIN, MESH_METADATA, CITYJSON_CRS, LOD, EXTENT_BUFFER,
-    )
+    SITE_ADVANCED = tuple(o.param for g in ("site", "safe_zone") for o in group(g) if o.param and o.advanced)
+
+
+#: how the site options that are not plain values are declared
+_DECLARE = {
+    "mesh": {"file_filter": QT_TRANSLATE_NOOP("OvpOptions", "Meshes (*.obj *.ply *.glb *.gltf *.stl)")},
+    "mesh_metadata": {"file_filter": QT_TRANSLATE_NOOP("OvpOptions", "Metadata (*.xml)")},
+    "cityjson": {"file_filter": QT_TRANSLATE_NOOP("OvpOptions", "CityJSON (*.json)")},
+}
 
 
 class SiteParameters(SiteParameterNames):
@@ -96,8 +106,9 @@ class SiteParameters(SiteParameterNames):
 
     ``SiteParameters(alg).declare()`` in ``initAlgorithm``; ``SiteParameters(alg).read(...)``
     in ``processAlgorithm``, and ``report_model(...)`` for the per-feature report of the built
-    model.  Its strings are translated in the context ``SiteParameters``, shared by every
-    algorithm.
+    model.  The parameters are generated from the ``site`` and ``safe_zone`` groups of
+    :mod:`core.options` (:mod:`.options`); the other strings are translated in the context
+    ``SiteParameters``, shared by every algorithm.
     """
 
     def __init__(self, alg: QgsProcessingAlgorithm) -> None:
@@ -110,175 +121,18 @@ class SiteParameters(SiteParameterNames):
     # -----------------------------------------------------------------------------------------
     def declare(self) -> None:
         """Add the site parameters to the algorithm (advanced ones flagged)."""
-        alg = self.alg
-        alg.addParameter(
-            QgsProcessingParameterFeatureSource(
-                self.INPUT, self.tr("Building footprints"), [SOURCE_VECTOR_POLYGON], optional=True
-            )
-        )
-        alg.addParameter(
-            QgsProcessingParameterField(
-                self.HEIGHT_FIELD,
-                self.tr("Height field (empty: detect)"),
-                parentLayerParameterName=self.INPUT,
-                optional=True,
-            )
-        )
-        alg.addParameter(
-            QgsProcessingParameterNumber(
-                self.DEFAULT_HEIGHT,
-                self.tr("Default height for footprints without one (m; empty: skip them)"),
-                type=NUMBER_DOUBLE,
-                optional=True,
-                minValue=0.0,
-            )
-        )
-        alg.addParameter(
-            QgsProcessingParameterNumber(
-                self.STOREY_HEIGHT,
-                self.tr("Storey height for storey fields (m)"),
-                type=NUMBER_DOUBLE,
-                defaultValue=3.0,
-                minValue=0.1,
-            )
-        )
-        alg.addParameter(
-            QgsProcessingParameterRasterLayer(
-                self.DSM, self.tr("Digital surface model (DSM)"), optional=True
-            )
-        )
-        alg.addParameter(
-            QgsProcessingParameterRasterLayer(
-                self.DTM, self.tr("Digital terrain model (DTM)"), optional=True
-            )
-        )
-        alg.addParameter(
-            QgsProcessingParameterBoolean(
-                self.TIERS, self.tr("Tiers: split multi-level roofs (needs a DSM)"), defaultValue=False
-            )
-        )
-        alg.addParameter(
-            QgsProcessingParameterFile(
-                self.MESH,
-                self.tr("Mesh (OBJ, PLY, GLB, glTF, STL)"),
-                behavior=FILE_BEHAVIOR_FILE,
-                optional=True,
-                fileFilter=self.tr("Meshes (*.obj *.ply *.glb *.gltf *.stl)"),
-            )
-        )
-        alg.addParameter(
-            QgsProcessingParameterCrs(self.MESH_CRS, self.tr("Mesh CRS"), optional=True)
-        )
-        alg.addParameter(
-            QgsProcessingParameterString(
-                self.MESH_ORIGIN, self.tr("Mesh origin X,Y,Z (in the mesh CRS)"), optional=True
-            )
-        )
-        alg.addParameter(
-            QgsProcessingParameterFile(
-                self.MESH_METADATA,
-                self.tr("Mesh metadata.xml (ContextCapture SRS and origin)"),
-                behavior=FILE_BEHAVIOR_FILE,
-                optional=True,
-                fileFilter=self.tr("Metadata (*.xml)"),
-            )
-        )
-        alg.addParameter(
-            QgsProcessingParameterFile(
-                self.CITYJSON,
-                self.tr("CityJSON file (buildings; 1.0, 1.1, 2.0)"),
-                behavior=FILE_BEHAVIOR_FILE,
-                optional=True,
-                fileFilter=self.tr("CityJSON (*.json)"),
-            )
-        )
-        alg.parameterDefinition(self.CITYJSON).setHelp(
-            self.tr(
-                "A 3D city model: its Building objects (with their BuildingParts) are the rough "
-                "model, by their LoD1 or LoD2 surfaces; not with footprints or a mesh. The ground "
-                "is the lowest vertex of each building, or the DTM."
-            )
-        )
-        alg.addParameter(
-            QgsProcessingParameterCrs(
-                self.CITYJSON_CRS,
-                self.tr("CityJSON CRS (when the file has no referenceSystem)"),
-                optional=True,
-            )
-        )
-        alg.addParameter(
-            QgsProcessingParameterNumber(
-                self.LOD,
-                self.tr("CityJSON: highest LoD to use (e.g. 1.2 or 2.2; empty: the highest)"),
-                type=NUMBER_DOUBLE,
-                optional=True,
-                minValue=0.0,
-            )
-        )
-        alg.addParameter(
-            QgsProcessingParameterEnum(
-                self.CITYJSON_AS,
-                self.tr("CityJSON model: mesh (the surfaces) or boxes (one per building part)"),
-                options=list(CITYJSON_KINDS),
-                defaultValue=CITYJSON_KINDS[0],
-                usesStaticStrings=True,
-            )
-        )
-        alg.addParameter(
-            QgsProcessingParameterNumber(
-                self.MARGIN,
-                self.tr("Safety margin around the model (m)"),
-                type=NUMBER_DOUBLE,
-                defaultValue=5.0,
-                minValue=0.0,
-            )
-        )
-        alg.addParameter(
-            QgsProcessingParameterNumber(
-                self.MIN_AGL,
-                self.tr("Minimum flying height above ground (m)"),
-                type=NUMBER_DOUBLE,
-                defaultValue=10.0,
-                minValue=0.0,
-            )
-        )
-        alg.addParameter(
-            QgsProcessingParameterFeatureSource(
-                self.FLIGHT_AREA,
-                self.tr("Allowed flight area (optional)"),
-                [SOURCE_VECTOR_POLYGON],
-                optional=True,
-            )
-        )
-        alg.parameterDefinition(self.FLIGHT_AREA).setHelp(
-            self.tr(
-                "Polygons that flights stay inside, instead of the area the data covers less the "
-                "safety margin. Where the flight area reaches beyond the data, flights keep the "
-                "minimum height above ground above the highest known obstacle within 50 m."
-            )
-        )
-        alg.addParameter(
-            QgsProcessingParameterNumber(
-                self.EXTENT_BUFFER,
-                self.tr(
-                    "Without a DSM or mesh, flights stay within this distance of the footprints "
-                    "(m; empty: the viewing distance + margin + 1 m)"
-                ),
-                type=NUMBER_DOUBLE,
-                optional=True,
-                minValue=0.0,
-            )
-        )
-        for name in self.SITE_ADVANCED:
-            set_advanced(alg.parameterDefinition(name))
+        kw = {k: {"file_filter": popt.tr(v["file_filter"])} for k, v in _DECLARE.items()}
+        for name in ("site", "safe_zone"):
+            popt.declare_group(self.alg, name, **kw)
 
     # -----------------------------------------------------------------------------------------
     def read(self, parameters, context, feedback):
         """The core ``(SiteInputs, SiteOptions)`` of the parameter values.
 
         Layers are read through QGIS/GDAL (:mod:`.qgis_io`); a value QGIS cannot resolve is an
-        "invalid source/raster" error naming the parameter.  Raises ``QgsProcessingException``
-        or the core's :class:`~ovp_planner.core.errors.InputError`.
+        "invalid source/raster" error naming the parameter; values go through the core's check
+        (:func:`core.options.coerce`, :func:`core.options.check_rules`).  Raises
+        ``QgsProcessingException`` or the core's :class:`~ovp_planner.core.errors.InputError`.
         """
         from ..core.config import SiteOptions
         from ..core.site import SiteInputs
@@ -298,24 +152,27 @@ class SiteParameters(SiteParameterNames):
                 raise QgsProcessingException(alg.invalidRasterError(parameters, param))
             if layer is not None:
                 setattr(inputs, attr, qgis_io.raster_from_layer(layer, layer.name() or param))
-
+        values = {**popt.values(alg, parameters, context, "site"), **popt.values(alg, parameters, context, "safe_zone")}
+        given = {k: v for k, v in values.items() if k not in ("mesh_up", "cityjson_as")}
+        given["footprints"] = inputs.footprints
         mesh = alg.parameterAsFile(parameters, self.MESH, context)
+        given["mesh"] = mesh or None
         if mesh:
             if not mesh.lower().endswith(MESH_EXTENSIONS):
                 raise InputError(
-                    f"MESH {mesh!r}: unsupported format; give one of "
-                    f"{', '.join(e[1:].upper() for e in MESH_EXTENSIONS)}"
+                    f"{{mesh}} {mesh!r}: unsupported format; give one of "
+                    f"{', '.join(e[1:].upper() for e in MESH_EXTENSIONS)}", param="mesh"
                 )
             inputs.mesh = mesh
-            crs = alg.parameterAsCrs(parameters, self.MESH_CRS, context)
-            inputs.mesh_crs = qgis_io.crs_wkt(crs) or None
-            inputs.mesh_origin = qgis_io.parse_xyz(
-                alg.parameterAsString(parameters, self.MESH_ORIGIN, context), "MESH_ORIGIN"
-            )
+            inputs.mesh_crs = qgis_io.crs_wkt(alg.parameterAsCrs(parameters, self.MESH_CRS, context)) or None
+            inputs.mesh_origin = values.get("mesh_origin")
             inputs.mesh_metadata = alg.parameterAsFile(parameters, self.MESH_METADATA, context) or None
-
+            inputs.mesh_similarity = _similarity(values.get("mesh_similarity"))
+        given.update(mesh_crs=inputs.mesh_crs, mesh_metadata=inputs.mesh_metadata)
         if alg.parameterDefinition(self.CITYJSON) is not None:
-            self._read_cityjson(inputs, parameters, context)
+            self._read_cityjson(inputs, parameters, context, values)
+        given.update(cityjson=inputs.cityjson, cityjson_crs=inputs.cityjson_crs or _crs_given(parameters, self.CITYJSON_CRS))
+        check_rules(given)
 
         if alg.parameterDefinition(self.FLIGHT_AREA) is not None:
             area = alg.parameterAsSource(parameters, self.FLIGHT_AREA, context)
@@ -323,37 +180,26 @@ class SiteParameters(SiteParameterNames):
                 raise QgsProcessingException(alg.invalidSourceError(parameters, self.FLIGHT_AREA))
             if area is not None:
                 if area.featureCount() == 0:
-                    raise InputError(f"{self.FLIGHT_AREA}: the layer has no features; give a polygon layer")
+                    raise InputError("{flight_area}: the layer has no features; give a polygon layer",
+                                     param="flight_area")
                 inputs.flight_area = qgis_io.footprints_from_source(
                     area, area.sourceName() or self.FLIGHT_AREA, feedback.isCanceled
                 )
+        defaults = SiteOptions()
+        fields = {f: values[f] for f in ("height_field", "default_height", "storey_height", "ground_elevation",
+                                         "tiers", "margin", "margin_vertical", "min_agl", "mesh_up",
+                                         "extent_buffer", "nodata_holes") if f in values}
+        fields["height_field"] = (fields.get("height_field") or "").strip() or None
+        for f in ("storey_height", "margin", "min_agl", "mesh_up", "nodata_holes"):
+            if fields.get(f) is None:
+                fields[f] = getattr(defaults, f)
+        return inputs, SiteOptions(**fields)
 
-        height_field = (alg.parameterAsString(parameters, self.HEIGHT_FIELD, context) or "").strip()
-        default_height = self._optional_double(parameters, self.DEFAULT_HEIGHT, context)
-        extent_buffer = None
-        if alg.parameterDefinition(self.EXTENT_BUFFER) is not None:
-            extent_buffer = self._optional_double(parameters, self.EXTENT_BUFFER, context)
-            if extent_buffer is not None and not extent_buffer >= 0:
-                raise InputError(f"{self.EXTENT_BUFFER} must be >= 0 m, got {extent_buffer:g}")
-        options = SiteOptions(
-            height_field=height_field or None,
-            default_height=default_height,
-            storey_height=alg.parameterAsDouble(parameters, self.STOREY_HEIGHT, context),
-            tiers=alg.parameterAsBoolean(parameters, self.TIERS, context),
-            margin=alg.parameterAsDouble(parameters, self.MARGIN, context),
-            min_agl=alg.parameterAsDouble(parameters, self.MIN_AGL, context),
-            extent_buffer=extent_buffer,
-        )
-        return inputs, options
-
-    def _read_cityjson(self, inputs, parameters, context) -> None:
+    def _read_cityjson(self, inputs, parameters, context, values) -> None:
         """CITYJSON and its CRS, LoD and model kind into ``inputs`` (the core checks them)."""
         alg = self.alg
         path = alg.parameterAsFile(parameters, self.CITYJSON, context)
-        given = [n for n in (self.CITYJSON_CRS, self.LOD) if parameters.get(n) not in (None, "")]
         if not path:
-            if given:
-                raise InputError(f"{given[0]} needs CITYJSON (a CityJSON file)")
             return
         inputs.cityjson = path
         crs = alg.parameterAsCrs(parameters, self.CITYJSON_CRS, context)
@@ -361,19 +207,8 @@ class SiteParameters(SiteParameterNames):
         # + NAP) keeps the horizontal part only, and the vertical datum would be lost.
         auth = crs.authid() if crs is not None and crs.isValid() else ""
         inputs.cityjson_crs = auth if auth.upper().startswith("EPSG:") else (qgis_io.crs_wkt(crs) or None)
-        inputs.lod = self._optional_double(parameters, self.LOD, context)
-        kind = alg.parameterAsEnumString(parameters, self.CITYJSON_AS, context) or CITYJSON_KINDS[0]
-        if kind not in CITYJSON_KINDS:
-            raise InputError(f"{self.CITYJSON_AS} must be {' or '.join(CITYJSON_KINDS)}, got {kind!r}")
-        inputs.cityjson_as = kind
-
-    def _optional_double(self, parameters, name, context) -> float | None:
-        """An optional number parameter (a number or, from qgis_process, a string): ``None``
-        when it is empty."""
-        alg = self.alg
-        if not (alg.parameterAsString(parameters, name, context) or "").strip():
-            return None
-        return alg.parameterAsDouble(parameters, name, context)
+        inputs.lod = values.get("lod")
+        inputs.cityjson_as = values.get("cityjson_as") or "mesh"
 
     # -----------------------------------------------------------------------------------------
     def site_for_views(self, inputs, options, read_views, progress):
@@ -419,7 +254,7 @@ class SiteParameters(SiteParameterNames):
         """The obstacle model's notes (what is unknown, where flights may go), as warnings."""
         obstacles = getattr(site, "obstacles", None)
         for note in obstacles.notes if obstacles is not None else ():
-            feedback.pushWarning(qgis_io.parameter_names(qgis_io.one_line(note)))
+            feedback.pushWarning(qgis_io.one_line(render(note, parameter_name)))
 
     def report_model(self, model, feedback) -> None:
         """The per-feature report: problems as warnings, notes and tiering as information."""

@@ -64,7 +64,7 @@ def flight_limits(drone, firmware: str = "px4") -> dict:
     }
 
 
-def parse_formats(text: str | Sequence[str], what: str = "--formats") -> list[str]:
+def parse_formats(text: str | Sequence[str], what: str = "{formats}") -> list[str]:
     """Mission formats from ``"kml,wpml,plan,wpl"`` (any order, case-insensitive; ``all`` = every one)."""
     items = text.split(",") if isinstance(text, str) else list(text)
     fmts = [str(f).strip().lower() for f in items if str(f).strip()]
@@ -165,8 +165,8 @@ def export_settings(drone: str, camera: str, formats=None, firmware: str = "px4"
     # Relative heights need no grid; one that is given must still be readable (each item's N is kept).
     grid = find_geoid(geoid) if (geoid or height_ref != "relative") else None
     if height_ref == "wgs84" and set(fmts) & {"plan", "wpl"}:
-        raise InputError("--height-ref wgs84: MAVLink missions (.plan/.waypoints) take AMSL heights; "
-                         "use --height-ref egm96 or --formats kml,wpml")
+        raise InputError("{height_ref} wgs84: MAVLink missions (.plan/.waypoints) take AMSL heights; "
+                         "use {height_ref} egm96 or {formats} kml,wpml", param="height_ref")
     return ExportSettings(fmts, str(firmware).lower(), height_ref, vertical_datum, grid, drone, camera)
 
 
@@ -181,7 +181,7 @@ def site_vertical_datum(inputs) -> str | None:
             if d:
                 return d
     if inputs.mesh_crs:
-        return vertical_datum_of(parse_crs(inputs.mesh_crs, "--mesh-crs"))
+        return vertical_datum_of(parse_crs(inputs.mesh_crs, "{mesh_crs}"))
     return None
 
 

@@ -81,7 +81,7 @@ class Geoid:
         if outside.any():
             k = int(np.flatnonzero(outside)[0])
             raise InputError(f"geoid grid {self.path or '(memory)'} does not cover lat {lat_a[k]:.6f}, lon {lon_a[k]:.6f}; "
-                             "give a grid that covers the site (--geoid)")
+                             "give a grid that covers the site ({geoid})", param="geoid")
         i0 = np.minimum(np.floor(fi).astype(int), rows - 2)
         j0 = np.floor(fj).astype(int)
         if not self.global_lon:
@@ -103,11 +103,11 @@ def _read_gtx(path: str) -> Geoid:
     with open(path, "rb") as fh:
         raw = fh.read(_GTX_HEADER.itemsize)
         if len(raw) != _GTX_HEADER.itemsize:
-            raise InputError(f"--geoid {path}: not a GTX grid (short header)")
+            raise InputError(f"{{geoid}} {path}: not a GTX grid (short header)", param="geoid")
         head = np.frombuffer(raw, dtype=_GTX_HEADER)[0]
         lat0, lon0, dlat, dlon, rows, cols = (head[k] for k in range(6))
         if not (rows > 1 and cols > 1 and dlat > 0 and dlon > 0) or size != _GTX_HEADER.itemsize + 4 * int(rows) * int(cols):
-            raise InputError(f"--geoid {path}: not a GTX grid (header {rows}x{cols}, {size} bytes)")
+            raise InputError(f"{{geoid}} {path}: not a GTX grid (header {rows}x{cols}, {size} bytes)", param="geoid")
         values = np.frombuffer(fh.read(), dtype=">f4").astype(float).reshape(int(rows), int(cols))
     values[np.abs(values - _NODATA) < 1e-3] = np.nan
     if lon0 > 180.0:
@@ -121,17 +121,17 @@ def _read_tif(path: str) -> Geoid:
     try:
         with rasterio.open(path) as ds:
             if ds.crs is not None and not ds.crs.is_geographic:
-                raise InputError(f"--geoid {path}: the grid must be in geographic degrees, got {ds.crs}")
+                raise InputError(f"{{geoid}} {path}: the grid must be in geographic degrees, got {ds.crs}", param="geoid")
             band = ds.read(1, masked=True).astype(float).filled(np.nan)
             t = ds.transform
             if abs(t.b) > 1e-12 or abs(t.d) > 1e-12:
-                raise InputError(f"--geoid {path}: rotated grids are not supported")
+                raise InputError(f"{{geoid}} {path}: rotated grids are not supported", param="geoid")
             # pixel-is-point vs area: node centres at half a cell from the edge
             dlon, dlat = t.a, t.e
             lon0 = t.c + dlon / 2
             lat_top = t.f + dlat / 2
     except rasterio.errors.RasterioError as exc:
-        raise InputError(f"--geoid {path}: cannot read the grid ({exc})") from None
+        raise InputError(f"{{geoid}} {path}: cannot read the grid ({exc})", param="geoid") from None
     if dlat < 0:  # north-up: flip so row 0 is the southernmost
         band = band[::-1]
         lat0 = lat_top + dlat * (band.shape[0] - 1)
@@ -145,8 +145,8 @@ def load_geoid(path) -> Geoid:
     """Read a geoid grid (``.gtx`` or GeoTIFF) from ``path``."""
     path = os.fspath(path)
     if not os.path.isfile(path):
-        raise InputError(f"--geoid {path}: no such file; give an EGM96 grid such as /usr/share/proj/egm96_15.gtx "
-                         "(Debian package proj-data)")
+        raise InputError(f"{{geoid}} {path}: no such file; give an EGM96 grid such as /usr/share/proj/egm96_15.gtx "
+                         "(Debian package proj-data)", param="geoid")
     if path.lower().endswith(".gtx"):
         return _read_gtx(path)
     return _read_tif(path)
@@ -166,7 +166,7 @@ def find_geoid(path=None) -> Geoid:
         if os.path.isfile(cand):
             return load_geoid(cand)
     raise InputError("absolute heights need an EGM96 geoid grid and none was found: install proj-data "
-                     "(egm96_15.gtx) or give --geoid PATH, or use --height-ref relative")
+                     "(egm96_15.gtx) or give {geoid} PATH, or use {height_ref} relative", param="geoid")
 
 
 def optional_geoid(path=None) -> Geoid | None:

@@ -154,16 +154,16 @@ def check_height_ref(height_ref: str, vertical_datum: str | None, geoid=_NO_GRID
     """``height_ref`` is known, and absolute heights have the site's vertical datum and (when
     ``geoid`` is given, None meaning missing) a geoid grid."""
     if height_ref not in HEIGHT_REFS:
-        raise InputError(f"--height-ref {height_ref!r} is not one of {', '.join(HEIGHT_REFS)}")
+        raise InputError(f"{{height_ref}} {height_ref!r} is not one of {', '.join(HEIGHT_REFS)}", param="height_ref")
     if vertical_datum not in (None, "egm96", "wgs84"):
-        raise InputError(f"--vertical-datum {vertical_datum!r} is not egm96 or wgs84")
+        raise InputError(f"{{vertical_datum}} {vertical_datum!r} is not egm96 or wgs84", param="vertical_datum")
     if height_ref == "relative":
         return
     if vertical_datum is None:
-        raise InputError(f"--height-ref {height_ref}: the vertical datum of the site's heights is unknown; "
-                         "give --vertical-datum egm96|wgs84 (the datum of the DSM/footprint heights) or use --height-ref relative")
+        raise InputError(f"{{height_ref}} {height_ref}: the vertical datum of the site's heights is unknown; "
+                         "give {vertical_datum} egm96|wgs84 (the datum of the DSM/footprint heights) or use {height_ref} relative", param="height_ref")
     if geoid is None:
-        raise InputError(f"--height-ref {height_ref} needs an EGM96 geoid grid (--geoid PATH, or install proj-data)")
+        raise InputError(f"{{height_ref}} {height_ref} needs an EGM96 geoid grid ({{geoid}} PATH, or install proj-data)", param="height_ref")
 
 
 def mission_from_flight(flight, views, frame, speed: float, shot_time_s: float, drone_name: str = "",

@@ -120,8 +120,8 @@ def _opt(v) -> float:
 
 def _ref(mission: Mission) -> str:
     if mission.height_ref == "wgs84":
-        raise InputError("--height-ref wgs84: MAVLink missions take AMSL heights, not ellipsoidal ones; "
-                         "use --height-ref egm96 or relative for .plan/.waypoints (or --formats kml,wpml)")
+        raise InputError("{height_ref} wgs84: MAVLink missions take AMSL heights, not ellipsoidal ones; "
+                         "use {height_ref} egm96 or relative for .plan/.waypoints (or {formats} kml,wpml)", param="height_ref")
     return mission.height_ref
 
 

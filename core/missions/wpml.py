@@ -137,10 +137,10 @@ WPML_PAYLOADS: dict[str, WpmlPayload | None] = {
 }
 _NO_WPML = {
     "P4RTK": "drone P4RTK: DJI publishes no WPML drone enum for the Phantom 4 RTK and no WPML app flies it; "
-             "export KML or .plan and plan it in DJI GS RTK instead (--formats kml,plan)",
-    "QUAD": "drone QUAD is not a DJI drone: WPML (KMZ) is DJI-only; use --formats plan,wpl,kml",
+             "export KML or .plan and plan it in DJI GS RTK instead ({formats} kml,plan)",
+    "QUAD": "drone QUAD is not a DJI drone: WPML (KMZ) is DJI-only; use {formats} plan,wpl,kml",
     "FC6310R": "camera FC6310R is the Phantom 4 RTK camera, which has no WPML payload; "
-               "export KML or .plan and plan it in DJI GS RTK instead (--formats kml,plan)",
+               "export KML or .plan and plan it in DJI GS RTK instead ({formats} kml,plan)",
 }
 
 
@@ -156,7 +156,7 @@ def _preset(name: str, table: dict, what: str, enum: str):
         raise InputError(f"unknown {what} {name!r} for DJI WPML; presets are {', '.join(table)}")
     found = keys[_key(name)]
     if table[found] is None:
-        raise InputError(_NO_WPML.get(found, f"{what} {found} has no DJI WPML {enum} enum; use --formats kml,plan"))
+        raise InputError(_NO_WPML.get(found, f"{what} {found} has no DJI WPML {enum} enum; use {{formats}} kml,plan"), param="formats")
     return found, table[found]
 
 
@@ -181,7 +181,7 @@ def wpml_enums(drone: str, camera: str) -> tuple[int, int, int]:
     cname, p = _payload(camera)
     if dname not in p.drones:
         raise InputError(f"camera {cname} does not fit drone {dname} (it flies on {', '.join(p.drones)}); "
-                         "choose a matching --camera")
+                         "choose a matching {camera}", param="camera")
     return d.enum, d.sub_enum, p.enum
 
 
@@ -301,7 +301,7 @@ def check_wpml(mission: Mission, drone: str) -> None:
     lo, hi = max(SPEED_RANGE[0], preset.min_speed), min(SPEED_RANGE[1], preset.max_speed)
     if not (math.isfinite(v) and lo <= v <= hi):
         raise InputError(f"flight {f}: speed {v:g} m/s is outside the {name} WPML range [{lo:g}, {hi:g}] m/s; "
-                         "give a --speed within it")
+                         "give a {speed} within it", param="speed")
     wps = wpml_waypoints(mission)
     limit = min(preset.max_waypoints, MAX_INDEX + 1)
     if len(wps) > limit:

@@ -5,25 +5,23 @@ from __future__ import annotations
 from qgis.core import (
     QgsProcessingOutputBoolean,
     QgsProcessingOutputNumber,
-    QgsProcessingParameterEnum,
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFeatureSource,
     QgsProcessingParameterFile,
     QgsProcessingParameterFileDestination,
-    QgsProcessingParameterNumber,
 )
 
 from ...core.errors import Cancelled, InputError
+from ...core.options import group
+from .. import options as popt
 from .. import qgis_io
 from ..compat import (
     FILE_BEHAVIOR_FILE,
     FILE_BEHAVIOR_FOLDER,
-    NUMBER_DOUBLE,
     SOURCE_VECTOR_POINT,
     WKB_LINESTRINGZ,
     WKB_MULTIPOLYGON,
     WKB_POINTZ,
-    set_advanced,
 )
 from ..site_params import SiteParameterNames, SiteParameters, site_report
 from ..view_params import ViewParameterNames, ViewParameters
@@ -110,17 +108,10 @@ class EvaluateAlgorithm(SiteParameterNames, ViewParameterNames, OvpAlgorithm):
             self.POSES, self.tr("Views layer (instead of missions)"), [SOURCE_VECTOR_POINT], optional=True))
         SiteParameters(self).declare()
         ViewParameters(self).declare(scoring=True)
-        advanced = [
-            QgsProcessingParameterEnum(self.VERTICAL_DATUM, self.tr("Vertical datum of the site's heights"),
-                                       options=list(DATUMS), defaultValue=0),
-            QgsProcessingParameterFile(self.GEOID, self.tr("EGM96 geoid grid (empty: the system's)"),
-                                       behavior=FILE_BEHAVIOR_FILE, optional=True),
-            QgsProcessingParameterNumber(self.HOME_TOLERANCE, self.tr("Home height tolerance (m)"),
-                                         NUMBER_DOUBLE, 2.0, minValue=0.0),
-        ]
-        for p in advanced:
-            set_advanced(p)
-            self.addParameter(p)
+        ev = {o.name: o for o in group("evaluate")}
+        popt.declare(self, ev["vertical_datum"], choices=DATUMS)
+        popt.declare(self, ev["geoid"])
+        popt.declare(self, ev["home_tolerance"])
         for name, label, kind, default in (
             (self.EVALUATION_POINTS, self.tr("Evaluation points"), SOURCE_VECTOR_POINT, True),
             (self.HOLES, self.tr("Coverage holes"), None, True),
@@ -171,11 +162,11 @@ class EvaluateAlgorithm(SiteParameterNames, ViewParameterNames, OvpAlgorithm):
         options = dataclasses.replace(options, camera=camera)
         d = options.resolved_distance()
         d_max = float(options.d_max) if options.d_max is not None else 2.0 * d
-        tolerance = self.parameterAsDouble(parameters, self.HOME_TOLERANCE, context)
+        tolerance = popt.value(self, parameters, context, "home_tolerance", "evaluate")
         geoid = optional_geoid(self.parameterAsFile(parameters, self.GEOID, context))
         site_params = SiteParameters(self)
         inputs, site_options = site_params.read(parameters, context, feedback)
-        datum = DATUMS[self.parameterAsEnum(parameters, self.VERTICAL_DATUM, context)]
+        datum = self.parameterAsEnumString(parameters, self.VERTICAL_DATUM, context) or "unknown"
         datum = None if datum == "unknown" else datum
         datum = datum or site_vertical_datum(inputs)
         prog = qgis_io.progress_for(feedback)

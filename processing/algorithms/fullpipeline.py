@@ -4,11 +4,11 @@
 from __future__ import annotations
 
 from ...core.errors import Cancelled
+from ..flight_params import FlightParameterNames, FlightParameters
+from ..mission_params import MissionParameterNames, MissionParameters
 from ..site_params import SiteParameterNames, SiteParameters
 from ..view_params import ViewParameterNames, ViewParameters
 from .base import OvpAlgorithm
-from .exportmissions import MissionParameterNames, MissionParameters
-from .planflights import FlightParameterNames, FlightParameters
 
 __all__ = ["FullPipelineAlgorithm"]
 

@@ -23,7 +23,6 @@ from .base import OvpAlgorithm
 __all__ = ["PlanViewsAlgorithm", "CUSTOM_CAMERA", "CAMERA_CHOICES"]
 
 
-
 class PlanViewsAlgorithm(SiteParameterNames, ViewParameterNames, OvpAlgorithm):
     """Site -> optimised views, initial views, model and evaluation points, report.
 
@@ -108,43 +107,17 @@ class PlanViewsAlgorithm(SiteParameterNames, ViewParameterNames, OvpAlgorithm):
         SiteParameters(self).declare()
         ViewParameters(self).declare()
 
-        self.addParameter(
-            QgsProcessingParameterFeatureSink(self.VIEWS, self.tr("Optimised views"), SOURCE_VECTOR_POINT)
-        )
-        self.addParameter(
-            QgsProcessingParameterFeatureSink(
-                self.INITIAL_VIEWS, self.tr("Initial views"), SOURCE_VECTOR_POINT
-            )
-        )
-        self.addParameter(
-            QgsProcessingParameterFeatureSink(
-                self.MODEL_POINTS, self.tr("Model points"), SOURCE_VECTOR_POINT
-            )
-        )
-        self.addParameter(
-            QgsProcessingParameterFeatureSink(
-                self.EVALUATION_POINTS,
-                self.tr("Evaluation points"),
-                SOURCE_VECTOR_POINT,
-                optional=True,
-                createByDefault=False,
-            )
-        )
-        self.addParameter(
-            QgsProcessingParameterFileDestination(
-                self.REPORT,
-                self.tr("Report"),
-                fileFilter=self.tr("JSON files (*.json)"),
-                optional=True,
-                createByDefault=False,
-            )
-        )
+        for name, label, optional in ((self.VIEWS, self.tr("Optimised views"), False),
+                                      (self.INITIAL_VIEWS, self.tr("Initial views"), False),
+                                      (self.MODEL_POINTS, self.tr("Model points"), False),
+                                      (self.EVALUATION_POINTS, self.tr("Evaluation points"), True)):
+            self.addParameter(QgsProcessingParameterFeatureSink(
+                name, label, SOURCE_VECTOR_POINT, optional=optional, createByDefault=not optional))
+        self.addParameter(QgsProcessingParameterFileDestination(
+            self.REPORT, self.tr("Report"), fileFilter=self.tr("JSON files (*.json)"), optional=True,
+            createByDefault=False))
         self.addOutput(QgsProcessingOutputNumber(self.VIEW_COUNT, self.tr("Number of optimised views")))
-        self.addOutput(
-            QgsProcessingOutputNumber(
-                self.LEVEL_I_PERCENT, self.tr("Evaluation points at level I (%)")
-            )
-        )
+        self.addOutput(QgsProcessingOutputNumber(self.LEVEL_I_PERCENT, self.tr("Evaluation points at level I (%)")))
 
     # -----------------------------------------------------------------------------------------
     def processAlgorithm(self, parameters, context, feedback):
@@ -160,9 +133,7 @@ class PlanViewsAlgorithm(SiteParameterNames, ViewParameterNames, OvpAlgorithm):
         site_params = SiteParameters(self)
         inputs, site_options = site_params.read(parameters, context, feedback)
         prog = qgis_io.progress_for(feedback)
-        site = build_site(
-            inputs, site_options, progress=prog.sub(0.0, 0.1), view_distance=options.resolved_distance()
-        )
+        site = build_site(inputs, site_options, progress=prog.sub(0.0, 0.1), view_distance=options.resolved_distance())
         site_params.report_model(site.model, feedback)
         site_params.report_obstacles(site, feedback)
         plan = plan_site(site, options, None, progress=prog.sub(0.1, 1.0), engine_options=engine).views
@@ -221,17 +192,9 @@ class PlanViewsAlgorithm(SiteParameterNames, ViewParameterNames, OvpAlgorithm):
                 c["evaluation_points"], f"{r['t_h']:g}"
             )
         )
-        feedback.pushConsoleInfo(
-            format_level_table({**r["levels"], "by_group": r["levels_by_surface"]})
-        )
-        feedback.pushInfo(
-            self.tr("Levels on the optimiser's {0} constraint points:").format(c["constraint_points"])
-        )
+        feedback.pushConsoleInfo(format_level_table({**r["levels"], "by_group": r["levels_by_surface"]}))
+        feedback.pushInfo(self.tr("Levels on the optimiser's {0} constraint points:").format(c["constraint_points"]))
         feedback.pushConsoleInfo(
             format_level_table({**r["levels_constraint"], "by_group": r["levels_constraint_by_surface"]})
         )
-        feedback.pushInfo(
-            self.tr("Timings (s): {0}.").format(
-                ", ".join(f"{k} {v:.1f}" for k, v in r["timings_s"].items())
-            )
-        )
+        feedback.pushInfo(self.tr("Timings (s): {0}.").format(", ".join(f"{k} {v:.1f}" for k, v in r["timings_s"].items())))

@@ -10,9 +10,9 @@ from qgis.core import QgsProcessingException, QgsProcessingParameterFeatureSourc
 from ...core.errors import Cancelled, InputError
 from .. import qgis_io
 from ..compat import SOURCE_VECTOR_POINT
+from ..flight_params import FlightParameterNames, FlightParameters
 from ..site_params import SiteParameterNames, SiteParameters, site_report
 from .base import OvpAlgorithm
-from .planflights import FlightParameterNames, FlightParameters
 
 __all__ = ["TrajectoriesAlgorithm"]
 

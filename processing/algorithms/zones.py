@@ -13,10 +13,10 @@ from qgis.core import (
 from ...core.errors import Cancelled
 from .. import qgis_io
 from ..compat import SOURCE_VECTOR_POINT, WKB_MULTIPOLYGON, WKB_POINTZ
+from ..flight_params import FlightParameterNames, FlightParameters
 from ..site_params import SiteParameterNames, SiteParameters
 from ..view_params import views_layer
 from .base import OvpAlgorithm
-from .planflights import FlightParameterNames, FlightParameters
 
 __all__ = ["ZonesAlgorithm", "zone_layers", "zone_plan"]
 
@@ -93,14 +93,8 @@ class ZonesAlgorithm(SiteParameterNames, FlightParameterNames, OvpAlgorithm):
     VIEWS_OUT = "VIEWS_OUT"
     ZONE_COUNT = "ZONE_COUNT"
     #: the flight parameters this algorithm reads
-    INPUTS = (
-        FlightParameterNames.DRONES,
-        FlightParameterNames.DRONE,
-        FlightParameterNames.ZONES,
-        FlightParameterNames.SPEED,
-        FlightParameterNames.SHOT_TIME,
-        FlightParameterNames.SUBZONE_AREA,
-    )
+    INPUTS = (FlightParameterNames.DRONES, FlightParameterNames.DRONE, FlightParameterNames.ZONES,
+              FlightParameterNames.SPEED, FlightParameterNames.SHOT_TIME, FlightParameterNames.SUBZONE_AREA)
 
     def name(self) -> str:
         return "zones"
@@ -151,20 +145,12 @@ class ZonesAlgorithm(SiteParameterNames, FlightParameterNames, OvpAlgorithm):
     # -----------------------------------------------------------------------------------------
     def initAlgorithm(self, config=None):
         SiteParameters(self).declare()
-        self.addParameter(
-            QgsProcessingParameterFeatureSource(
-                self.VIEWS_IN, self.tr("Views (points with heading_deg and pitch_deg)"),
-                [SOURCE_VECTOR_POINT],
-            )
-        )
+        self.addParameter(QgsProcessingParameterFeatureSource(
+            self.VIEWS_IN, self.tr("Views (points with heading_deg and pitch_deg)"), [SOURCE_VECTOR_POINT]))
         flight = FlightParameters(self)
         flight.declare(self.INPUTS)
         flight.declare_sinks((self.ZONES_OUT, self.SUBZONES))
-        self.addParameter(
-            QgsProcessingParameterFeatureSink(
-                self.VIEWS_OUT, self.tr("Views with zones"), SOURCE_VECTOR_POINT
-            )
-        )
+        self.addParameter(QgsProcessingParameterFeatureSink(self.VIEWS_OUT, self.tr("Views with zones"), SOURCE_VECTOR_POINT))
         self.addOutput(QgsProcessingOutputNumber(self.ZONE_COUNT, self.tr("Number of zones")))
 
     # -----------------------------------------------------------------------------------------
@@ -208,13 +194,8 @@ class ZonesAlgorithm(SiteParameterNames, FlightParameterNames, OvpAlgorithm):
         vl.columns["zone"] = [int(v) for v in zp.view_zone]
         vl.columns["subzone"] = [int(v) for v in zp.view_subzone]
         results = {}
-        for param, layer, geometry_type in (
-            (self.ZONES_OUT, zl, WKB_MULTIPOLYGON),
-            (self.SUBZONES, sl, WKB_MULTIPOLYGON),
-            (self.VIEWS_OUT, vl, WKB_POINTZ),
-        ):
-            results[param] = qgis_io.write_layer(
-                self, parameters, param, context, layer, geometry_type=geometry_type
-            )
+        for param, layer, geometry_type in ((self.ZONES_OUT, zl, WKB_MULTIPOLYGON),
+                                            (self.SUBZONES, sl, WKB_MULTIPOLYGON), (self.VIEWS_OUT, vl, WKB_POINTZ)):
+            results[param] = qgis_io.write_layer(self, parameters, param, context, layer, geometry_type=geometry_type)
         results[self.ZONE_COUNT] = len(zp.zones)
         return results

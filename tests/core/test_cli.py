@@ -176,8 +176,8 @@ def test_existing_output_folder(tmp_path, campus_files):
     [
         (["--overlap", "1.5"], "overlap must be in \\(0, 1\\), got 1.5"),
         (["--distance", "2"], "inside the safe-flying zone's 5.0 m margin"),
-        (["--focal-mm", "0", "--sensor-mm", "36,24", "--image-px", "6000,4000"], "focal length must be > 0"),
-        (["--camera", "X9"], "unknown camera 'X9'.*P1"),
+        (["--focal-mm", "0", "--sensor-mm", "36,24", "--image-px", "6000,4000"], "^ovp: error: --focal-mm must be > 0 mm, got 0$"),
+        (["--camera", "X9"], "unknown --camera 'X9'.*P1"),
         (["--focal-mm", "35"], "needs --focal-mm, --sensor-mm and --image-px together"),
         (["--memory-budget", "0.001"], "--memory-budget 0.001 GB is too small: the site itself takes about .* GB; give a larger --memory-budget"),
     ],

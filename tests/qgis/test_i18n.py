@@ -63,10 +63,10 @@ def test_ts_is_complete():
     msgs = _messages(TS)
     assert len(msgs) >= 30
     contexts = {ctx for ctx, _ in msgs}
-    # SiteParameters / ViewParameters: the site and the camera and view parameters shared by
-    # the algorithms (processing/site_params.py, processing/view_params.py)
+    # OvpOptions: the labels and help of every option (core/options.py, one declaration for
+    # the CLI and Processing); SiteParameters: the site parameters' messages (site_params.py)
     assert contexts == {
-        "OvpPlugin", "OvpProvider", "SiteParameters", "ViewParameters", "RoughModelAlgorithm",
+        "OvpPlugin", "OvpProvider", "OvpOptions", "SiteParameters", "RoughModelAlgorithm",
         "PlanViewsAlgorithm", "PlanFlightsAlgorithm", "FlightParameters", "MissionParameters",
         "ZonesAlgorithm", "TrajectoriesAlgorithm", "ExportMissionsAlgorithm", "FullPipelineAlgorithm",
         "EvaluateAlgorithm", "CompareAlgorithm",

@@ -106,40 +106,28 @@ def test_raster_from_layer_nodata_scale_and_crs(qgis_app, tmp_path, keep_layers)
     assert math.isnan(r.data[0, 2])
 
 
-def test_parameter_names_replace_cli_flags():
-    from ovp_planner.processing.qgis_io import parameter_names
-
-    assert parameter_names(
-        "campus: no height field (height, ...) and no DSM; give --height-field NAME or --dsm PATH"
-    ) == "campus: no height field (height, ...) and no DSM; give HEIGHT_FIELD or DSM"
-    assert parameter_names(
-        "mesh 'm.obj' has no CRS: give --mesh-crs CRS with --mesh-origin X,Y,Z, or --mesh-metadata XML"
-    ) == "mesh 'm.obj' has no CRS: give MESH_CRS with MESH_ORIGIN, or MESH_METADATA"
-    assert parameter_names("--gsd must be > 0 m/px, got 0.0") == "GSD must be > 0 m/px, got 0.0"
-    assert parameter_names("change --gsd/--distance or --margin") == "change GSD/DISTANCE or MARGIN"
-    assert parameter_names(
-        "use a coarser --gsd or --overlap, a larger --constraint-spacing, or a larger --memory-budget"
-    ) == "use a coarser GSD or OVERLAP, a larger CONSTRAINT_SPACING, or a larger MEMORY_BUDGET"
-    assert parameter_names("--workers must be >= 0, got -1") == "WORKERS must be >= 0, got -1"
-    assert parameter_names("--dmax must be > 0 m") == "DMAX must be > 0 m"
-    # the obstacle model's notes and errors
-    assert parameter_names(
-        "flights stay within 46.0 m of the footprints (--extent-buffer) and rely on the boxes only"
-    ) == "flights stay within 46.0 m of the footprints (EXTENT_BUFFER) and rely on the boxes only"
-    assert parameter_names(
-        "--extent-buffer must be >= 0 m; give a smaller --margin or a --flight-area"
-    ) == "EXTENT_BUFFER must be >= 0 m; give a smaller MARGIN or a FLIGHT_AREA"
-    # flags without a parameter, parts of words and placeholders of unknown flags stay
-    assert parameter_names("no --ground-elevation, --layer NAME") == "no --ground-elevation, --layer NAME"
-    assert parameter_names("x--gsd --gsdx --margins") == "x--gsd --gsdx --margins"
-    assert parameter_names("--margin MARGIN_X") == "MARGIN MARGIN_X"
-
-
-def test_processing_error_uses_parameter_names():
+def test_processing_error_renders_placeholders_as_parameter_names():
     from ovp_planner.core.errors import InputError
     from ovp_planner.processing.qgis_io import processing_error
 
-    exc = processing_error(InputError("GSD 0.25 cm needs 3.0 m; give a coarser --gsd\nor a smaller --margin"))
+    exc = processing_error(InputError("GSD 0.25 cm needs 3.0 m; give a coarser {gsd}\nor a smaller {margin}",
+                                      param="gsd"))
     assert str(exc) == "GSD 0.25 cm needs 3.0 m; give a coarser GSD; or a smaller MARGIN"
-    # only the core's own errors are rewritten
-    assert "--gsd" in str(processing_error(ValueError("--gsd")))
+    # the parameter of an option whose Processing name is not its NAME, and a negated flag
+    assert str(processing_error(InputError("give {footprints} or {mesh}, not both"))) == "give INPUT or MESH, not both"
+    assert str(processing_error(InputError("{sensor_mm} and {no_substitution}"))) == (
+        "SENSOR_W_MM/SENSOR_H_MM and SUBSTITUTION=false")
+    # a core error that is not an InputError (the Dask workers died) is rendered too
+    from ovp_planner.core.parallel import WorkerLost
+
+    assert str(processing_error(WorkerLost("rerun, or give {workers} 0"))) == "rerun, or give WORKERS 0"
+    # other exceptions are not rewritten
+    assert "{gsd}" in str(processing_error(ValueError("{gsd}")))
+
+
+def test_no_cli_flag_table_is_left():
+    """The regex rewriting of CLI flags into parameter names is gone: core messages carry
+    placeholders (core/options.py)."""
+    from ovp_planner.processing import qgis_io
+
+    assert not hasattr(qgis_io, "parameter_names") and not hasattr(qgis_io, "CLI_FLAG_PARAMETERS")

@@ -370,7 +370,7 @@ def test_run_planviews_error_names_the_parameter(qp, tmp_path):
              f"INITIAL_VIEWS={tmp_path / 'i.gpkg'}", f"MODEL_POINTS={tmp_path / 'm.gpkg'}")
     assert res.returncode == 1
     errors = [ln for ln in res.stderr.splitlines() if ln.startswith("ERROR:")]
-    assert errors == ["ERROR:\tOVERLAP: overlap must be in (0, 1), got 1.5"], res.stderr
+    assert errors == ["ERROR:\tOVERLAP must be in (0, 1), got 1.5"], res.stderr
     assert "Traceback" not in res.stderr
     assert not views.exists()
 

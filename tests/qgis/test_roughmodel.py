@@ -337,7 +337,7 @@ def test_error_footprints_and_mesh(ovp_plugin, campus, campus_layers):
 
 def test_error_bad_mesh_origin(ovp_plugin, campus):
     msg = _error({"MESH": campus["mesh"], "MESH_CRS": "EPSG:32649", "MESH_ORIGIN": "1,2,three"})
-    assert msg.startswith("MESH_ORIGIN: ")
+    assert msg.startswith("MESH_ORIGIN must be comma-separated numbers X,Y,Z")
 
 
 def test_error_mesh_without_georeference(ovp_plugin, campus):

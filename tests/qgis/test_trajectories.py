@@ -244,7 +244,7 @@ def test_error_views_outside_the_zones(site, views):
 def test_error_empty_views_and_bad_numbers(site):
     empty = QgsVectorLayer("PointZ?crs=EPSG:32649&field=heading_deg:double&field=pitch_deg:double", "v", "memory")
     assert _error({**site, "VIEWS": empty}).startswith("VIEWS: the layer has no views")
-    assert _error({**site, "VIEWS": empty, "PHOTO_INTERVAL": 0}) == "PHOTO_INTERVAL must be > 0, got 0"
+    assert _error({**site, "VIEWS": empty, "PHOTO_INTERVAL": 0}) == "PHOTO_INTERVAL must be > 0 s, got 0"
     assert _error({**site, "VIEWS": empty, "ENDURANCE_MIN": 5, "RESERVE_MIN": 6}).startswith("ENDURANCE_MIN/RESERVE_MIN: ")
 
 
