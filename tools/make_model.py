@@ -157,6 +157,10 @@ def build_model():
 
 def main(argv: list[str]) -> int:
     os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+    # Qt writes XML attributes in hash order: a fixed seed gives the same file for the same model
+    if os.environ.get("QT_HASH_SEED") != "0":
+        os.environ["QT_HASH_SEED"] = "0"
+        os.execv(sys.executable, [sys.executable, *argv])
     from qgis.core import QgsApplication
 
     app = QgsApplication([], False)
