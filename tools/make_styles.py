@@ -14,9 +14,15 @@ layers open in QGIS's 3D map view as they are.
 from __future__ import annotations
 
 import os
+import re
 import sys
 
-from qgis.core import (
+if __name__ == "__main__" and os.environ.get("QT_HASH_SEED") != "0":
+    # QDom writes attributes in hash order: a fixed seed gives the same files on every run,
+    # so that a regeneration shows only what changed
+    os.execve(sys.executable, [sys.executable, *sys.argv], {**os.environ, "QT_HASH_SEED": "0"})
+
+from qgis.core import (  # noqa: E402
     QgsApplication,
     QgsCategorizedSymbolRenderer,
     QgsFillSymbol,
@@ -38,8 +44,9 @@ from qgis.core import (
     QgsVectorLayer,
     QgsVectorLayerSimpleLabeling,
 )
-from qgis.PyQt.QtCore import Qt
-from qgis.PyQt.QtGui import QColor, QFont
+from qgis.PyQt import sip  # noqa: E402
+from qgis.PyQt.QtCore import Qt  # noqa: E402
+from qgis.PyQt.QtGui import QColor, QFont  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 OUT = os.path.join(HERE, os.pardir, "ovp_plugin", "styles")
@@ -128,6 +135,10 @@ def _point3d(colour: str, radius: float):
     s.setShapeProperties({"radius": radius})
     s.setMaterial(_material(colour))
     s.setAltitudeClamping(_alt_absolute())
+    # unused by spheres but written to the file: a fixed one, not QGIS's random colour
+    billboard = _marker(QgsSimpleMarkerSymbolLayerBase.Circle, colour, 2.0)
+    sip.transferto(billboard, None)  # the 3D symbol owns and deletes it; the bindings do not say so
+    s.setBillboardSymbol(billboard)
     return s
 
 
@@ -247,14 +258,29 @@ def _polygon3d(colour: str, base_field: str | None, height_expr: str | None, ext
 
 
 def _line3d(colour: str, width: float):
-    from qgis._3d import QgsLine3DSymbol
+    """A line at its Z (simple lines take their colour from a simple-line material)."""
+    from qgis._3d import QgsLine3DSymbol, QgsSimpleLineMaterialSettings
 
     s = QgsLine3DSymbol()
     s.setRenderAsSimpleLines(True)
     s.setWidth(width)
-    s.setMaterial(_material(colour))
+    m = QgsSimpleLineMaterialSettings()
+    m.setAmbient(QColor(colour))
+    s.setMaterial(m)
     s.setAltitudeClamping(_alt_absolute())
     return s
+
+
+def _flights_3d():
+    """Each zone's (drone's) flights in its 2D colour."""
+    from qgis._3d import QgsRuleBased3DRenderer
+
+    root = QgsRuleBased3DRenderer.Rule(None)
+    for k, colour in enumerate(ZONE_COLOURS):
+        rule = QgsRuleBased3DRenderer.Rule(_line3d(colour, 2.0), f'"zone" % {len(ZONE_COLOURS)} = {(k + 1) % len(ZONE_COLOURS)}',
+                                           f"zone {k + 1}")
+        root.appendChild(rule)
+    return QgsRuleBased3DRenderer(root)
 
 
 def build(name: str, layer: QgsVectorLayer, with_3d: bool) -> None:
@@ -291,7 +317,7 @@ def build(name: str, layer: QgsVectorLayer, with_3d: bool) -> None:
                                 '[% format_number("length_m", 0) %] m, [% format_number("time_min", 1) %] min, '
                                 '[% "views" %] views')
         layer.setDisplayExpression("'zone ' || \"zone\" || ' flight ' || \"flight\"")
-        tip3d = _renderer3d(_line3d("#e6194b", 1.5)) if with_3d else None
+        tip3d = _flights_3d() if with_3d else None
     elif name in ("zones", "subzones"):
         if name == "zones":
             layer.setRenderer(_by_zone(lambda c: _zone_outline(c, 0.8, False)))
@@ -335,6 +361,17 @@ CATEGORIES = (QgsMapLayer.Symbology | QgsMapLayer.Symbology3D | QgsMapLayer.Labe
               | QgsMapLayer.Rendering)
 
 
+def _fixed_keys(path: str) -> None:
+    """The random rule keys (UUIDs) of a rule-based renderer as numbered ones: unique within
+    the file as QGIS needs, and the same on every run."""
+    with open(path, encoding="utf-8") as f:
+        text = f.read()
+    count = iter(range(1, 1_000_000))
+    text = re.sub(r'key="\{[0-9a-f-]{36}\}"', lambda m: f'key="{{00000000-0000-0000-0000-{next(count):012d}}}"', text)
+    with open(path, "w", encoding="utf-8") as f:
+        f.write(text)
+
+
 def main(out: str = OUT) -> list[str]:
     try:
         import qgis._3d  # noqa: F401
@@ -352,6 +389,7 @@ def main(out: str = OUT) -> list[str]:
         msg, ok = layer.saveNamedStyle(path, CATEGORIES)
         if not ok:
             raise SystemExit(f"{path}: {msg}")
+        _fixed_keys(path)
         written.append(path)
     return written
 
