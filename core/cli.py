@@ -344,7 +344,7 @@ def write_site(site, out: str, timings: dict) -> dict:
     return {
         "model": model.summary(),
         "sources": model.sources,
-        "per_feature": model.report.to_dict(),
+        "per_feature": _rendered_notes(model.report.to_dict()),
         "safe_zone": {
             "kind": site.zone.kind,
             "margin_m": site.zone.margin,
@@ -355,6 +355,13 @@ def write_site(site, out: str, timings: dict) -> dict:
         "obstacles": site.obstacles.summary() if site.obstacles is not None else None,
         "georef": {k: georef[k] for k in ("crs_epsg", "crs_name", "origin", "origin_wgs84")},
     }
+
+
+def _rendered_notes(report: dict) -> dict:
+    """A per-feature report with the options its notes name as flags."""
+    if isinstance(report.get("notes"), list):
+        report = {**report, "notes": [render(n) for n in report["notes"]]}
+    return report
 
 
 def write_views(plan, site, out: str) -> None:
@@ -510,7 +517,7 @@ def _summary(site, out: str, plan=None) -> None:
         + (f", heights {h['min']:.1f}-{h['max']:.1f} m" if h["min"] is not None else ""),
         f"frame: {site.model.frame.crs.name}, origin {site.model.frame.origin}",
         f"safe zone: margin {site.zone.margin} m, vertical {site.zone.margin_v} m, min AGL {site.zone.min_agl} m",
-        *site.model.report.lines(),
+        *(render(line) for line in site.model.report.lines()),
         *(render(n) for n in (site.obstacles.notes if site.obstacles is not None else [])),
     ]
     if plan is not None:

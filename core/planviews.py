@@ -367,7 +367,7 @@ def plan_parts(prep: _Prepared, zones: list, camera: Camera, allowance_gb: float
             raise InputError(
                 f"{budget_text} is too small: a part of {name.split('.')[0]} with {len(vids)} views needs about "
                 f"{gb:.2f} GB of visibility, and splitting it further would leave too few views; give a larger "
-                f"{budget_text.split()[0]}"
+                f"{budget_text.split()[0]}", param="memory_budget"
             )
         done.append((name, poly))
     polys = [p for _, p in done]

@@ -62,7 +62,7 @@ def flight_area_local(layer: Footprints, frame):
     polys = [frame.geometry_from_crs(layer.crs, shapely.force_2d(g)) for g in geoms]
     polys = [g for g in polys if g.geom_type in ("Polygon", "MultiPolygon")]
     if not polys:
-        raise InputError(f"flight area {layer.name!r} has no polygon; give a polygon layer (--flight-area)")
+        raise InputError(f"flight area {layer.name!r} has no polygon; give a polygon layer ({{flight_area}})", param="flight_area")
     return shapely.union_all(polys)
 
 
@@ -90,10 +90,10 @@ def build_site(inputs: SiteInputs, options: SiteOptions | None = None, progress=
         from .roughmodel.cityjson import DEFAULT_KIND, from_cityjson
 
         if inputs.footprints is not None or inputs.mesh is not None:
-            raise InputError("give CityJSON (--cityjson) or footprints (--footprints) or a mesh (--mesh), not two of them")
+            raise InputError("give CityJSON ({cityjson}) or footprints ({footprints}) or a mesh ({mesh}), not two of them", param="cityjson")
         kind = inputs.cityjson_as or DEFAULT_KIND
         if inputs.dsm is not None and kind != "boxes":
-            raise InputError("a DSM with CityJSON adds obstacles to boxes only: give --cityjson-as boxes, or leave out --dsm")
+            raise InputError("a DSM with CityJSON adds obstacles to boxes only: give {cityjson_as} boxes, or leave out {dsm}", param="cityjson_as")
         # A mesh's obstacle model covers the ground the model has: as far from the buildings
         # as flights may go beside footprints (the viewing distance + margin + 1 m).
         cityjson_buffer = _default_buffer(opts, view_distance)
@@ -114,15 +114,15 @@ def build_site(inputs: SiteInputs, options: SiteOptions | None = None, progress=
         model = from_dsm(inputs.dsm, inputs.dtm, opts, sub)
     else:
         raise InputError(
-            "no site input: give footprints (--footprints), a DSM (--dsm), a mesh (--mesh) or CityJSON (--cityjson)"
-        )
+            "no site input: give footprints ({footprints}), a DSM ({dsm}), a mesh ({mesh}) or CityJSON ({cityjson})"
+        , param="footprints")
     area = flight_area_local(inputs.flight_area, model.frame) if inputs.flight_area is not None else None
     dsm = inputs.dsm if model.kind in ("boxes", "heightfield") else None
     obstacles = build_obstacles(model, opts, dsm, area, view_distance)
     if cityjson_buffer is not None and model.kind == "mesh" and area is None:
         obstacles.notes.append(
             f"CityJSON: obstacles other than the file's buildings (trees, masts) are unknown; flights stay within "
-            f"{cityjson_buffer:.1f} m of the buildings' bounding box (--extent-buffer)"
+            f"{cityjson_buffer:.1f} m of the buildings' bounding box ({{extent_buffer}})"
         )
     zone = build_safe_zone(model, opts, obstacles)
     prog(1.0)

@@ -1402,17 +1402,17 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
 <context>
     <name>PlanViewsAlgorithm</name>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="47"/>
+        <location filename="../processing/algorithms/planviews.py" line="46"/>
         <source>Plan optimised views</source>
         <translation>规划优化视角</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="50"/>
+        <location filename="../processing/algorithms/planviews.py" line="49"/>
         <source>Views</source>
         <translation>视角</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="60"/>
+        <location filename="../processing/algorithms/planviews.py" line="59"/>
         <source>Plans optimised views for photographing a site (OVP): the fewest camera stations that keep every part of the rough model reconstructable.
 
 Site inputs: the same as in Rough model and safe-flying zone (footprints with a height field, footprints with a DSM and DTM, a DSM alone, or a georeferenced mesh), with the same per-feature rule; the safety margin and minimum height above ground define the safe-flying zone that no view may enter, and no view lies outside the flight area (FLIGHT_AREA, or the area the data covers less the margin; from footprints alone, within EXTENT_BUFFER, empty: the viewing distance + margin + 1 m, of them).
@@ -1445,72 +1445,72 @@ GSD（米/像素）决定观测距离；DISTANCE（米）会覆盖它。观测�
 运行时间：示例校园（18 栋建筑，P1，1 厘米 GSD）约 30 秒；随拍摄表面增大、GSD 变细或重叠度提高而增加。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="142"/>
+        <location filename="../processing/algorithms/planviews.py" line="119"/>
         <source>Number of optimised views</source>
         <translation>优化视角数量</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="111"/>
+        <location filename="../processing/algorithms/planviews.py" line="110"/>
         <source>Optimised views</source>
         <translation>优化视角</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="114"/>
+        <location filename="../processing/algorithms/planviews.py" line="110"/>
         <source>Initial views</source>
         <translation>初始视角</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="119"/>
+        <location filename="../processing/algorithms/planviews.py" line="110"/>
         <source>Model points</source>
         <translation>模型点</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="124"/>
+        <location filename="../processing/algorithms/planviews.py" line="110"/>
         <source>Evaluation points</source>
         <translation>评估点</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="133"/>
+        <location filename="../processing/algorithms/planviews.py" line="116"/>
         <source>Report</source>
         <translation>报告</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="133"/>
+        <location filename="../processing/algorithms/planviews.py" line="116"/>
         <source>JSON files (*.json)</source>
         <translation>JSON 文件 (*.json)</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="143"/>
+        <location filename="../processing/algorithms/planviews.py" line="120"/>
         <source>Evaluation points at level I (%)</source>
         <translation>I 级评估点比例（%）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="151"/>
+        <location filename="../processing/algorithms/planviews.py" line="124"/>
         <source>Cancelled: no outputs were written.</source>
         <translation>已取消：未写入任何输出。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="206"/>
+        <location filename="../processing/algorithms/planviews.py" line="177"/>
         <source>{0} optimised views of {1} initial views ({2}, GSD {3} cm at {4} m).</source>
         <translation>{1} 个初始视角中保留 {0} 个优化视角（{2}，{4} 米处 GSD 为 {3} 厘米）。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="213"/>
+        <location filename="../processing/algorithms/planviews.py" line="184"/>
         <source>{0} of {1} constraint points cannot be reconstructed even by all initial views; the optimiser ignored them.</source>
         <translation>{1} 个约束点中有 {0} 个即使使用全部初始视角也无法重建；优化器已忽略这些点。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="219"/>
+        <location filename="../processing/algorithms/planviews.py" line="190"/>
         <source>Coverage levels on {0} independent evaluation points (level I: h &gt;= {1}):</source>
         <translation>{0} 个独立评估点上的覆盖等级（I 级：h &gt;= {1}）：</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="227"/>
+        <location filename="../processing/algorithms/planviews.py" line="196"/>
         <source>Levels on the optimiser&apos;s {0} constraint points:</source>
         <translation>优化器 {0} 个约束点上的等级：</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="233"/>
+        <location filename="../processing/algorithms/planviews.py" line="200"/>
         <source>Timings (s): {0}.</source>
         <translation>耗时（秒）：{0}。</translation>
     </message>
@@ -1591,12 +1591,12 @@ Outputs: Buildings (footprints with feature_id, the input feature id or an objec
 <context>
     <name>SiteParameters</name>
     <message>
-        <location filename="../processing/site_params.py" line="272"/>
+        <location filename="../processing/site_params.py" line="273"/>
         <source>{0} model with {1} buildings, heights {2}-{3} m (median {4} m).</source>
         <translation>{0} 模型，含 {1} 栋建筑，高度 {2}-{3} 米（中位数 {4} 米）。</translation>
     </message>
     <message>
-        <location filename="../processing/site_params.py" line="278"/>
+        <location filename="../processing/site_params.py" line="279"/>
         <source>{0} model without buildings.</source>
         <translation>{0} 模型，无建筑。</translation>
     </message>
@@ -1674,17 +1674,17 @@ VIEWS：“规划优化视角”或“按无人机规划航线”的优化视角
 <context>
     <name>ZonesAlgorithm</name>
     <message>
-        <location filename="../processing/algorithms/zones.py" line="109"/>
+        <location filename="../processing/algorithms/zones.py" line="103"/>
         <source>Zones and sub-zones for drones</source>
         <translation>无人机分区与子分区</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/zones.py" line="112"/>
+        <location filename="../processing/algorithms/zones.py" line="106"/>
         <source>Flights</source>
         <translation>航线</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/zones.py" line="122"/>
+        <location filename="../processing/algorithms/zones.py" line="116"/>
         <source>Splits a site into one zone per drone and each zone into sub-zones, for the optimised views of Plan optimised views (OVP). The zones are the ones Plan flights per drone would make; give them to Plan trajectories as its zones.
 
 Site inputs: the same as in Rough model and safe-flying zone. The site gives the extent that the zones partition and the building footprints that size the sub-zones; FLIGHT_AREA does not change the zones (the flights in them stay inside it).
@@ -1709,27 +1709,27 @@ VIEWS：“规划优化视角”或“按无人机规划航线”的优化视角
 输出，位于场地的投影米制坐标系：分区（zone、area_m2、drone、subzones、flights：0，此处未规划航线、views、work_min、building_area_m2）与子分区（zone、subzone、label、area_m2、building_area_m2、views、work_min），互不重叠的多边形；带分区的视角，PointZ：读入的视角及其 view_id、heading_deg、pitch_deg、z_m 和 target，另加 zone 与 subzone。ZONE_COUNT 为分区数量。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/zones.py" line="154"/>
+        <location filename="../processing/algorithms/zones.py" line="148"/>
         <source>Views (points with heading_deg and pitch_deg)</source>
         <translation>视角（带 heading_deg 和 pitch_deg 的点）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/zones.py" line="163"/>
+        <location filename="../processing/algorithms/zones.py" line="153"/>
         <source>Views with zones</source>
         <translation>带分区的视角</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/zones.py" line="168"/>
+        <location filename="../processing/algorithms/zones.py" line="154"/>
         <source>Number of zones</source>
         <translation>分区数量</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/zones.py" line="172"/>
+        <location filename="../processing/algorithms/zones.py" line="158"/>
         <source>Cancelled: no outputs were written.</source>
         <translation>已取消：未写入任何输出。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/zones.py" line="195"/>
+        <location filename="../processing/algorithms/zones.py" line="181"/>
         <source>Zone {0}: {1} m2, {2} views, {3} min of flight for the views, {4} sub-zones.</source>
         <translation>分区 {0}：{1} 平方米，{2} 个视角，视角飞行 {3} 分钟，{4} 个子分区。</translation>
     </message>

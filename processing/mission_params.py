@@ -13,9 +13,9 @@ from qgis.core import (
 from qgis.PyQt.QtCore import QCoreApplication
 
 from ..core.camera import CAMERAS
-from ..core.options import group
+from ..core.options import group, option
 from . import options as popt
-from .view_params import DEFAULT_CAMERA, add_choice
+from .view_params import DEFAULT_CAMERA
 
 __all__ = [
     "MissionParameterNames",
@@ -85,7 +85,8 @@ class MissionParameters(MissionParameterNames):
                 kw["file_filter"] = self.tr("Geoid grids (*.gtx *.tif *.tiff)")
             popt.declare(alg, opt, **kw)
             if opt.name == "firmware" and camera:
-                add_choice(alg, self.CAMERA, self.tr("Camera (the DJI WPML payload)"), list(CAMERAS), DEFAULT_CAMERA)
+                popt.declare(alg, option("camera"), label=self.tr("Camera (the DJI WPML payload)"), advanced=False,
+                             choices=list(CAMERAS))
         alg.addParameter(
             QgsProcessingParameterFolderDestination(self.MISSIONS, self.tr("Mission folder"))
         )

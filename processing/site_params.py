@@ -261,6 +261,7 @@ class SiteParameters(SiteParameterNames):
         report = model.report
         rules = list(report.issues)
         for k, line in enumerate(report.lines()):
+            line = render(line, parameter_name)
             rule = rules[k] if k < len(rules) else ""
             if rule == "tiered" or not rule:
                 feedback.pushInfo(line)

@@ -161,7 +161,7 @@ def from_cityjson(
     if crs is not None and str(crs).strip():
         given = reference_system(crs, "{cityjson_crs}")
         if city.crs is not None and given != city.crs:
-            report.notes.append(f"{label}: --cityjson-crs {given.name} replaces the file's {city.crs.name}")
+            report.notes.append(f"{label}: {{cityjson_crs}} {given.name} replaces the file's {city.crs.name}")
         src_crs = given
     elif city.crs is not None:
         src_crs = city.crs

@@ -268,7 +268,7 @@ def from_footprints(
             fill = 0.0
             if dtm is None and dsm is None:
                 report.notes.append(
-                    "ground at 0 m: no DTM and no --ground-elevation, heights are above that ground"
+                    "ground at 0 m: no DTM and no {ground_elevation}, heights are above that ground"
                 )
         ground_abs = np.where(np.isfinite(ground_abs), ground_abs, fill)
     prog(0.3)

@@ -235,8 +235,8 @@ def views_from_source(
     """
     import numpy as np
 
-    from ..core.geo import parse_crs
-    from ..core.viewpoints import Views, camera_axes
+    from ...core.geo import parse_crs
+    from ...core.viewpoints import Views, camera_axes
 
     hint = "give the Optimised views layer of ovp:planviews or ovp:planflights"
     names = {f.name() for f in source.fields()}
@@ -294,7 +294,7 @@ def waypoints_from_source(
     """
     import numpy as np
 
-    from ..core.geo import parse_crs
+    from ...core.geo import parse_crs
 
     hint = "give the Waypoints layer of ovp:trajectories or ovp:planflights"
     names = {f.name() for f in source.fields()}

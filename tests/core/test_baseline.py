@@ -21,7 +21,7 @@ from ovp_planner.core.baseline import (
 )
 from ovp_planner.core.camera import camera_preset
 from ovp_planner.core.drones import drone_preset
-from ovp_planner.core.errors import InputError
+from ovp_planner.core.errors import InputError, option_flag
 from ovp_planner.core.plan import FlightPlanOptions
 
 from .mission_checks import check_missions
@@ -89,8 +89,9 @@ def test_five_directions_and_gimbal_pitch(site):
         assert len(v) == 5 * len(g.stations)
         # obliques look 45° down along their heading
         assert np.allclose(v.direction[~nadir, 2], -math.sqrt(0.5))
-    with pytest.raises(InputError, match="--pattern"):
+    with pytest.raises(InputError) as err:
         baseline_grid(site, BaselineOptions(camera=camera_preset("P1"), pattern="triple"))
+    assert err.value.param == "pattern" and err.value.render(option_flag).startswith("--pattern 'triple'")
 
 
 def test_height_follows_the_gsd_and_rises_over_a_tall_building(site):
@@ -180,8 +181,9 @@ def test_parse_overlap():
     assert parse_overlap("80,70") == (0.8, 0.7)
     assert parse_overlap(" 85 , 85 ") == (0.85, 0.85)
     for bad in ("100,70", "-5,70", "80", "80,70,60", "a,b", "0.8,0.7", "80,0"):
-        with pytest.raises(InputError, match="--overlap"):
+        with pytest.raises(InputError) as err:
             parse_overlap(bad)
+        assert err.value.param == "overlap" and err.value.render(option_flag).startswith("--overlap")
 
 
 @pytest.mark.parametrize("args,message", [

@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 import shapely
 from ovp_planner.core import cli
-from ovp_planner.core.errors import InputError
+from ovp_planner.core.errors import InputError, option_flag
 from ovp_planner.core.roughmodel import GROUND
 from ovp_planner.core.roughmodel.cityjson import (
     from_cityjson,
@@ -440,8 +440,9 @@ def test_site_obstacles_mesh_and_boxes(data, campus_footprints):
     site = build_site(SiteInputs(cityjson=path, cityjson_crs=RD_NAP, cityjson_as="boxes", dsm=dsm))
     assert site.obstacles.source == "dsm"
     assert np.nanmax(site.obstacles.top.z) + site.model.frame.origin[2] == pytest.approx(30.0)
-    with pytest.raises(InputError, match="give --cityjson-as boxes, or leave out --dsm"):
+    with pytest.raises(InputError) as err:
         build_site(SiteInputs(cityjson=path, cityjson_crs=RD_NAP, dsm=dsm))
+    assert "give --cityjson-as boxes, or leave out --dsm" in err.value.render(option_flag)
     with pytest.raises(InputError, match="not two of them"):
         build_site(SiteInputs(cityjson=path, cityjson_crs=RD_NAP, footprints=campus_footprints))
 

@@ -6,6 +6,7 @@ from __future__ import annotations
 import filecmp
 import json
 import os
+import re
 import subprocess
 import sys
 import time
@@ -15,7 +16,7 @@ import pytest
 import shapely
 from ovp_planner.core import cli
 from ovp_planner.core.camera import camera_preset
-from ovp_planner.core.errors import InputError
+from ovp_planner.core.errors import InputError, option_flag
 from ovp_planner.core.io import read_footprints
 from ovp_planner.core.parallel import EngineOptions, have_dask
 from ovp_planner.core.planviews import (
@@ -153,8 +154,11 @@ def test_a_memory_budget_too_small_for_any_split_names_the_flag(campus_site, cam
     from ovp_planner.core.progress import as_progress
 
     prep = _prepare(campus_site, ViewPlanOptions(**QUICK_OPTS), as_progress(None))
-    with pytest.raises(InputError, match=r"^--memory-budget [0-9.]+ GB is too small: a part of site with \d+ views"):
+    with pytest.raises(InputError) as err:
         plan_views(campus_site, ViewPlanOptions(**QUICK_OPTS, max_memory_gb=_site_gb(campus_site, prep) + 1e-6))
+    assert err.value.param == "memory_budget"
+    assert re.match(r"^--memory-budget [0-9.]+ GB is too small: a part of site with \d+ views",
+                    err.value.render(option_flag))
     out = tmp_path / "out"
     for budget in ("0.01",):  # below the site's own arrays
         p = _plan(campus_files, out, "--memory-budget", budget)

@@ -5,7 +5,7 @@ every parameter's unit and default."""
 
 from __future__ import annotations
 
-from .helpers import one_line_error, runner
+from .helpers import one_line_error, runner, temporary
 from .test_qgis_process import qp  # noqa: F401 (the fixture: qgis_process with a fresh profile and the plugin)
 
 # isort: split
@@ -63,6 +63,8 @@ def test_every_option_of_a_group_is_a_parameter_as_declared(qgis_processing, alg
                     default = None if default is None else default[k]
                 if opt.negated:
                     default = not default
+                if opt.name == "formats":  # several formats at once; empty is the CLI's auto
+                    default = None
                 if default is None:
                     assert d.defaultValue() in (None, ""), (alg_name, name, d.defaultValue())
                     assert d.flags() & QgsProcessingParameterDefinition.FlagOptional, (alg_name, name)
@@ -104,15 +106,16 @@ def test_every_option_is_reachable_from_processing():
 
 def test_same_bad_value_names_the_flag_and_the_parameter(plugin, site, capsys, tmp_path):
     run = runner("ovp:planviews")
-    msg = one_line_error(run, {**site, "GSD": 0, "VIEWS": "TEMPORARY_OUTPUT"})
+    site = {**site, **temporary(("VIEWS", "INITIAL_VIEWS", "MODEL_POINTS"))}
+    msg = one_line_error(run, {**site, "GSD": 0})
     assert msg == "GSD must be > 0 m/px, got 0"
     assert main(["views", "--footprints", site["INPUT"], "--gsd", "0", "--out", str(tmp_path / "o"), "-q"]) == 1
     assert capsys.readouterr().err == "ovp: error: --gsd must be > 0 m/px, got 0\n"
     assert one_line_error(run, {**site, "OVERLAP": 1.5}) == "OVERLAP must be in (0, 1), got 1.5"
     # a new parameter, checked by the same core rule
-    msg = one_line_error(run, {**site, "MESH_SIMILARITY": "1,2", "VIEWS": "TEMPORARY_OUTPUT"})
+    msg = one_line_error(run, {**site, "MESH_SIMILARITY": "1,2"})
     assert msg.startswith("MESH_SIMILARITY takes 5 or 7 numbers")
-    msg = one_line_error(run, {**site, "THREADS_PER_WORKER": 0, "VIEWS": "TEMPORARY_OUTPUT"})
+    msg = one_line_error(run, {**site, "THREADS_PER_WORKER": 0})
     assert msg == "THREADS_PER_WORKER must be >= 1, got 0"
 
 
@@ -139,8 +142,8 @@ def _help_blocks(text: str) -> dict[str, str]:
 
 
 def test_qgis_process_help_documents_unit_and_default(qp):  # noqa: F811 (the fixture)
-    params = {o.param: o for opts in reg.GROUPS.values() for o in opts if o.param and not o.parts}
-    params.update({p: o for opts in reg.GROUPS.values() for o in opts for p in o.parts})
+    groups = ("site", "safe_zone", "camera", "view", "parallel", "flights", "missions")
+    params = {p: o for g in groups for o in reg.group(g) if o.param for p in (o.parts or (o.param,))}
     seen = set()
     for name in ALGORITHMS:
         res = qp("help", f"ovp:{name}")
@@ -149,7 +152,7 @@ def test_qgis_process_help_documents_unit_and_default(qp):  # noqa: F811 (the fi
         assert blocks, res.stdout
         for param, block in blocks.items():
             opt = params.get(param)
-            if opt is None or opt.group in ("baseline", "compare", "evaluate"):
+            if opt is None:
                 continue
             seen.add(param)
             if opt.unit:
@@ -158,6 +161,4 @@ def test_qgis_process_help_documents_unit_and_default(qp):  # noqa: F811 (the fi
                 assert "Default: " in block, (name, param, block)
             assert "--" not in block.split("Argument type")[0], (name, param, block)
     # every parameter of the registry's Processing groups was documented somewhere
-    expected = {p for g in ("site", "safe_zone", "camera", "view", "parallel", "flights", "missions")
-                for o in reg.group(g) if o.param for p in (o.parts or (o.param,))}
-    assert expected <= seen, expected - seen
+    assert set(params) <= seen, set(params) - seen

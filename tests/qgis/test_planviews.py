@@ -225,7 +225,7 @@ def _error(params: dict) -> str:
 
 def test_error_overlap_out_of_range(tiny):
     msg = _error({"INPUT": tiny, "OVERLAP": 1.5})
-    assert msg.startswith("OVERLAP: ") and "(0, 1)" in msg and "1.5" in msg
+    assert msg == "OVERLAP must be in (0, 1), got 1.5"
 
 
 def test_error_distance_inside_the_safety_margin(tiny):
@@ -237,7 +237,7 @@ def test_error_distance_inside_the_safety_margin(tiny):
 
 def test_error_custom_camera_focal_length(tiny):
     msg = _error({"INPUT": tiny, "CAMERA": "Custom", "FOCAL_MM": 0})
-    assert "focal length" in msg and "> 0" in msg
+    assert msg == "FOCAL_MM must be > 0 mm, got 0"  # the option's range, checked by the core
 
 
 def test_error_gsd_and_dmax_name_their_parameters(tiny):

@@ -414,7 +414,7 @@ def test_cityjson_errors(ovp_plugin, campus_layers):
     msg = _error({"CITYJSON": path, "CITYJSON_CRS": "EPSG:7415", "LOD": "1"})
     assert "LoD <= 1" in msg and "give LOD 1.2 or more" in msg
     msg = _error({"CITYJSON": path, "CITYJSON_CRS": "EPSG:7415", "INPUT": campus_layers["footprints"]})
-    assert "not two of them" in msg
+    assert "give CITYJSON or INPUT, not both" in msg  # the rule the CLI checks too (core.options.RULES)
     msg = _error({"CITYJSON": path, "CITYJSON_CRS": "EPSG:7415", "DSM": campus_layers["dsm"]})
     assert "CITYJSON_AS boxes" in msg
     assert "needs CITYJSON" in _error({"LOD": "2", "INPUT": campus_layers["footprints"]})
