@@ -511,8 +511,12 @@ def zones_layers(site: Site, fp: FlightPlan):
     from .site import Layer, _absolute
 
     m = site.model
-    zg, zc = [], {"zone": [], "area_m2": [], "drone": [], "subzones": [], "flights": []}
-    sg, sc = [], {"zone": [], "subzone": [], "label": [], "area_m2": [], "building_area_m2": []}
+    # time_min: the zone's and sub-zone's planned flight time, which the zone styles label
+    zg, zc = [], {"zone": [], "area_m2": [], "drone": [], "subzones": [], "flights": [], "time_min": []}
+    sg, sc = [], {"zone": [], "subzone": [], "label": [], "area_m2": [], "building_area_m2": [], "flights": [], "time_min": []}
+    minutes: dict[tuple[int, int], list[float]] = {}
+    for f in fp.flights:
+        minutes.setdefault((int(f.zone), int(f.subzone)), []).append(float(f.stats["time_min"]))
     for z in fp.zones.zones:
         zg.append(_absolute(m, z.polygon))
         rep = next(r for r in fp.report["zones"] if r["id"] == z.id)
@@ -521,6 +525,7 @@ def zones_layers(site: Site, fp: FlightPlan):
         zc["drone"].append(rep["drone"])
         zc["subzones"].append(len(z.subzones))
         zc["flights"].append(rep["flights_count"])
+        zc["time_min"].append(round(float(rep["planned_time_min"]), 1))
         for s in z.subzones:
             sg.append(_absolute(m, s.polygon))
             sc["zone"].append(int(z.id))
@@ -528,6 +533,9 @@ def zones_layers(site: Site, fp: FlightPlan):
             sc["label"].append(f"{z.id}-{s.id}")
             sc["area_m2"].append(round(float(s.area_m2), 1))
             sc["building_area_m2"].append(round(float(s.building_area_m2), 1))
+            own = minutes.get((int(z.id), int(s.id)), [])
+            sc["flights"].append(len(own))
+            sc["time_min"].append(round(sum(own), 1))
     wkt = m.frame.crs.to_wkt()
     return Layer(zg, zc, wkt), Layer(sg, sc, wkt)
 

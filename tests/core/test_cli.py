@@ -35,7 +35,8 @@ def test_roughmodel_from_footprints_writes_everything(tmp_path, campus_files):
     assert (out / "model" / "rough_model.ply").is_file()
     georef = json.loads((out / "model" / "georef.json").read_text())
     assert georef["crs_epsg"] == 32649 and "PROJCRS" in georef["crs_wkt"] and len(georef["origin"]) == 3
-    assert set(fiona.listlayers(out / "site.gpkg")) == {"buildings", "safe_zone", "flight_extent"}
+    # layer_styles: each layer's default QGIS style travels with the file (core/gpkg_styles.py)
+    assert set(fiona.listlayers(out / "site.gpkg")) == {"buildings", "safe_zone", "flight_extent", "layer_styles"}
     with fiona.open(out / "site.gpkg", layer="buildings") as src:
         feats = list(src)
         assert {"height_m", "ground_m", "source"} <= set(src.schema["properties"])

@@ -16,7 +16,8 @@ from .test_plan import FAST, small_files  # noqa: F401  (small_files is a fixtur
 SITE = [*FAST, "--drone", "M300"]
 #: the site and camera flags of FAST, without the drone (evaluate flies nothing)
 EVAL = FAST[:FAST.index("--drone")]
-LAYERS = {"evaluation_points", "views", "flights", "buildings", "holes"}
+# layer_styles: the layers' default QGIS styles (core/gpkg_styles.py)
+LAYERS = {"evaluation_points", "views", "flights", "buildings", "holes", "layer_styles"}
 
 
 @pytest.fixture(scope="module")

@@ -94,6 +94,14 @@ def test_plan_cli_writes_zones_flights_waypoints(tmp_path, small_files):
     assert r.returncode == 0, r.stderr
     layers = set(fiona.listlayers(out / "site.gpkg"))
     assert {"zones", "subzones", "flights", "waypoints", "views"} <= layers
+    with fiona.open(out / "site.gpkg", layer="zones") as src:
+        zones = list(src)
+    with fiona.open(out / "site.gpkg", layer="subzones") as src:
+        subzones = list(src)
+    # the zone styles label each zone and sub-zone with its planned flight time
+    for z in zones:
+        own = [s["properties"]["time_min"] for s in subzones if s["properties"]["zone"] == z["properties"]["zone"]]
+        assert z["properties"]["time_min"] > 0 and abs(sum(own) - z["properties"]["time_min"]) < 0.2
     with fiona.open(out / "site.gpkg", layer="flights") as src:
         fl = list(src)
         assert {"zone", "subzone", "flight", "drone", "length_m", "time_min"} <= set(src.schema["properties"])
@@ -118,13 +126,13 @@ def _lonlat(site_xy):
 @pytest.mark.parametrize(
     ("args", "message"),
     [
-        (["--drones", "0"], "number of drones must be >= 1, got 0"),
+        (["--drones", "0"], "--drones must be >= 1, got 0"),
         (["--zones", "{zones_overlap}"], "zones 1 and 2 overlap by"),
         (["--zones", "{zones_gap}"], "views? lie in no zone"),
         (["--takeoff", "INSIDE"], "inside, under or next to a building"),
         (["--takeoff", "113.0,22.0"], "outside the site"),
         (["--endurance-min", "1.5", "--reserve-min", "1.4"], "endurance too short"),
-        (["--drone", "X9"], "unknown drone 'X9'"),
+        (["--drone", "X9"], "unknown --drone 'X9'"),
         (["--speed", "40"], r"speed 40(\.0)? m/s is outside"),
     ],
     ids=["zero-drones", "zones-overlap", "zones-gap", "takeoff-in-building", "takeoff-outside", "endurance", "drone", "speed"],
