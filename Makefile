@@ -4,7 +4,7 @@ PY := $(VENV)/bin/python
 OUT ?= demo_out
 export QT_QPA_PLATFORM := offscreen
 
-.PHONY: demo test test-core test-qgis lint setup setup-qgis i18n zip bench bench-city bench-greedy bench-economy docs-report clean
+.PHONY: demo test test-core test-qgis lint setup setup-qgis i18n zip bench bench-city bench-greedy bench-economy docs-report docs-screenshots styles model clean
 
 setup:
 	@tools/setup.sh
@@ -72,6 +72,20 @@ docs-report: setup
 	  --out $(DOCS_TMP)/report --overwrite
 	rm -rf docs/example_report && mkdir -p docs/example_report
 	cp -r $(DOCS_TMP)/report/report.html $(DOCS_TMP)/report/figures docs/example_report/
+
+# styled outputs of the sample campus rendered by QGIS offscreen (docs/screenshots/; about 3 min);
+# the 3D view needs xvfb-run (Debian: xvfb), Qt 3D has no OpenGL on the offscreen platform
+docs-screenshots: setup
+	rm -rf build/screenshots
+	$(PY) tools/screenshots.py --work build/screenshots --out docs/screenshots
+
+# regenerate the QML layer styles (ovp_plugin/styles/) with QGIS's API
+styles: setup
+	$(PY) tools/make_styles.py
+
+# regenerate the Graphical Modeler model (processing/models/ovp_pipeline.model3) with QGIS's API
+model: setup
+	QT_HASH_SEED=0 $(PY) tools/make_model.py
 
 clean:
 	rm -rf $(VENV) $(OUT) dist build *.egg-info .pytest_cache .ruff_cache

@@ -30,6 +30,11 @@ fi
 if [ "$want_qgis" = 1 ] && ! command -v chromium >/dev/null 2>&1 && ! command -v chromium-headless-shell >/dev/null 2>&1; then
   apt_pkgs+=(chromium)
 fi
+# X server for the 3D screenshot (make docs-screenshots): Qt 3D needs OpenGL, which the
+# offscreen platform does not give; xvfb-run with Mesa does
+if [ "$want_qgis" = 1 ] && ! command -v xvfb-run >/dev/null 2>&1; then
+  apt_pkgs+=(xvfb)
+fi
 if [ ${#apt_pkgs[@]} -gt 0 ]; then
   if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
     echo "setup: apt-get install ${apt_pkgs[*]}" >&2
