@@ -423,7 +423,7 @@ _COMPARE = (
     _o("names", "text", QT_TRANSLATE_NOOP("OvpOptions", "Labels (comma-separated)"),
        QT_TRANSLATE_NOOP("OvpOptions", "One label per plan (default: the folder names); KIND:LABEL also sets the family drawn as "
                         "one line in the trade-off curve."), metavar="A,B,...", target="load_plan.name"),
-    _o("th", "float", QT_TRANSLATE_NOOP("OvpOptions", "Reference threshold TH (empty: the first plan's)"),
+    _o("th", "float", QT_TRANSLATE_NOOP("OvpOptions", "Reference reconstructability threshold TH (empty: the first plan's)"),
        QT_TRANSLATE_NOOP("OvpOptions", "Reference t_h of the levels."), minimum=0.0, exclusive_min=True, metavar="T",
        default_text=QT_TRANSLATE_NOOP("OvpOptions", "the first plan's t_h"), target="ReportOptions.t_h"),
 )

@@ -4,17 +4,17 @@
 <context>
     <name>CompareAlgorithm</name>
     <message>
-        <location filename="../processing/algorithms/compare.py" line="36"/>
+        <location filename="../processing/algorithms/compare.py" line="37"/>
         <source>Compare plans (HTML report)</source>
         <translation>比较方案（HTML 报告）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/compare.py" line="39"/>
+        <location filename="../processing/algorithms/compare.py" line="40"/>
         <source>Evaluation</source>
         <translation>评估</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/compare.py" line="49"/>
+        <location filename="../processing/algorithms/compare.py" line="50"/>
         <source>Compares two or more plans in one report that opens offline in a browser: the reconstructability levels I-VI (the paper&apos;s Table 2) side by side, overall and by roof, facade, ground and elevated object, recomputed from each plan&apos;s h at one reference TH (empty: the first plan&apos;s); level maps of the evaluation points and facade elevations of the weakest buildings; the zone and flight map; the statistics per zone (Table 7); histograms of h; and level I against the photo count.
 
 PLANS: the report.json of each plan&apos;s output folder (from ovp plan, ovp baseline, ovp evaluate or ovp demo: the folder also holds site.gpkg). NAMES: one label per plan, comma-separated (KIND:LABEL groups plans into one line of the trade-off curve).
@@ -27,37 +27,32 @@ PLANS：每个方案输出文件夹中的 report.json（来自 ovp plan、ovp ba
 OUTPUT：存放 report.html 及其图件的文件夹（已存在时将被替换）。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/compare.py" line="63"/>
+        <location filename="../processing/algorithms/compare.py" line="64"/>
         <source>Plans (report.json of each output folder)</source>
         <translation>方案（各输出文件夹中的 report.json）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/compare.py" line="65"/>
+        <location filename="../processing/algorithms/compare.py" line="66"/>
         <source>Labels (comma-separated)</source>
         <translation>标签（逗号分隔）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/compare.py" line="67"/>
-        <source>Reference reconstructability threshold TH (empty: the first plan&apos;s)</source>
-        <translation>参考可重建性阈值 TH（留空：取第一个方案的）</translation>
-    </message>
-    <message>
-        <location filename="../processing/algorithms/compare.py" line="70"/>
+        <location filename="../processing/algorithms/compare.py" line="69"/>
         <source>Report folder</source>
         <translation>报告文件夹</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/compare.py" line="71"/>
+        <location filename="../processing/algorithms/compare.py" line="70"/>
         <source>Comparison report</source>
         <translation>比较报告</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/compare.py" line="74"/>
+        <location filename="../processing/algorithms/compare.py" line="73"/>
         <source>Cancelled: no report was written.</source>
         <translation>已取消：未写出报告。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/compare.py" line="102"/>
+        <location filename="../processing/algorithms/compare.py" line="98"/>
         <source>Report: {0}</source>
         <translation>报告：{0}</translation>
     </message>
@@ -330,17 +325,17 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
         <translation>大地水准面格网 (*.gtx *.tif *.tiff)</translation>
     </message>
     <message>
-        <location filename="../processing/mission_params.py" line="89"/>
+        <location filename="../processing/mission_params.py" line="90"/>
         <source>Mission folder</source>
         <translation>任务文件夹</translation>
     </message>
     <message>
-        <location filename="../processing/mission_params.py" line="92"/>
+        <location filename="../processing/mission_params.py" line="93"/>
         <source>Number of mission files</source>
         <translation>任务文件数量</translation>
     </message>
     <message>
-        <location filename="../processing/mission_params.py" line="152"/>
+        <location filename="../processing/mission_params.py" line="153"/>
         <source>{0} mission files ({1}) for {2} flights in {3}.</source>
         <translation>已在 {3} 中为 {2} 条航线写入 {0} 个任务文件（{1}）。</translation>
     </message>
@@ -1239,11 +1234,6 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
     </message>
     <message>
         <location filename="../core/options.py" line="419"/>
-        <source>Reference threshold TH (empty: the first plan&apos;s)</source>
-        <translation>参考阈值 TH（留空：第一个规划的阈值）</translation>
-    </message>
-    <message>
-        <location filename="../core/options.py" line="419"/>
         <source>Reference t_h of the levels.</source>
         <translation>各等级的参考 t_h。</translation>
     </message>
@@ -1266,6 +1256,11 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
         <location filename="../processing/site_params.py" line="100"/>
         <source>CityJSON (*.json)</source>
         <translation>CityJSON 文件 (*.json)</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="419"/>
+        <source>Reference reconstructability threshold TH (empty: the first plan&apos;s)</source>
+        <translation>参考可重建性阈值 TH（留空：取第一个方案的）</translation>
     </message>
 </context>
 <context>

@@ -8,12 +8,13 @@ from qgis.core import (
     QgsProcessingOutputHtml,
     QgsProcessingParameterFolderDestination,
     QgsProcessingParameterMultipleLayers,
-    QgsProcessingParameterNumber,
     QgsProcessingParameterString,
 )
 
 from ...core.errors import InputError
-from ..compat import NUMBER_DOUBLE, SOURCE_FILE
+from ...core.options import option
+from .. import options as popt
+from ..compat import SOURCE_FILE
 from .base import OvpAlgorithm
 
 __all__ = ["CompareAlgorithm"]
@@ -64,9 +65,7 @@ class CompareAlgorithm(OvpAlgorithm):
             self.PLANS, self.tr("Plans (report.json of each output folder)"), SOURCE_FILE))
         self.addParameter(QgsProcessingParameterString(self.NAMES, self.tr("Labels (comma-separated)"),
                                                        optional=True))
-        self.addParameter(QgsProcessingParameterNumber(
-            self.TH, self.tr("Reference reconstructability threshold TH (empty: the first plan's)"),
-            NUMBER_DOUBLE, None, optional=True, minValue=0.0))
+        popt.declare(self, option("th", "compare"))
         self.addParameter(QgsProcessingParameterFolderDestination(self.OUTPUT, self.tr("Report folder")))
         self.addOutput(QgsProcessingOutputHtml(self.HTML, self.tr("Comparison report")))
 
@@ -87,10 +86,7 @@ class CompareAlgorithm(OvpAlgorithm):
             names = [s.strip() for s in text.split(",")]
             if len(names) != len(dirs) or not all(names):
                 raise InputError(f"{self.NAMES}: give one non-empty label per plan ({len(dirs)}), got {text!r}")
-        th_text = str(parameters.get(self.TH) if parameters.get(self.TH) is not None else "").strip()
-        t_h = self.parameterAsDouble(parameters, self.TH, context) if th_text else None
-        if t_h is not None and not t_h > 0:
-            raise InputError(f"{self.TH}: the reference threshold must be > 0, got {t_h:g}")
+        t_h = popt.value(self, parameters, context, "th", "compare")
         out = self.parameterAsString(parameters, self.OUTPUT, context)
         # every folder is read before anything is written: a bad one leaves no output
         plans = [load_plan(d, n) for d, n in zip(dirs, names)]

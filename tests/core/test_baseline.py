@@ -191,7 +191,7 @@ def test_parse_overlap():
     (["--overlap=-5,70"], r"--overlap '-5,70': the forward overlap must be above 0"),
     (["--overlap", "80"], r"--overlap '80': needs a forward and a side overlap"),
     (["--gsd", "0.05", "--max-agl", "100"], r"the grid flies .* m above the lowest ground .* above --max-agl 100; give a finer --gsd"),
-    (["--camera", "NOPE"], r"unknown camera 'NOPE'"),
+    (["--camera", "NOPE"], r"unknown --camera 'NOPE'"),
 ])
 def test_cli_one_line_errors(tmp_path, small_files, args, message):  # noqa: F811
     out = tmp_path / "bad"

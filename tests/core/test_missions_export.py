@@ -166,7 +166,7 @@ def _fails(tmp_path, small_files, args, message):  # noqa: F811
         (["--height-ref", "wgs84", "--vertical-datum", "egm96", "--formats", "plan"], "AMSL"),
         (["--height-ref", "egm96", "--vertical-datum", "egm96", "--geoid", "/nonexistent/egm.gtx"], "--geoid .*no such file"),
         (["--formats", "plan,kmz"], "--formats: kmz not a mission format"),
-        (["--drone", "P9"], "unknown drone 'P9'"),
+        (["--drone", "P9"], "unknown --drone 'P9'"),
         (["--speed", "25"], "--speed 25 m/s is outside the DJI Matrice 300 RTK's range 1-17 m/s"),
         (["--formats", "wpml", "--camera", "FC6310R"], "WPML|payload|FC6310R"),
     ],

@@ -145,13 +145,14 @@ def test_qgis_process_help_documents_unit_and_default(qp):  # noqa: F811 (the fi
     groups = ("site", "safe_zone", "camera", "view", "parallel", "flights", "missions")
     params = {p: o for g in groups for o in reg.group(g) if o.param for p in (o.parts or (o.param,))}
     seen = set()
+    compare = {o.param: o for o in reg.group("compare")}
     for name in ALGORITHMS:
         res = qp("help", f"ovp:{name}")
         assert res.returncode == 0, res.stderr
         blocks = _help_blocks(res.stdout)
         assert blocks, res.stdout
         for param, block in blocks.items():
-            opt = params.get(param)
+            opt = (compare if name == "compare" else params).get(param)
             if opt is None:
                 continue
             seen.add(param)

@@ -264,7 +264,7 @@ def test_error_takeoff_count(tiny):
 
 def test_error_endurance_below_reserve(tiny):
     msg = _error({"INPUT": tiny, **FAST, "ENDURANCE_MIN": 5, "RESERVE_MIN": 6})
-    assert msg.startswith("ENDURANCE_MIN/RESERVE_MIN: ") and "reserve" in msg
+    assert msg == "drone 'DJI Matrice 300 RTK': endurance 5.0 min (ENDURANCE_MIN) must exceed the reserve 6.0 min (RESERVE_MIN)"
 
 
 @pytest.mark.parametrize("make_feedback", [pre_cancelled, CancelInViews])

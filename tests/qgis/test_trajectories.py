@@ -245,7 +245,8 @@ def test_error_empty_views_and_bad_numbers(site):
     empty = QgsVectorLayer("PointZ?crs=EPSG:32649&field=heading_deg:double&field=pitch_deg:double", "v", "memory")
     assert _error({**site, "VIEWS": empty}).startswith("VIEWS: the layer has no views")
     assert _error({**site, "VIEWS": empty, "PHOTO_INTERVAL": 0}) == "PHOTO_INTERVAL must be > 0 s, got 0"
-    assert _error({**site, "VIEWS": empty, "ENDURANCE_MIN": 5, "RESERVE_MIN": 6}).startswith("ENDURANCE_MIN/RESERVE_MIN: ")
+    assert _error({**site, "VIEWS": empty, "ENDURANCE_MIN": 5, "RESERVE_MIN": 6}).endswith(
+        "must exceed the reserve 6.0 min (RESERVE_MIN)")
 
 
 class CancelInFlights(CancelMidway):
