@@ -433,7 +433,7 @@ class PlanSiteDialog(QDialog):
             except TypeError:
                 pass
             task.waitForFinished(30000)
-        self.task = None
+            self.task = None
         self.context = None
 
     def keyPressEvent(self, event):  # noqa: N802 (Qt's name)
