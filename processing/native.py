@@ -23,7 +23,10 @@ import importlib.util
 import os
 import sys
 
-__all__ = ["WHEELS", "host_exports", "preload_bundled_wheels", "binding_problems"]
+__all__ = ["WHEELS", "host_exports", "preload_bundled_wheels", "binding_problems", "keep_proj_context"]
+
+#: the pyproj context managers of the threads that ran an algorithm (see keep_proj_context)
+_PROJ_CONTEXTS: dict[int, object] = {}
 
 #: packages whose pip wheels bundle a library that QGIS also links: (package, host symbol)
 WHEELS: tuple[tuple[str, str], ...] = (("shapely", "GEOSversion"), ("pyproj", "proj_info"))
@@ -141,3 +144,28 @@ def binding_problems() -> list[str]:
     except ImportError:
         pass
     return problems
+
+
+def keep_proj_context() -> None:
+    """Keep this OS thread's pyproj PROJ context alive for the rest of the process.
+
+    pyproj >= 3.7 stores each OS thread's PROJ context in thread-specific storage but frees
+    it with the Python thread state (its manager is a ``threading.local``).  QGIS runs
+    Processing algorithms in pooled QThreads whose Python thread state ends with each task,
+    so the next task on the same thread found the freed context: QGIS crashed (segfault in
+    ``proj_create``) on the second run of a session, from the toolbox or the planner dialog.
+    Holding the manager keeps one context per pool thread.  Older pyproj has no such manager
+    and needs nothing.
+    """
+    try:
+        from pyproj import CRS, _context
+    except ImportError:
+        return
+    get = getattr(_context, "get_context_manager", None)
+    if get is None:
+        return
+    if get() is None:
+        CRS.from_epsg(4326)  # creates the thread's context (and its manager)
+    manager = get()
+    if manager is not None:
+        _PROJ_CONTEXTS[id(manager)] = manager

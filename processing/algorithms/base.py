@@ -18,6 +18,7 @@ from qgis.PyQt.QtGui import QIcon
 
 from ...core.errors import Cancelled, OvpError
 from .. import qgis_io
+from ..native import keep_proj_context
 
 __all__ = ["OvpAlgorithm", "SINK_STYLES"]
 
@@ -87,6 +88,7 @@ class OvpAlgorithm(QgsProcessingAlgorithm):
 
     def guarded(self, parameters, context, feedback, cancelled_message: str):
         """``self._run`` with a cancel returning ``{}`` and core errors as one line."""
+        keep_proj_context()  # before any pyproj use on this (pooled) thread: see its docstring
         try:
             results = self._run(parameters, context, feedback)
         except Cancelled:

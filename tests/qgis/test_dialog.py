@@ -6,9 +6,6 @@ from __future__ import annotations
 
 import json
 import os
-import subprocess
-import sys
-import tempfile
 from pathlib import Path
 
 import pytest
@@ -24,26 +21,6 @@ pytestmark = pytest.mark.qgis
 
 #: FAST's view settings but the distance, which the form sets
 QUICK = {k: v for k, v in FAST.items() if k != "DISTANCE"}
-
-CHILD = "OVP_DIALOG_TEST_CHILD"
-
-
-def in_child(name: str) -> bool:
-    """Run test ``name`` in a pytest process of its own (``True``: done there, passed).
-
-    With the pyproj wheel (it bundles PROJ 9.5) a second QgsTask that creates a pyproj CRS in
-    one process segfaults (QGIS 3.22, pyproj 3.7.2; Debian's pyproj 3.4.1 does not): one
-    task per process keeps the other tests alive.  See the plugin helper's report.
-    """
-    if os.environ.get(CHILD) == name:
-        return False
-    res = subprocess.run([sys.executable, "-m", "pytest", "-p", "no:cacheprovider", "-q", "-x",
-                          f"{Path(__file__).resolve()}::{name}"], env={**os.environ, CHILD: name},
-                         cwd=tempfile.gettempdir(), capture_output=True, text=True, timeout=900)
-    assert res.returncode == 0, (res.stdout + res.stderr)[-4000:]
-    assert "1 passed" in res.stdout, res.stdout[-2000:]
-    return True
-
 
 @pytest.fixture
 def iface(qgis_iface):
@@ -130,8 +107,6 @@ def test_form_gives_the_fullpipeline_parameters(dialog, campus_layers, tmp_path)
 
 
 def test_run_loads_styled_outputs_into_one_group_and_zooms(dialog, campus_layers, iface, tmp_path):
-    if in_child("test_run_loads_styled_outputs_into_one_group_and_zooms"):
-        return
     _fill_campus(dialog, campus_layers, tmp_path)
     assert dialog.start()
     assert not dialog.run_button.isEnabled() and dialog.cancel_button.isEnabled()
@@ -176,8 +151,6 @@ def test_run_loads_styled_outputs_into_one_group_and_zooms(dialog, campus_layers
 
 
 def test_cancel_stops_the_run_and_loads_nothing(dialog, qgis_app, tmp_path):
-    if in_child("test_cancel_stops_the_run_and_loads_nothing"):
-        return
     site = tiny_site()
     QgsProject.instance().addMapLayer(site)
     dialog.footprints.setLayer(site)
@@ -196,8 +169,6 @@ def test_cancel_stops_the_run_and_loads_nothing(dialog, qgis_app, tmp_path):
 
 
 def test_cancel_midway(dialog, campus_layers, tmp_path):
-    if in_child("test_cancel_midway"):
-        return
     _fill_campus(dialog, campus_layers, tmp_path)
     assert dialog.start()
     dialog.feedback.progressChanged.connect(lambda p: dialog.cancel() if p > 10 else None)
@@ -206,8 +177,6 @@ def test_cancel_midway(dialog, campus_layers, tmp_path):
 
 
 def test_bad_value_is_one_error_line_and_no_group(dialog, qgis_app, tmp_path):
-    if in_child("test_bad_value_is_one_error_line_and_no_group"):
-        return
     site = tiny_site()
     QgsProject.instance().addMapLayer(site)
     dialog.footprints.setLayer(site)
@@ -231,3 +200,16 @@ def test_incomplete_form_does_not_start(dialog, tmp_path):
     assert dialog.start() is False
     assert "Choose an output folder." in dialog.log.toPlainText()
     assert not dialog.is_running() and not any(Path(tmp_path).iterdir())
+
+
+def test_runs_twice_in_one_session(dialog, campus_layers, tmp_path):
+    """Two planning tasks in a row: with pyproj >= 3.7 the second task on a pooled thread found
+    the first one's freed PROJ context and QGIS crashed (processing/native.keep_proj_context)."""
+    folders = []
+    for run in range(2):
+        _fill_campus(dialog, campus_layers, tmp_path / f"run{run}")
+        assert dialog.start()
+        assert _wait_run(dialog) == "done", dialog.log.toPlainText()
+        folders.append(dialog.run_folder)
+        assert any(Path(dialog.run_folder, "missions").iterdir())
+    assert folders[0] != folders[1]
