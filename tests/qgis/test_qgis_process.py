@@ -194,10 +194,11 @@ def test_run_failure_is_one_error_line(qp, tmp_path, json_mode):
 def test_misbound_wheels_load_no_algorithm(qp):
     """Without the RTLD_DEEPBIND preload (processing/native.py) the pip wheels of shapely and
     pyproj bind to QGIS's GEOS/PROJ inside qgis_process; the provider must then refuse to load
-    its algorithm rather than compute with broken geometry.  (The process may still crash at
-    exit: that is the mis-bound library, which is why the preload exists.)"""
+    its algorithm rather than compute with broken geometry, and say so in one stderr line (the
+    plugin registers no provider then).  (The process may still crash at exit: that is the
+    mis-bound library, which is why the preload exists.)"""
     res = qp.with_env(OVP_NO_DEEPBIND="1")("list")
-    assert "OVP Planner" in res.stdout, res.stdout + res.stderr
+    assert "OVP Planner algorithms are not loaded" in res.stderr and "GEOS" in res.stderr, res.stdout + res.stderr
     assert "ovp:roughmodel" not in res.stdout
     ok = qp("list")
     assert ok.returncode == 0, ok.stderr
