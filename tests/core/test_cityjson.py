@@ -411,7 +411,7 @@ def test_errors_are_one_line(data, tmp_path, case, message):
         path = str(tmp_path / "nowhere.json")
     with pytest.raises(InputError) as exc:
         from_cityjson(path, crs, lod)
-    msg = str(exc.value)
+    msg = exc.value.render(option_flag)  # as the ovp command line prints it
     assert "\n" not in msg and re.search(message, msg), msg
 
 

@@ -1,6 +1,7 @@
 """Rough models from each source: footprints (+ DSM/DTM), DSM alone, meshes."""
 
 import json
+import re
 
 import numpy as np
 import pytest
@@ -8,7 +9,7 @@ import shapely
 import trimesh
 from ovp_planner.core import io
 from ovp_planner.core.config import SiteOptions
-from ovp_planner.core.errors import InputError
+from ovp_planner.core.errors import InputError, option_flag
 from ovp_planner.core.geo import transform_xy
 from ovp_planner.core.roughmodel import (
     GROUND,
@@ -211,8 +212,9 @@ def test_mesh_glb_is_y_up_and_similarity(tmp_path):
 def test_mesh_errors(tmp_path, campus_files):
     with pytest.raises(InputError, match="has no CRS"):
         from_mesh(campus_files["mesh"])
-    with pytest.raises(InputError, match="lie outside the area of .* needs --mesh-origin"):
+    with pytest.raises(InputError) as err:
         from_mesh(campus_files["mesh"], crs="EPSG:32649")
+    assert re.search("lie outside the area of .* needs --mesh-origin", err.value.render(option_flag))
     bad = tmp_path / "bad.obj"
     bad.write_text("this is not a mesh\n")
     with pytest.raises(InputError, match="bad.obj"):
