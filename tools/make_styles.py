@@ -99,10 +99,11 @@ LAYERS = {
 }
 
 # The flight time of a zone or sub-zone: ``time_min`` where the layer has it, else the
-# ``work_min`` of ovp:zones (the flight time of its views); ``attribute()`` gives NULL for a
-# field a layer lacks, where a plain "time_min" would stop the label.
-_TIME = ("coalesce(format_number(coalesce(attribute(@feature, 'time_min'), attribute(@feature, 'work_min')), 1)"
-         " || ' min', '')")
+# ``work_min`` of ovp:zones (the flight time of its views).  ``map_get(attributes(...))`` gives
+# NULL for a field a layer lacks, where a plain "time_min" would stop the label; QGIS 3.22's
+# ``attribute(@feature, ...)`` gave NULL for the labels even where the field exists.
+_TIME = ("coalesce(format_number(coalesce(map_get(attributes(@feature), 'time_min'), "
+         "map_get(attributes(@feature), 'work_min')), 1) || ' min', '')")
 
 
 def _alt_absolute():

@@ -15,6 +15,9 @@ from .helpers import runner, temporary, tiny_site
 # isort: split
 from qgis.core import (
     QgsCategorizedSymbolRenderer,
+    QgsExpression,
+    QgsExpressionContext,
+    QgsExpressionContextUtils,
     QgsProject,
     QgsSingleSymbolRenderer,
     QgsVectorLayer,
@@ -101,6 +104,18 @@ def check_style(layer: QgsVectorLayer, output: str, *, allow_empty: bool = False
             assert layer.labelsEnabled() and layer.labeling() is not None
             text = layer.labeling().settings().fieldName
             assert "time_min" in text and "work_min" in text
+            # the label as QGIS draws it: the id, and the flight time where the layer has one
+            expr = QgsExpression(text)
+            ctx = QgsExpressionContext(QgsExpressionContextUtils.globalProjectLayerScopes(layer))
+            expr.prepare(ctx)
+            feature = next(layer.getFeatures())
+            ctx.setFeature(feature)
+            label = expr.evaluate(ctx)
+            assert not expr.hasEvalError(), expr.evalErrorString()
+            assert str(feature["zone"]) in label
+            names = layer.fields().names()
+            if "time_min" in names or "work_min" in names:
+                assert label.endswith(" min"), label
     else:
         assert isinstance(r, QgsSingleSymbolRenderer), (output, r.type())
     if HAS_3D:
