@@ -1,7 +1,10 @@
 # Sources with translatable strings, for pylupdate5 (it does not expand wildcards).
 # Refresh the .ts files with i18n/update.sh; compile them with i18n/build.sh.
 SOURCES = ../ovp_plugin/plugin.py \
+          ../ovp_plugin/deps.py \
+          ../ovp_plugin/dialog.py \
           ../processing/provider.py \
+          ../processing/models/__init__.py \
           ../core/options.py \
           ../processing/site_params.py \
           ../processing/view_params.py \

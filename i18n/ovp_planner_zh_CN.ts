@@ -58,6 +58,89 @@ OUTPUT：存放 report.html 及其图件的文件夹（已存在时将被替换�
     </message>
 </context>
 <context>
+    <name>DependencyMessage</name>
+    <message>
+        <location filename="../ovp_plugin/deps.py" line="448"/>
+        <source>Python packages missing in QGIS&apos;s Python, the OVP Planner algorithms are not loaded: {0}.</source>
+        <translation>QGIS 的 Python 中缺少 Python 包，OVP Planner 算法未加载：{0}。</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/deps.py" line="452"/>
+        <source>optional: {0}</source>
+        <translation>可选：{0}</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/deps.py" line="454"/>
+        <source>Optional Python packages are not installed (OVP Planner works, slower or without some inputs): {0}.</source>
+        <translation>未安装可选的 Python 包（OVP Planner 可以运行，但较慢或不支持部分输入）：{0}。</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/deps.py" line="458"/>
+        <source>Install them with: {0}</source>
+        <translation>安装命令：{0}</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/deps.py" line="478"/>
+        <source>Install</source>
+        <translation>安装</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/deps.py" line="483"/>
+        <source>Details</source>
+        <translation>详情</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/deps.py" line="507"/>
+        <source>OVP Planner needs these Python packages in QGIS&apos;s own Python:</source>
+        <translation>OVP Planner 需要在 QGIS 自带的 Python 中安装以下 Python 包：</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/deps.py" line="509"/>
+        <source>required</source>
+        <translation>必需</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/deps.py" line="509"/>
+        <source>optional</source>
+        <translation>可选</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/deps.py" line="512"/>
+        <source>Install them into your user site-packages, then restart QGIS:</source>
+        <translation>将它们安装到用户 site-packages 中，然后重启 QGIS：</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/deps.py" line="516"/>
+        <source>Problems without a pip line need a package built for this QGIS (e.g. from your distribution).</source>
+        <translation>没有 pip 命令的问题需要为此 QGIS 构建的软件包（例如来自您的发行版）。</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/deps.py" line="519"/>
+        <source>pip output:</source>
+        <translation>pip 输出：</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/deps.py" line="528"/>
+        <source>Python dependencies of OVP Planner</source>
+        <translation>OVP Planner 的 Python 依赖</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/deps.py" line="542"/>
+        <source>Installing…</source>
+        <translation>正在安装…</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/deps.py" line="553"/>
+        <source>The Python packages are installed ({0}). Restart QGIS to load OVP Planner&apos;s algorithms.</source>
+        <translation>Python 包已安装（{0}）。请重启 QGIS 以加载 OVP Planner 的算法。</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/deps.py" line="558"/>
+        <source>pip failed: {0}. Run this command yourself: {1}</source>
+        <translation>pip 失败：{0}。请自行运行此命令：{1}</translation>
+    </message>
+</context>
+<context>
     <name>EvaluateAlgorithm</name>
     <message>
         <location filename="../processing/algorithms/evaluate.py" line="60"/>
@@ -338,6 +421,24 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
         <location filename="../processing/mission_params.py" line="153"/>
         <source>{0} mission files ({1}) for {2} flights in {3}.</source>
         <translation>已在 {3} 中为 {2} 条航线写入 {0} 个任务文件（{1}）。</translation>
+    </message>
+</context>
+<context>
+    <name>OvpAlgorithm</name>
+    <message>
+        <location filename="../processing/algorithms/base.py" line="125"/>
+        <source>{0}: the layer style could not be stored in {1} ({2}).</source>
+        <translation>{0}：无法将图层样式保存到 {1}（{2}）。</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/base.py" line="140"/>
+        <source>the layer does not open</source>
+        <translation>无法打开该图层</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/base.py" line="142"/>
+        <source>the style does not load</source>
+        <translation>无法加载该样式</translation>
     </message>
 </context>
 <context>
@@ -1288,42 +1389,42 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
     <message>
         <location filename="../ovp_plugin/plugin.py" line="77"/>
         <source>OVP Planner algorithms are not loaded: {0}. Install command: {1}</source>
-        <translation type="unfinished"></translation>
+        <translation>OVP Planner 算法未加载：{0}。安装命令：{1}</translation>
     </message>
     <message>
         <location filename="../ovp_plugin/plugin.py" line="107"/>
         <source>Plan a site…</source>
-        <translation type="unfinished"></translation>
+        <translation>规划场地…</translation>
     </message>
     <message>
         <location filename="../ovp_plugin/plugin.py" line="107"/>
         <source>Plan the flights and missions of a site in one dialog</source>
-        <translation type="unfinished"></translation>
+        <translation>在一个对话框中规划场地的航线和任务</translation>
     </message>
     <message>
         <location filename="../ovp_plugin/plugin.py" line="113"/>
         <source>Algorithms</source>
-        <translation type="unfinished"></translation>
+        <translation>算法</translation>
     </message>
     <message>
         <location filename="../ovp_plugin/plugin.py" line="126"/>
         <source>Open in the Processing toolbox</source>
-        <translation type="unfinished"></translation>
+        <translation>在处理工具箱中打开</translation>
     </message>
     <message>
         <location filename="../ovp_plugin/plugin.py" line="133"/>
         <source>Python dependencies…</source>
-        <translation type="unfinished"></translation>
+        <translation>Python 依赖…</translation>
     </message>
     <message>
         <location filename="../ovp_plugin/plugin.py" line="133"/>
         <source>Check the Python packages OVP Planner needs and install missing ones</source>
-        <translation type="unfinished"></translation>
+        <translation>检查 OVP Planner 所需的 Python 包并安装缺少的包</translation>
     </message>
     <message>
         <location filename="../ovp_plugin/plugin.py" line="207"/>
         <source>Every Python package OVP Planner uses is installed.</source>
-        <translation type="unfinished"></translation>
+        <translation>OVP Planner 使用的所有 Python 包均已安装。</translation>
     </message>
 </context>
 <context>
@@ -1337,6 +1438,11 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
         <location filename="../processing/provider.py" line="55"/>
         <source>OVP Planner algorithms are not available: missing or unusable Python package(s) in QGIS&apos;s Python: {0}. Install them (pip) and restart QGIS.</source>
         <translation>OVP Planner 算法不可用：QGIS 的 Python 中缺少或无法使用以下 Python 包：{0}。请用 pip 安装后重启 QGIS。</translation>
+    </message>
+    <message>
+        <location filename="../processing/models/__init__.py" line="94"/>
+        <source>The model {0} cannot be loaded; it is skipped.</source>
+        <translation>模型 {0} 无法加载，已跳过。</translation>
     </message>
 </context>
 <context>
@@ -1392,6 +1498,184 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
 输出，位于场地的投影米制坐标系：分区（zone、area_m2、drone、subzones、flights）与子分区（zone、subzone、label、area_m2、building_area_m2），多边形；航线，带绝对高度的 LineStringZ（zone、subzone、flight、drone、length_m、time_min、views）；航点，PointZ（zone、flight、sequence、action：takeoff、climb、transit、detour、photo、return 或 land，heading_deg、pitch_deg、view_id、z_m）；优化视角，PointZ，与“规划优化视角”相同；可选的 JSON 报告（视角报告加上 zones[]，含每个分区的起飞点、长度、时间、影像与航线；safety：安全审核；site：障碍物模型）。FLIGHT_COUNT 为航线数量。
 
 运行时间：大部分用于视角规划（示例校园约 30 秒）。</translation>
+    </message>
+</context>
+<context>
+    <name>PlanSiteDialog</name>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="81"/>
+        <source>OVP Planner: plan a site</source>
+        <translation>OVP Planner：规划场地</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="109"/>
+        <source>Site</source>
+        <translation>场地</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="128"/>
+        <source>3D models (*.obj *.ply *.glb *.gltf *.stl *.json);;CityJSON (*.json);;All files (*)</source>
+        <translation>三维模型 (*.obj *.ply *.glb *.gltf *.stl *.json);;CityJSON (*.json);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="130"/>
+        <source>Building footprints</source>
+        <translation>建筑轮廓</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="131"/>
+        <source>Height field (empty: detect)</source>
+        <translation>高度字段（空：自动检测）</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="132"/>
+        <source>DSM</source>
+        <translation>数字表面模型（DSM）</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="133"/>
+        <source>DTM</source>
+        <translation>数字地形模型（DTM）</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="134"/>
+        <source>Mesh or CityJSON file</source>
+        <translation>网格或 CityJSON 文件</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="137"/>
+        <source>Camera and views</source>
+        <translation>相机与视点</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="142"/>
+        <source>GSD (cm/px)</source>
+        <translation>地面采样距离（厘米/像素）</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="143"/>
+        <source>Distance (m)</source>
+        <translation>距离（米）</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="161"/>
+        <source>Camera</source>
+        <translation>相机</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="166"/>
+        <source>Drones and missions</source>
+        <translation>无人机与任务</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="182"/>
+        <source>(none: every format the drone can fly)</source>
+        <translation>（不选：无人机支持的所有格式）</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="186"/>
+        <source>Number of drones</source>
+        <translation>无人机数量</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="187"/>
+        <source>Drone</source>
+        <translation>无人机</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="188"/>
+        <source>Mission formats</source>
+        <translation>任务格式</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="189"/>
+        <source>Output folder</source>
+        <translation>输出文件夹</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="203"/>
+        <source>Run</source>
+        <translation>运行</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="204"/>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="205"/>
+        <source>Advanced…</source>
+        <translation>高级…</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="206"/>
+        <source>Open the Processing dialog of every parameter, filled in from this form</source>
+        <translation>打开包含全部参数的处理对话框，并填入此表单的值</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="275"/>
+        <source>The OVP Planner algorithms are not loaded (see Plugins &gt; OVP Planner &gt; Python dependencies…).</source>
+        <translation>OVP Planner 算法未加载（见 插件 &gt; OVP Planner &gt; Python 依赖…）。</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="278"/>
+        <source>Give the site: building footprints, a DSM or a mesh / CityJSON file.</source>
+        <translation>请给出场地：建筑轮廓、DSM 或网格 / CityJSON 文件。</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="281"/>
+        <source>Choose an output folder.</source>
+        <translation>请选择输出文件夹。</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="283"/>
+        <source>The output folder {0} is a file; choose a folder.</source>
+        <translation>输出文件夹 {0} 是一个文件；请选择文件夹。</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="307"/>
+        <source>{0}: writing into {1}</source>
+        <translation>{0}：写入 {1}</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="319"/>
+        <source>Warning: </source>
+        <translation>警告：</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="319"/>
+        <source>Error: </source>
+        <translation>错误：</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="324"/>
+        <source>Cancelling…</source>
+        <translation>正在取消…</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="337"/>
+        <source>Cancelled: no outputs were written.</source>
+        <translation>已取消：未写入任何输出。</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="341"/>
+        <source>The run failed; nothing was loaded (see the messages above).</source>
+        <translation>运行失败；未加载任何内容（见上方消息）。</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="374"/>
+        <source>{0} does not load: {1}</source>
+        <translation>{0} 无法加载：{1}</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="380"/>
+        <source>The style of {0} failed: {1}</source>
+        <translation>{0} 的样式应用失败：{1}</translation>
+    </message>
+    <message>
+        <location filename="../ovp_plugin/dialog.py" line="386"/>
+        <source>Done: {0} flights, {1} mission files in {2}.</source>
+        <translation>完成：{0} 个架次，{1} 个任务文件，位于 {2}。</translation>
     </message>
 </context>
 <context>

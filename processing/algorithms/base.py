@@ -64,9 +64,6 @@ def _post_processor(output_name: str) -> _StylePostProcessor:
     return _POST_PROCESSORS[output_name]
 
 
-def _translate(string: str) -> str:
-    return QCoreApplication.translate("OvpAlgorithm", string)
-
 _ICON = os.path.normpath(
     os.path.join(os.path.dirname(__file__), os.pardir, os.pardir, "ovp_plugin", "icons", "ovp.svg")
 )
@@ -126,7 +123,7 @@ class OvpAlgorithm(QgsProcessingAlgorithm):
                 error = self._store_default_style(dest, output_name)
                 if error:
                     feedback.pushWarning(
-                        _translate("{0}: the layer style could not be stored in {1} ({2}).").format(
+                        QCoreApplication.translate("OvpAlgorithm", "{0}: the layer style could not be stored in {1} ({2}).").format(
                             param, path, error
                         )
                     )
@@ -140,9 +137,9 @@ class OvpAlgorithm(QgsProcessingAlgorithm):
         layer = QgsVectorLayer(dest, output_name, "ogr")
         try:
             if not layer.isValid():
-                return _translate("the layer does not open")
+                return QCoreApplication.translate("OvpAlgorithm", "the layer does not open")
             if not apply_style(layer, output_name):
-                return _translate("the style does not load")
+                return QCoreApplication.translate("OvpAlgorithm", "the style does not load")
             return layer.saveStyleToDatabase("ovp", f"OVP Planner style of {output_name}", True, "") or ""
         finally:
             # the OGR connection closed now, before QGIS opens the file again to load it

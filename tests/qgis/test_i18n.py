@@ -64,9 +64,11 @@ def test_ts_is_complete():
     assert len(msgs) >= 30
     contexts = {ctx for ctx, _ in msgs}
     # OvpOptions: the labels and help of every option (core/options.py, one declaration for
-    # the CLI and Processing); SiteParameters: the site parameters' messages (site_params.py)
+    # the CLI and Processing); SiteParameters: the site parameters' messages (site_params.py);
+    # DependencyMessage, PlanSiteDialog: the plugin's dependency bar and dialog (ovp_plugin/)
     assert contexts == {
-        "OvpPlugin", "OvpProvider", "OvpOptions", "SiteParameters", "RoughModelAlgorithm",
+        "OvpPlugin", "OvpProvider", "OvpOptions", "OvpAlgorithm", "DependencyMessage", "PlanSiteDialog",
+        "SiteParameters", "RoughModelAlgorithm",
         "PlanViewsAlgorithm", "PlanFlightsAlgorithm", "FlightParameters", "MissionParameters",
         "ZonesAlgorithm", "TrajectoriesAlgorithm", "ExportMissionsAlgorithm", "FullPipelineAlgorithm",
         "EvaluateAlgorithm", "CompareAlgorithm",
@@ -156,7 +158,7 @@ def test_qm_translates_plugin_provider_and_algorithm(qgis_processing, qm_dir):
         # the shared view parameters read the same in both algorithms
         assert flights.parameterDefinition("GSD").description() == views.parameterDefinition("GSD").description()
         assert CJK.search(OvpProvider().longName())
-        assert QCoreApplication.translate("OvpPlugin", "OVP Planner tools") == "OVP Planner 工具"
+        assert QCoreApplication.translate("OvpPlugin", "Plan a site…") == "规划场地…"
     finally:
         remove_translator(translator)
     assert RoughModelAlgorithm().displayName() == english.displayName() == "Rough model and safe-flying zone"
@@ -176,14 +178,14 @@ def test_plugin_constructor_follows_user_locale(qgis_processing, qm_dir, monkeyp
         plugin = ovp_planner.classFactory(None)
         try:
             assert plugin.translator is not None
-            assert plugin.tr("OVP Planner tools") == "OVP Planner 工具"
+            assert plugin.tr("Plan a site…") == "规划场地…"
             plugin.initProcessing()
             alg = QgsApplication.processingRegistry().algorithmById("ovp:roughmodel")
             assert alg.displayName() == "粗略模型与安全飞行区"
         finally:
             plugin.unload()
         assert plugin.translator is None
-        assert plugin.tr("OVP Planner tools") == "OVP Planner tools"
+        assert plugin.tr("Plan a site…") == "Plan a site…"
     finally:
         if old is None:
             settings.remove("locale/userLocale")
@@ -195,3 +197,36 @@ def test_no_translator_for_english(qgis_processing, qm_dir):
     from ovp_planner.ovp_plugin.translation import install_translator
 
     assert install_translator("en_US", str(qm_dir)) is None
+
+
+def test_every_algorithm_reads_in_chinese(ovp_plugin, qm_dir):
+    """Under zh_CN every ovp: algorithm's name, group, help and every parameter's label and
+    help (with its unit and default) are Chinese; names and ids never change."""
+    from ovp_planner.ovp_plugin.translation import install_translator, remove_translator
+    from qgis.core import QgsProcessingModelAlgorithm
+
+    provider = QgsApplication.processingRegistry().providerById("ovp")
+    assert provider is not None
+    english = {a.id(): a.displayName() for a in provider.algorithms()}
+    translator = install_translator("zh_CN", str(qm_dir))
+    assert translator is not None
+    try:
+        checked = helped = 0
+        for template in provider.algorithms():
+            if isinstance(template, QgsProcessingModelAlgorithm):
+                continue  # the model's name is in its .model3
+            alg = template.create()
+            assert CJK.search(alg.displayName()), alg.id()
+            assert CJK.search(alg.group()), alg.id()
+            assert CJK.search(alg.shortHelpString()), alg.id()
+            assert alg.id() == template.id()
+            for p in alg.parameterDefinitions():
+                assert CJK.search(p.description()), f"{alg.id()} {p.name()}: {p.description()!r}"
+                if p.help():
+                    assert CJK.search(p.help()), f"{alg.id()} {p.name()}: {p.help()!r}"
+                    helped += 1
+            checked += 1
+        assert checked >= 9 and helped >= 100, (checked, helped)
+    finally:
+        remove_translator(translator)
+    assert {a.id(): a.create().displayName() for a in provider.algorithms()} == english
