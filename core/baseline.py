@@ -60,6 +60,9 @@ __all__ = [
     "baseline_grid",
     "baseline_evaluation_points",
     "plan_baseline",
+    "baseline_options",
+    "baseline_flights",
+    "baseline_site",
 ]
 
 PATTERNS = ("penta", "single")
@@ -544,3 +547,48 @@ def plan_baseline(site: Site, opts: BaselineOptions, flight_options, progress=No
     }
     prog(1.0)
     return BaselinePlan(grid, views, flown, fplan, ep, h_eval, params, report)
+
+
+def baseline_options(values) -> BaselineOptions:
+    """The checked :class:`BaselineOptions` of the option values ``{name: value}`` of the groups
+    ``baseline`` and ``baseline_evaluation`` (:mod:`.options`), from either front-end: ``ovp
+    baseline``'s flags or ``ovp:baseline``'s parameters; a missing or ``None`` value is the
+    option's default."""
+    from .camera import camera_preset
+    from .options import group
+
+    v = {o.name: o.default for g in ("baseline", "baseline_evaluation") for o in group(g)}
+    v.update({k: values[k] for k in v if values.get(k) is not None})
+    forward, side = parse_overlap(v["overlap"])
+    opts = BaselineOptions(
+        camera=camera_preset(v["camera"]), pattern=v["pattern"], gsd=v["gsd"], forward=forward, side=side,
+        buffer=v["buffer"], heading_deg=v["line_heading"], max_agl=v["max_agl"], t_h=v["th"], d_max=v["dmax"],
+        seed=int(v["seed"]), evaluation_spacing=v["evaluation_spacing"], ground_margin=v["ground_margin"],
+    )
+    opts.check()
+    return opts
+
+
+def baseline_flights():
+    """The flight options of a baseline (variants of the ``flights`` group, for both front-ends):
+    a grid is flown on the move, as grid apps fly it (the camera points the same way along a
+    pass), so no hover per photo unless asked and the flight times compare honestly with the
+    optimised plan's; its photos are its stations."""
+    from .options import QT_TRANSLATE_NOOP, group
+
+    changes = {
+        "shot_time": {"default": 0.0,
+                      "help": QT_TRANSLATE_NOOP("OvpOptions", "Hover per photo (0: photos on the move, as grid apps fly).")},
+        "photo_interval": {"help": QT_TRANSLATE_NOOP("OvpOptions", "Not used: a grid's photos are its stations, none in "
+                                                     "between.")},
+    }
+    return tuple(dataclasses.replace(o, **changes.get(o.name, {})) for o in group("flights"))
+
+
+def baseline_site(inputs, site_options, opts: BaselineOptions, progress=None) -> Site:
+    """The site of the grid (:func:`.site.build_site`): a footprints-only site reaches as far
+    from the buildings as the grid's buffer needs (the nadir distance of the GSD by default)."""
+    from .site import build_site
+
+    reach = opts.camera.distance_for_gsd(opts.gsd) if opts.buffer is None else opts.buffer
+    return build_site(inputs, site_options, progress, reach)

@@ -14,6 +14,7 @@ __all__ = ["add_parser", "cmd_baseline", "baseline_options_from_args"]
 
 def add_parser(subparsers) -> argparse.ArgumentParser:
     """Register ``baseline`` on the ``ovp`` sub-command parsers."""
+    from .baseline import baseline_flights
     from .cli import add_flight_arguments, add_output_arguments, add_site_arguments
     from .options import GROUP_TITLES, add_arguments, group
 
@@ -35,33 +36,10 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     return p
 
 
-def baseline_flights():
-    """The flight options of ``ovp baseline``: a grid is flown on the move, as grid apps fly it
-    (the camera points the same way along a pass), so no hover per photo unless asked and the
-    flight times compare honestly with ovp plan's; its photos are its stations."""
-    from dataclasses import replace
-
-    from .options import group
-
-    changes = {
-        "shot_time": {"default": 0.0, "help": "Hover per photo (0: photos on the move, as grid apps fly)."},
-        "photo_interval": {"help": "Not used: a grid's photos are its stations, none in between."},
-    }
-    return tuple(replace(o, **changes.get(o.name, {})) for o in group("flights"))
-
-
 def baseline_options_from_args(a: argparse.Namespace):
-    from .baseline import BaselineOptions, parse_overlap
-    from .camera import camera_preset
+    from .baseline import baseline_options
 
-    forward, side = parse_overlap(a.overlap)
-    opts = BaselineOptions(
-        camera=camera_preset(a.camera), pattern=a.pattern, gsd=a.gsd, forward=forward, side=side, buffer=a.buffer,
-        heading_deg=a.line_heading, max_agl=a.max_agl, t_h=a.th, d_max=a.dmax, seed=a.seed,
-        evaluation_spacing=a.evaluation_spacing, ground_margin=a.ground_margin,
-    )
-    opts.check()
-    return opts
+    return baseline_options(vars(a))
 
 
 def _write_layers(site, bplan, out: str) -> None:
@@ -79,7 +57,7 @@ def _write_layers(site, bplan, out: str) -> None:
 def cmd_baseline(a: argparse.Namespace) -> int:
     from types import SimpleNamespace
 
-    from .baseline import plan_baseline
+    from .baseline import baseline_site, plan_baseline
     from .cli import (
         _Bar,
         _zone_lines,
@@ -94,7 +72,6 @@ def cmd_baseline(a: argparse.Namespace) -> int:
     from .io import atomic_output_dir, check_output_dir, write_json
     from .options import COMMAND_GROUPS
     from .progress import Progress
-    from .site import build_site
 
     check_output_dir(a.out, a.overwrite)
     check_args(a, COMMAND_GROUPS["baseline"])
@@ -105,9 +82,7 @@ def cmd_baseline(a: argparse.Namespace) -> int:
         t = time.perf_counter()
         inputs = site_from_args(a)
         margs = mission_args(a, inputs, opts.camera.name)
-        # footprints alone: the flights may go as far from the buildings as the grid's buffer needs
-        reach = opts.camera.distance_for_gsd(opts.gsd) if opts.buffer is None else opts.buffer
-        site = build_site(inputs, options_from_args(a), Progress(bar).sub(0.0, 0.05), reach)
+        site = baseline_site(inputs, options_from_args(a), opts, Progress(bar).sub(0.0, 0.05))
         timings["rough_model"] = round(time.perf_counter() - t, 3)
         fopts = flight_options_from_args(a, site)
         bplan = plan_baseline(site, opts, fopts, Progress(bar).sub(0.05, 0.95))

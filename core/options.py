@@ -490,6 +490,8 @@ ALGORITHM_GROUPS = {
     "planflights": ("site", "safe_zone", "camera", "view", "parallel", "flights"),
     "fullpipeline": ("site", "safe_zone", "camera", "view", "parallel", "flights", "missions"),
     "evaluate": ("site", "safe_zone", "camera", "scoring"),
+    # the flights group as the grid flies it (core.baseline.baseline_flights: SHOT_TIME 0)
+    "baseline": COMMAND_GROUPS["baseline"],
 }
 
 #: options with no Processing parameter, and why
@@ -497,8 +499,6 @@ CLI_ONLY = {
     "layer": "a Processing source picks its layer itself (path|layername=...)",
     "views_layer": "the POSES source picks its layer itself",
     "fail_unsafe": "an exit status; Processing has the AUDIT_OK output instead",
-    # ovp baseline has no Processing algorithm: the grid is a command-line comparison
-    **{o.name: "ovp baseline only" for o in _BASELINE if o.name not in {"camera", "gsd", "max_agl"}},
 }
 
 #: Processing parameters that are not options of the CLI (the custom camera is CAMERA=Custom)

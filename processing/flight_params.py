@@ -119,18 +119,19 @@ class FlightParameters(FlightParameterNames):
         return self.alg.parameterDefinition(name) is not None
 
     # -----------------------------------------------------------------------------------------
-    def declare(self, names=None, zones_description: str | None = None) -> None:
+    def declare(self, names=None, zones_description: str | None = None, options=None) -> None:
         """Add the flight parameters ``names`` (default: all of :attr:`FLIGHT_INPUTS`), from
         the ``flights`` group of :mod:`core.options`.
 
         ``zones_description`` replaces the label of ``ZONES`` (an algorithm that reads the
-        zones of ``ovp:zones`` says so).
+        zones of ``ovp:zones`` says so); ``options`` replaces the group's declarations by
+        variants of them (``ovp:baseline``: :func:`core.baseline.baseline_flights`).
         """
         wanted = set(self.FLIGHT_INPUTS if names is None else names)
         unknown = wanted - set(self.FLIGHT_INPUTS)
         if unknown:
             raise ValueError(f"not flight parameters: {sorted(unknown)}")
-        for opt in group("flights"):
+        for opt in options or group("flights"):
             if opt.param not in wanted:
                 continue
             kw = {"types": [SOURCE_VECTOR_POINT]} if opt.name == "takeoff" else {}

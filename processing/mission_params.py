@@ -133,12 +133,16 @@ class MissionParameters(MissionParameterNames):
     def plan_missions(self, planned, export: dict) -> list:
         """Core ``Mission`` objects of the flights of ``planned`` (a ``PlannedSite``), built as
         ``ovp plan`` builds them (:func:`core.missions.export.missions_from_plan`)."""
+        return self.flight_missions(planned.site, planned.fplan, planned.view_plan.views, planned.options, export)
+
+    @staticmethod
+    def flight_missions(site, fplan, views, options, export: dict) -> list:
+        """Core ``Mission`` objects of ``fplan``'s flights of ``views`` (``FlightPlanOptions``
+        ``options``), as ``ovp plan`` and ``ovp baseline`` build them."""
         from ..core.missions.export import missions_from_plan
 
-        options = planned.options
         return missions_from_plan(
-            planned.site, planned.fplan, planned.view_plan.views,
-            options.flight.speed or options.drone.cruise_speed, options.flight.shot_time_s,
+            site, fplan, views, options.flight.speed or options.drone.cruise_speed, options.flight.shot_time_s,
             options.drone.name, export["height_ref"], export["vertical_datum"], export["geoid"],
         )
 

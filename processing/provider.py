@@ -40,6 +40,7 @@ class OvpProvider(QgsProcessingProvider):
         missing = missing_packages()
         if not missing:
             try:
+                from .algorithms.baseline import BaselineAlgorithm
                 from .algorithms.compare import CompareAlgorithm
                 from .algorithms.evaluate import EvaluateAlgorithm
                 from .algorithms.exportmissions import ExportMissionsAlgorithm
@@ -70,6 +71,7 @@ class OvpProvider(QgsProcessingProvider):
         self.addAlgorithm(FullPipelineAlgorithm())
         self.addAlgorithm(EvaluateAlgorithm())
         self.addAlgorithm(CompareAlgorithm())
+        self.addAlgorithm(BaselineAlgorithm())
         # the shipped Graphical Modeler models (processing/models/*.model3), as ovp:<name>
         from .models import load_models
 
