@@ -6,6 +6,7 @@ SOURCES = ../ovp_plugin/plugin.py \
           ../processing/provider.py \
           ../processing/models/__init__.py \
           ../core/options.py \
+          ../core/baseline.py \
           ../processing/site_params.py \
           ../processing/view_params.py \
           ../processing/flight_params.py \
@@ -19,6 +20,7 @@ SOURCES = ../ovp_plugin/plugin.py \
           ../processing/algorithms/exportmissions.py \
           ../processing/algorithms/fullpipeline.py \
           ../processing/algorithms/evaluate.py \
-          ../processing/algorithms/compare.py
+          ../processing/algorithms/compare.py \
+          ../processing/algorithms/baseline.py
 
 TRANSLATIONS = ovp_planner_zh_CN.ts

@@ -2,6 +2,66 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
 <context>
+    <name>BaselineAlgorithm</name>
+    <message>
+        <location filename="../processing/algorithms/baseline.py" line="42"/>
+        <source>Oblique grid baseline</source>
+        <translation>倾斜网格基线</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/baseline.py" line="45"/>
+        <source>Evaluation</source>
+        <translation>评估</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/baseline.py" line="55"/>
+        <source>Plans the usual oblique photogrammetry flight at the same GSD as the optimised plan, to compare OVP against it (the command line&apos;s ovp baseline): a fixed-height lawn-mower grid with a nadir and four 45 degree oblique images per station.
+
+Camera: a five-lens camera (PSDK102S, IXM-RS150F) takes the nadir and the four obliques at each trigger, in one pass (PATTERN penta); a single camera (P1, M3E, FC6310R) flies five passes over the same stations, nadir, then the gimbal at -45 degrees looking along the line heading, +90, +180 and +270 degrees (PATTERN single). The lines are the nadir footprint&apos;s width x (1 - side overlap) apart and the photos its length x (1 - forward overlap), OVERLAP F,S in percent (80,70; the paper&apos;s flights used 85,85), along LINE_HEADING (empty: the site&apos;s longest side), over the site grown by BUFFER (empty: the height x tan 45 degrees). The height is the nadir distance of the GSD above the ground, raised to clear the safe-flying zone (MARGIN, MIN_AGL), up to MAX_AGL.
+
+Then the zones, flights in line order, the safety audit and the mission files as in Plan flights and export missions (DRONES, DRONE, TAKEOFF, FORMATS, ...; SHOT_TIME defaults to 0: photos on the move), and the photos&apos; levels on the evaluation points of Plan optimised views with the same TH, DMAX, SEED and spacing, so both compare.
+
+Outputs: Zones, Sub-zones, Flights, Waypoints, the photos (VIEWS), MISSIONS, a JSON REPORT (levels overall and by surface, counts, zones, safety, the grid), PHOTO_COUNT, LEVEL_I_PERCENT, FACADE_LEVEL_I_PERCENT, FLIGHT_COUNT and FILE_COUNT. An unsafe flight or a cancelled run writes nothing.</source>
+        <translation>按与优化方案相同的 GSD 规划常规的倾斜摄影航线，用来与 OVP 对比（即命令行的 ovp baseline）：固定高度的往返式网格，每个站点一张垂直影像和四张 45 度倾斜影像。
+
+相机：五镜头相机（PSDK102S、IXM-RS150F）每次触发同时拍摄垂直影像和四张倾斜影像，一遍飞完（PATTERN penta）；单相机（P1、M3E、FC6310R）在相同站点上飞五遍：先垂直拍摄，再将云台置于 -45 度，依次朝航线方向、+90、+180 和 +270 度拍摄（PATTERN single）。航线间距为垂直影像覆盖宽度 x（1 - 旁向重叠度），拍照间距为其覆盖长度 x（1 - 航向重叠度），OVERLAP F,S 以百分比给出（80,70；论文中的飞行用 85,85）；航线方向为 LINE_HEADING（留空：沿场地最长边），覆盖范围为场地外扩 BUFFER（留空：飞行高度 x tan 45 度）。飞行高度为该 GSD 下垂直相机离地面的距离，必要时抬高以越过安全飞行区（MARGIN、MIN_AGL），最高为 MAX_AGL。
+
+随后与“规划航线并导出任务”相同：分区、按航线顺序飞行的航线、安全审核和任务文件（DRONES、DRONE、TAKEOFF、FORMATS 等；SHOT_TIME 默认为 0：飞行中拍照）；并在与“规划优化视角”相同的评估点上（相同的 TH、DMAX、SEED 和间距）计算照片达到的等级，使两者可以对比。
+
+输出：分区、子分区、航线、航点、照片（VIEWS）、任务文件夹 MISSIONS、JSON 报告 REPORT（总体及按表面类型的等级、数量、分区、安全审核、网格）、PHOTO_COUNT、LEVEL_I_PERCENT、FACADE_LEVEL_I_PERCENT、FLIGHT_COUNT 和 FILE_COUNT。航线不安全或运行被取消时不写出任何内容。</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/baseline.py" line="88"/>
+        <source>Grid photos</source>
+        <translation>网格照片</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/baseline.py" line="91"/>
+        <source>Photos</source>
+        <translation>照片</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/baseline.py" line="92"/>
+        <source>Evaluation points at level I (%)</source>
+        <translation>I 级评估点（%）</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/baseline.py" line="93"/>
+        <source>Facade points at level I (%)</source>
+        <translation>I 级立面点（%）</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/baseline.py" line="97"/>
+        <source>Cancelled: no outputs were written.</source>
+        <translation>已取消：未写入任何输出。</translation>
+    </message>
+    <message>
+        <location filename="../processing/algorithms/baseline.py" line="124"/>
+        <source>{0} grid, {1}: {2} lines x {3} pass(es), {4} stations, {5} photos, {6} % of the evaluation points at level I.</source>
+        <translation>{0} 网格，{1}：{2} 条航线 x {3} 遍，{4} 个站点，{5} 张照片，{6} % 的评估点达到 I 级。</translation>
+    </message>
+</context>
+<context>
     <name>CompareAlgorithm</name>
     <message>
         <location filename="../processing/algorithms/compare.py" line="37"/>
@@ -306,52 +366,52 @@ DRONE（P4RTK、M300、M350、M3E、QUAD）与 CAMERA（P1、FC6310R、PSDK102S�
 <context>
     <name>FlightParameters</name>
     <message>
-        <location filename="../processing/flight_params.py" line="144"/>
+        <location filename="../processing/flight_params.py" line="145"/>
         <source>Zones</source>
         <translation>分区</translation>
     </message>
     <message>
-        <location filename="../processing/flight_params.py" line="145"/>
+        <location filename="../processing/flight_params.py" line="146"/>
         <source>Sub-zones</source>
         <translation>子分区</translation>
     </message>
     <message>
-        <location filename="../processing/flight_params.py" line="146"/>
+        <location filename="../processing/flight_params.py" line="147"/>
         <source>Flights</source>
         <translation>航线</translation>
     </message>
     <message>
-        <location filename="../processing/flight_params.py" line="147"/>
+        <location filename="../processing/flight_params.py" line="148"/>
         <source>Waypoints</source>
         <translation>航点</translation>
     </message>
     <message>
-        <location filename="../processing/flight_params.py" line="148"/>
+        <location filename="../processing/flight_params.py" line="149"/>
         <source>Optimised views</source>
         <translation>优化视角</translation>
     </message>
     <message>
-        <location filename="../processing/flight_params.py" line="157"/>
+        <location filename="../processing/flight_params.py" line="158"/>
         <source>Report</source>
         <translation>报告</translation>
     </message>
     <message>
-        <location filename="../processing/flight_params.py" line="157"/>
+        <location filename="../processing/flight_params.py" line="158"/>
         <source>JSON files (*.json)</source>
         <translation>JSON 文件 (*.json)</translation>
     </message>
     <message>
-        <location filename="../processing/flight_params.py" line="166"/>
+        <location filename="../processing/flight_params.py" line="167"/>
         <source>Number of flights</source>
         <translation>航线数量</translation>
     </message>
     <message>
-        <location filename="../processing/flight_params.py" line="284"/>
+        <location filename="../processing/flight_params.py" line="285"/>
         <source>{0} optimised views; {1} % of the evaluation points at level I.</source>
         <translation>{0} 个优化视角；{1} % 的评估点达到 I 级。</translation>
     </message>
     <message>
-        <location filename="../processing/flight_params.py" line="362"/>
+        <location filename="../processing/flight_params.py" line="363"/>
         <source>Zone {0}: {1} m2, {2} flights, {3} km, {4} min, {5} view and {6} interpolated images.</source>
         <translation>分区 {0}：{1} 平方米，{2} 条航线，{3} 公里，{4} 分钟，{5} 张视角影像和 {6} 张插值影像。</translation>
     </message>
@@ -418,7 +478,7 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
         <translation>任务文件数量</translation>
     </message>
     <message>
-        <location filename="../processing/mission_params.py" line="153"/>
+        <location filename="../processing/mission_params.py" line="157"/>
         <source>{0} mission files ({1}) for {2} flights in {3}.</source>
         <translation>已在 {3} 中为 {2} 条航线写入 {0} 个任务文件（{1}）。</translation>
     </message>
@@ -1363,6 +1423,16 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
         <source>Reference reconstructability threshold TH (empty: the first plan&apos;s)</source>
         <translation>参考可重建性阈值 TH（留空：取第一个方案的）</translation>
     </message>
+    <message>
+        <location filename="../core/baseline.py" line="581"/>
+        <source>Hover per photo (0: photos on the move, as grid apps fly).</source>
+        <translation>每张照片的悬停时间（0：飞行中拍照，与常见网格航测应用一样）。</translation>
+    </message>
+    <message>
+        <location filename="../core/baseline.py" line="582"/>
+        <source>Not used: a grid&apos;s photos are its stations, none in between.</source>
+        <translation>未使用：网格的照片就是其站点，站点之间不拍照。</translation>
+    </message>
 </context>
 <context>
     <name>OvpPlugin</name>
@@ -1435,7 +1505,7 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
         <translation>OVP Planner：优化视角摄影测量航线规划</translation>
     </message>
     <message>
-        <location filename="../processing/provider.py" line="55"/>
+        <location filename="../processing/provider.py" line="56"/>
         <source>OVP Planner algorithms are not available: missing or unusable Python package(s) in QGIS&apos;s Python: {0}. Install them (pip) and restart QGIS.</source>
         <translation>OVP Planner 算法不可用：QGIS 的 Python 中缺少或无法使用以下 Python 包：{0}。请用 pip 安装后重启 QGIS。</translation>
     </message>

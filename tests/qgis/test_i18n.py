@@ -71,7 +71,7 @@ def test_ts_is_complete():
         "SiteParameters", "RoughModelAlgorithm",
         "PlanViewsAlgorithm", "PlanFlightsAlgorithm", "FlightParameters", "MissionParameters",
         "ZonesAlgorithm", "TrajectoriesAlgorithm", "ExportMissionsAlgorithm", "FullPipelineAlgorithm",
-        "EvaluateAlgorithm", "CompareAlgorithm",
+        "EvaluateAlgorithm", "CompareAlgorithm", "BaselineAlgorithm",
     }
     for (ctx, src), tr in msgs.items():
         assert tr is not None and (tr.text or "").strip(), f"{ctx}: {src!r} has no translation"

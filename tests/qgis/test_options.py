@@ -18,6 +18,7 @@ from qgis.PyQt.QtCore import QCoreApplication
 
 
 def _algorithms() -> dict:
+    from ovp_planner.processing.algorithms.baseline import BaselineAlgorithm
     from ovp_planner.processing.algorithms.evaluate import EvaluateAlgorithm
     from ovp_planner.processing.algorithms.fullpipeline import FullPipelineAlgorithm
     from ovp_planner.processing.algorithms.planflights import PlanFlightsAlgorithm
@@ -25,7 +26,7 @@ def _algorithms() -> dict:
     from ovp_planner.processing.algorithms.roughmodel import RoughModelAlgorithm
 
     classes = {"roughmodel": RoughModelAlgorithm, "planviews": PlanViewsAlgorithm, "planflights": PlanFlightsAlgorithm,
-               "fullpipeline": FullPipelineAlgorithm, "evaluate": EvaluateAlgorithm}
+               "fullpipeline": FullPipelineAlgorithm, "evaluate": EvaluateAlgorithm, "baseline": BaselineAlgorithm}
     out = {}
     for name, cls in classes.items():
         alg = cls()
@@ -40,12 +41,14 @@ def _advanced(d) -> bool:
 
 @pytest.mark.parametrize("alg_name", sorted(reg.ALGORITHM_GROUPS))
 def test_every_option_of_a_group_is_a_parameter_as_declared(qgis_processing, alg_name):
+    from ovp_planner.core.baseline import baseline_flights
     from ovp_planner.processing.options import help_text
 
     alg = _algorithms()[alg_name]
     assert alg.name() == alg_name
     for group in reg.ALGORITHM_GROUPS[alg_name]:
-        for opt in reg.group(group):
+        # ovp:baseline declares the flight options as ovp baseline does: a grid flies on the move
+        for opt in baseline_flights() if (alg_name, group) == ("baseline", "flights") else reg.group(group):
             if not opt.param:
                 assert opt.name in reg.CLI_ONLY, f"{opt.name} has no parameter and is not listed as CLI-only"
                 continue
@@ -85,7 +88,7 @@ def test_the_missing_parameters_are_there(qgis_processing):
 
 def test_every_option_is_reachable_from_processing():
     """Every option with a parameter name is declared by some algorithm; the rest are CLI-only
-    with a reason (ovp baseline has no algorithm)."""
+    with a reason (a layer name, an exit status: nothing of the planning)."""
     declared = set()
     for alg in _algorithms().values():
         declared |= {d.name() for d in alg.parameterDefinitions()}
@@ -99,6 +102,7 @@ def test_every_option_is_reachable_from_processing():
     for opts in reg.GROUPS.values():
         for opt in opts:
             if opt.name in reg.CLI_ONLY:
+                assert not opt.param, f"{opt.name} is CLI-only but has a parameter name"
                 continue
             for name in opt.parts or (opt.param,):
                 assert name in declared, f"{opt.name} ({name}) is declared by no algorithm"
@@ -122,7 +126,7 @@ def test_same_bad_value_names_the_flag_and_the_parameter(plugin, site, capsys, t
 # ---- qgis_process help: every parameter with its unit and default ------------------------
 
 ALGORITHMS = ("roughmodel", "planviews", "planflights", "zones", "trajectories", "exportmissions", "fullpipeline",
-              "evaluate", "compare")
+              "evaluate", "compare", "baseline")
 
 
 def _help_blocks(text: str) -> dict[str, str]:
@@ -146,13 +150,15 @@ def test_qgis_process_help_documents_unit_and_default(qp):  # noqa: F811 (the fi
     params = {p: o for g in groups for o in reg.group(g) if o.param for p in (o.parts or (o.param,))}
     seen = set()
     compare = {o.param: o for o in reg.group("compare")}
+    # ovp:baseline's own variants (OVERLAP in percent, its CAMERA, GSD, MAX_AGL), the rest as above
+    baseline = {**params, **{o.param: o for g in ("baseline", "baseline_evaluation") for o in reg.group(g)}}
     for name in ALGORITHMS:
         res = qp("help", f"ovp:{name}")
         assert res.returncode == 0, res.stderr
         blocks = _help_blocks(res.stdout)
         assert blocks, res.stdout
         for param, block in blocks.items():
-            opt = (compare if name == "compare" else params).get(param)
+            opt = {"compare": compare, "baseline": baseline}.get(name, params).get(param)
             if opt is None:
                 continue
             seen.add(param)
@@ -162,4 +168,4 @@ def test_qgis_process_help_documents_unit_and_default(qp):  # noqa: F811 (the fi
                 assert "Default: " in block, (name, param, block)
             assert "--" not in block.split("Argument type")[0], (name, param, block)
     # every parameter of the registry's Processing groups was documented somewhere
-    assert set(params) <= seen, set(params) - seen
+    assert set(baseline) <= seen, set(baseline) - seen

@@ -15,7 +15,7 @@ except ImportError:
 
 pytestmark = pytest.mark.qgis
 
-ALGORITHMS = ["ovp:compare", "ovp:evaluate", "ovp:exportmissions", "ovp:fullpipeline", "ovp:ovp_pipeline",
+ALGORITHMS = ["ovp:baseline", "ovp:compare", "ovp:evaluate", "ovp:exportmissions", "ovp:fullpipeline", "ovp:ovp_pipeline",
               "ovp:planflights", "ovp:planviews", "ovp:roughmodel", "ovp:trajectories", "ovp:zones"]
 
 
