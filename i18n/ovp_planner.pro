@@ -8,6 +8,7 @@ SOURCES = ../ovp_plugin/plugin.py \
           ../core/options.py \
           ../core/baseline.py \
           ../processing/site_params.py \
+          ../processing/score_outputs.py \
           ../processing/view_params.py \
           ../processing/flight_params.py \
           ../processing/mission_params.py \

@@ -203,17 +203,17 @@ OUTPUT：存放 report.html 及其图件的文件夹（已存在时将被替换�
 <context>
     <name>EvaluateAlgorithm</name>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="60"/>
+        <location filename="../processing/algorithms/evaluate.py" line="58"/>
         <source>Evaluate missions or views</source>
         <translation>评估任务或视点</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="63"/>
+        <location filename="../processing/algorithms/evaluate.py" line="61"/>
         <source>Evaluation</source>
         <translation>评估</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="73"/>
+        <location filename="../processing/algorithms/evaluate.py" line="71"/>
         <source>Scores the photos of any mission, ours or another tool&apos;s, against the site&apos;s rough model, and checks the mission&apos;s safety before it is flown.
 
 Poses: a MISSION file (DJI WPML .kmz, also with waylines.wpml only; QGroundControl .plan, including survey items; QGC WPL 110 .waypoints; KML), a MISSION_FOLDER (such as the missions folder Export missions wrote: each flight read once), or a POSES layer of views (PointZ with heading_deg and pitch_deg, as Plan optimised views writes). Photos come from each format&apos;s own rules: gimbal pitch and heading as the format applies them, single photos and interval captures along the legs. The camera is the mission&apos;s DJI payload where the file names one, else CAMERA; a five-lens camera (PSDK102S, IXM-RS150F) takes five images per photo, nadir and four 45 degree obliques.
@@ -230,87 +230,87 @@ Outputs: Evaluation points (h, level I-VI, surface), Holes (groups of points bel
 输出：评估点（h、等级 I-VI、表面类型）、覆盖漏洞（低于 I 级的点群：屋顶和地面为多边形，立面为沿轮廓边的条带，并带高度）、照片、航线（任务的路径）以及 JSON 报告 REPORT（总体及按屋顶、立面、地面和高出地面物体分类的等级表、照片数、路径长度、飞行时间、安全审核）。审核以 0.5 m 间隔对每条航段采样并与障碍物模型比较，检查起飞点高度与场地地面的差（HOME_TOLERANCE）、起飞点是否在空旷地面上以及航点是否在数据范围内；不安全的任务会被报告（AUDIT_OK 为 false，每个问题一条警告），而不会被拒绝。远离场地的任务、未知文件、格式错误或不安全的 XML（拒绝 DTD 和实体）或超过 100 MB 的 KMZ 会报错停止，且不写出任何内容。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="102"/>
+        <location filename="../processing/algorithms/evaluate.py" line="100"/>
         <source>Mission file</source>
         <translation>任务文件</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="102"/>
+        <location filename="../processing/algorithms/evaluate.py" line="100"/>
         <source>Mission files (*.kmz *.kml *.plan *.waypoints *.txt)</source>
         <translation>任务文件 (*.kmz *.kml *.plan *.waypoints *.txt)</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="105"/>
+        <location filename="../processing/algorithms/evaluate.py" line="103"/>
         <source>Folder of mission files</source>
         <translation>任务文件所在文件夹</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="107"/>
+        <location filename="../processing/algorithms/evaluate.py" line="105"/>
         <source>Views layer (instead of missions)</source>
         <translation>视点图层（代替任务）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="115"/>
+        <location filename="../processing/algorithms/evaluate.py" line="113"/>
         <source>Evaluation points</source>
         <translation>评估点</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="115"/>
+        <location filename="../processing/algorithms/evaluate.py" line="113"/>
         <source>Coverage holes</source>
         <translation>覆盖漏洞</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="126"/>
+        <location filename="../processing/algorithms/evaluate.py" line="124"/>
         <source>Photos</source>
         <translation>照片</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="115"/>
+        <location filename="../processing/algorithms/evaluate.py" line="113"/>
         <source>Flights</source>
         <translation>航线</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="123"/>
+        <location filename="../processing/algorithms/evaluate.py" line="121"/>
         <source>Report</source>
         <translation>报告</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="123"/>
+        <location filename="../processing/algorithms/evaluate.py" line="121"/>
         <source>JSON files (*.json)</source>
         <translation>JSON 文件 (*.json)</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="127"/>
+        <location filename="../processing/algorithms/evaluate.py" line="125"/>
         <source>Evaluation points at level I (%)</source>
         <translation>I 级评估点（%）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="128"/>
+        <location filename="../processing/algorithms/evaluate.py" line="126"/>
         <source>Facade points at level I (%)</source>
         <translation>I 级立面点（%）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="129"/>
+        <location filename="../processing/algorithms/evaluate.py" line="127"/>
         <source>Safety audit passed</source>
         <translation>安全审核通过</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="133"/>
+        <location filename="../processing/algorithms/evaluate.py" line="131"/>
         <source>Cancelled: no outputs were written.</source>
         <translation>已取消：未写出任何输出。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="161"/>
+        <location filename="../processing/algorithms/evaluate.py" line="158"/>
         <source>The missions&apos; DJI payload is {0}; CAMERA is not used.</source>
         <translation>任务的 DJI 负载为 {0}；不使用 CAMERA。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="187"/>
+        <location filename="../processing/score_outputs.py" line="26"/>
         <source>{0} photos ({1}) on {2} evaluation points (level I: h &gt;= {3}):</source>
         <translation>{0} 张照片（{1}），{2} 个评估点（I 级：h &gt;= {3}）：</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/evaluate.py" line="196"/>
+        <location filename="../processing/score_outputs.py" line="34"/>
         <source>Unsafe: {0}</source>
         <translation>不安全：{0}</translation>
     </message>

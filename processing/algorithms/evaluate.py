@@ -19,10 +19,8 @@ from ..compat import (
     FILE_BEHAVIOR_FILE,
     FILE_BEHAVIOR_FOLDER,
     SOURCE_VECTOR_POINT,
-    WKB_LINESTRINGZ,
-    WKB_MULTIPOLYGON,
-    WKB_POINTZ,
 )
+from ..score_outputs import log_evaluation, write_evaluation
 from ..site_params import SiteParameterNames, SiteParameters, site_report
 from ..view_params import ViewParameterNames, ViewParameters
 from .base import OvpAlgorithm
@@ -135,7 +133,6 @@ class EvaluateAlgorithm(SiteParameterNames, ViewParameterNames, OvpAlgorithm):
     def _run(self, parameters, context, feedback):
         import dataclasses
 
-        from ...core.evaluate import format_level_table
         from ...core.missions.export import site_vertical_datum
         from ...core.missions.geoid import optional_geoid
         from ...core.score import (
@@ -183,40 +180,9 @@ class EvaluateAlgorithm(SiteParameterNames, ViewParameterNames, OvpAlgorithm):
                              options=ScoreOptions(home_tolerance_m=tolerance), progress=prog.sub(0.1, 0.98))
         if feedback.isCanceled():
             raise Cancelled()
-        r = result.report
-        feedback.pushInfo(self.tr("{0} photos ({1}) on {2} evaluation points (level I: h >= {3}):").format(
-            r["counts"]["views"], camera.name, r["counts"]["evaluation_points"], f"{options.t_h:g}"))
-        feedback.pushConsoleInfo(format_level_table({**r["levels"], "by_group": r["levels_by_surface"]}))
-        audit = r["audit"]
-        if "samples" in audit:
-            from ...core.audit import audit_line
-
-            feedback.pushInfo(audit_line(audit))
-        for reason in audit.get("reasons", []):
-            feedback.pushWarning(self.tr("Unsafe: {0}").format(reason))
-        feedback.setProgress(100)
+        report = {**result.report, "camera_from": camera_from, "site": site_report(site),
+                  "sources": {"missions": [m.stats.get("source") for m in missions] if missions else None,
+                              "vertical_datum": datum, "geoid": getattr(geoid, "path", None)}}
+        log_evaluation(feedback, report, camera.name, options.t_h)
         # Nothing is written before this point, so a failed or cancelled run leaves no outputs.
-        results = {}
-        for param, name, wkb in ((self.EVALUATION_POINTS, "evaluation_points", WKB_POINTZ),
-                                 (self.HOLES, "holes", WKB_MULTIPOLYGON),
-                                 (self.PHOTOS, "views", WKB_POINTZ),
-                                 (self.FLIGHTS, "flights", WKB_LINESTRINGZ)):
-            layer = result.layers.get(name)
-            if layer is None:
-                continue
-            dest = qgis_io.write_layer(self, parameters, param, context, layer,
-                                       geometry_type=wkb, optional=True)
-            if dest is not None:
-                results[param] = dest
-        report_path = self.parameterAsFileOutput(parameters, self.REPORT, context)
-        if report_path:
-            report = {**r, "camera_from": camera_from, "site": site_report(site),
-                      "sources": {"missions": [m.stats.get("source") for m in missions] if missions else None,
-                                  "vertical_datum": datum, "geoid": getattr(geoid, "path", None)}}
-            results[self.REPORT] = qgis_io.write_json(report_path, report, self.REPORT)
-        results[self.PHOTO_COUNT] = int(r["counts"]["views"])
-        results[self.LEVEL_I_PERCENT] = float(r["levels"]["I"]["percent"])
-        facade = r["levels_by_surface"].get("facade")
-        results[self.FACADE_LEVEL_I_PERCENT] = float(facade["I"]["percent"]) if facade else 0.0
-        results[self.AUDIT_OK] = bool(audit["ok"])
-        return results
+        return write_evaluation(self, parameters, context, result.layers, report)
