@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 from ovp_planner.core.camera import Camera, camera_preset
-from ovp_planner.core.errors import InputError
+from ovp_planner.core.errors import InputError, option_flag
 from ovp_planner.core.optimize import optimize_views
 from ovp_planner.core.planviews import ViewPlanOptions, plan_views
 from ovp_planner.core.reconstructability import ReconParams, point_h, removal_loss
@@ -225,12 +225,16 @@ def test_optimizer_on_a_hand_made_case():
         ({"overlap": 1.2}, "overlap must be in \\(0, 1\\)"),
         ({"overlap": 0.0}, "overlap must be in \\(0, 1\\)"),
         ({"distance": 2.0}, "inside the safe-flying zone"),
-        ({"distance": 25.0, "max_memory_gb": 1e-6}, "--memory-budget 1e-06 GB is too small"),
+        ({"distance": 25.0, "max_memory_gb": 1e-6}, "memory_budget 1e-06 GB is too small"),
     ],
 )
 def test_bad_plan_inputs(site, kwargs, match):
-    with pytest.raises(InputError, match=match):
+    with pytest.raises(InputError, match=match) as err:
         plan_views(site, ViewPlanOptions(camera=camera_preset("P1"), **{"distance": 25.0, **kwargs}))
+    if "max_memory_gb" in kwargs:
+        # the option by name, rendered by each front-end as its own (--memory-budget, MEMORY_BUDGET)
+        assert err.value.param == "memory_budget"
+        assert "give a larger --memory-budget" in err.value.render(option_flag)
 
 
 def test_zero_focal_length():
