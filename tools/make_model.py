@@ -166,11 +166,10 @@ def main(argv: list[str]) -> int:
     app = QgsApplication([], False)
     app.initQgis()
     try:
-        # QGIS's own Processing plugin (not ours: the repo root is never on sys.path)
-        sys.path.append(os.path.join(QgsApplication.pkgDataPath(), "python", "plugins"))
-        from processing.core.Processing import Processing
+        # QGIS's native algorithms without its Processing plugin: no sys.path change needed
+        from qgis.analysis import QgsNativeAlgorithms
 
-        Processing.initialize()
+        QgsApplication.processingRegistry().addProvider(QgsNativeAlgorithms())
         import ovp_planner
 
         plugin = ovp_planner.classFactory(None)
