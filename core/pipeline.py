@@ -88,7 +88,8 @@ def plan_site(site, view_options, flight_options=None, progress=None,
     with Engine(engine_options or EngineOptions()) as engine:
         t = time.perf_counter()
         plan = plan_views(site, view_options, prog.sub(0.0, 0.9 if flight_options is not None else 1.0),
-                          zoning=zoning, engine=engine)
+                          zoning=zoning, engine=engine,
+                          takeoffs=flight_options.takeoffs if flight_options is not None else None)
         timings["plan_views"] = round(time.perf_counter() - t, 3)
         if flight_options is None:
             return SitePlan(plan, None, timings)

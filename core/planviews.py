@@ -459,7 +459,8 @@ def evaluate_parts(engine, shared: UnitShared, views: Views, sets: list[SurfaceP
     return out
 
 
-def plan_views(site: Site, options: ViewPlanOptions, progress=None, zoning=None, engine=None) -> ViewPlan:
+def plan_views(site: Site, options: ViewPlanOptions, progress=None, zoning=None, engine=None,
+               takeoffs=None) -> ViewPlan:
     """Optimised views for a site; see :class:`ViewPlanOptions`.
 
     ``zoning(initial_views) -> (plan polygons, candidate views, counts)`` (optional) gives the
@@ -467,6 +468,11 @@ def plan_views(site: Site, options: ViewPlanOptions, progress=None, zoning=None,
     (e.g. moved into their zones); without it the site is one zone.  Each zone is
     split further when its visibility would exceed its share of the memory budget.  ``engine``
     (:class:`~.parallel.Engine`) runs the parts; default in-process.
+
+    Reachability is settled before the optimisation: an initial view that no route from its
+    zone's take-off area reaches inside the area the data covers (across water or a channel,
+    :func:`~.trajectory.reach_mask`; ``takeoffs``: the user's take-off points, local plan) is
+    dropped and counted as ``unreachable`` with the other invalid initial views.
     """
     from .parallel import RAM_SHARE, Engine, EngineOptions, peak_rss_mb, total_ram_gb
 
@@ -490,6 +496,7 @@ def plan_views(site: Site, options: ViewPlanOptions, progress=None, zoning=None,
             prep.init = init
         else:
             zones = [site.model.extent]
+        init = prep.init = _reachable(site, init, zones, takeoffs)
         timings["zoning"] = time.perf_counter() - t
         engine.ensure(prep.est_pairs)
         budget = float(opts.max_memory_gb) if opts.max_memory_gb is not None else RAM_SHARE * total_ram_gb()
@@ -580,6 +587,27 @@ def plan_views(site: Site, options: ViewPlanOptions, progress=None, zoning=None,
     return ViewPlan(d, disk, params, mp, init, final, cp, ep, res, h_model, h_eval, report, polys)
 
 
+
+
+def _reachable(site: Site, init: Views, zones: list, takeoffs) -> Views:
+    """``init`` less the views no flight from their zone's take-off area reaches, counted as
+    ``unreachable`` in its stats; an error when none is left."""
+    from .trajectory import reach_mask
+
+    xy = init.position[:, :2]
+    keep = reach_mask(site.zone, xy, owners(xy, zones), takeoffs)
+    stats = {**init.stats, "unreachable": int((~keep).sum())}
+    if not keep.any():
+        raise InputError(
+            f"none of the {len(init)} initial views can be reached from a take-off point: a gap in the data (water, "
+            "a channel) cuts every view off from its zone's take-off area; give a {takeoff} on the views' side",
+            param="takeoff")
+    if keep.all():
+        init.stats = stats
+        return init
+    out = init.subset(np.flatnonzero(keep))
+    out.stats = stats
+    return out
 
 
 def reevaluate(site: Site, plan: ViewPlan, views: Views, camera: Camera, engine=None) -> ViewPlan:

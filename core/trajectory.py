@@ -48,6 +48,9 @@ __all__ = [
     "validate_takeoff",
     "flyable_area",
     "respace",
+    "same_part",
+    "home_part",
+    "reach_mask",
 ]
 
 TAKEOFF, CLIMB, TRANSIT, DETOUR, VIEW, RETURN, LAND = "takeoff", "climb", "transit", "detour", "view", "return", "land"
@@ -154,6 +157,21 @@ class FlightArea:
         shapely.prepare(self._cover)
         self._nodes: np.ndarray | None = None
         self._graph: np.ndarray | None = None
+        self._fine: FlightArea | None = None
+        parts = shapely.get_parts(polygon)
+        self._parts = shapely.STRtree(shapely.buffer(parts, 1e-7, join_style="mitre"))
+        self.n_parts = len(parts)
+
+    def part_of(self, points) -> np.ndarray:
+        """``(n,) int``: the part of the area (``shapely.get_parts`` order) each plan point of
+        ``points (n, 2+)`` lies in, -1 outside.  Two points of one part are joined by a route
+        inside the area (:meth:`route`); points of two parts are not."""
+        p = np.atleast_2d(np.asarray(points, dtype=float))
+        out = np.full(len(p), -1, dtype=np.int64)
+        if len(p):
+            i, k = self._parts.query(shapely.points(p[:, :2]), predicate="intersects")
+            out[i] = k
+        return out
 
     def segments_inside(self, a, b) -> np.ndarray:
         """``(n,) bool``: which plan segments ``a -> b`` (``(n, 2+)`` each) stay inside."""
@@ -167,7 +185,7 @@ class FlightArea:
         inner = self.polygon.buffer(-self.inset, join_style="mitre")
         # arcs of buffered borders hold many reflex corners decimetres apart; a route along one
         # would be a string of waypoints too close for DJI: simplify inward first
-        simple = simplify_inward(inner, self.simplify)
+        simple = simplify_inward(inner, self.simplify) if self.simplify > 0 else inner
         if not simple.is_empty:
             inner = simple
         nodes = []
@@ -204,7 +222,7 @@ class FlightArea:
             self._build()
         nodes, n = self._nodes, len(self._nodes)
         if n == 0:
-            return None
+            return self._exact_route(a, b)
         g = np.zeros((n + 2, n + 2))
         g[:n, :n] = self._graph
         for k, end in ((n, a), (n + 1, b)):
@@ -215,13 +233,23 @@ class FlightArea:
             g[:n, k][ok] = d
         dist, pred = dijkstra(g, directed=False, indices=n, return_predecessors=True)
         if not np.isfinite(dist[n + 1]):
-            return None
+            return self._exact_route(a, b)
         out = []
         k = pred[n + 1]
         while k != n and k >= 0:
             out.append(nodes[k])
             k = pred[k]
         return np.array(out[::-1]).reshape(-1, 2)
+
+
+    def _exact_route(self, a: np.ndarray, b: np.ndarray) -> np.ndarray | None:
+        # the simplified outline can close a neck narrower than its tolerance: where both ends
+        # lie in one part, route again on the exact outline (more corners, slower)
+        if self.simplify > 0 and (pa := self.part_of(a)[0]) >= 0 and pa == self.part_of(b)[0]:
+            if self._fine is None:
+                self._fine = FlightArea(self.polygon, self.inset, 0.0)
+            return self._fine.route(a, b)
+        return None
 
 
 def _plan_segments(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -254,6 +282,64 @@ def flyable_area(zone: SafeZone) -> FlightArea | None:
         cached = FlightArea(zone.flyable)
         zone._flyable_area = cached
     return cached
+
+
+def same_part(zone: SafeZone, origin, points) -> np.ndarray:
+    """``(n,) bool``: which plan ``points (n, 2+)`` lie in the part of the flyable area that holds
+    ``origin`` (a take-off point): those a route inside the area the data covers joins to it.
+    All of them without a flyable area, or where ``origin`` or a point lies outside it (the
+    zone's own checks report those)."""
+    p = np.atleast_2d(np.asarray(points, dtype=float))
+    fly = flyable_area(zone)
+    if fly is None or fly.n_parts < 2 or not len(p):
+        return np.ones(len(p), dtype=bool)
+    home = fly.part_of(np.asarray(origin, dtype=float)[None])[0]
+    part = fly.part_of(p)
+    return (home < 0) | (part < 0) | (part == home)
+
+
+def reach_mask(zone: SafeZone, xy: np.ndarray, owner: np.ndarray, takeoffs=None) -> np.ndarray:
+    """``(n,) bool``: which views (plan ``xy (n, 2)``, in zones ``owner (n,) int``) a flight from
+    their zone's take-off area can reach through the area the data covers.
+
+    Where a gap in the data (water, a channel, a hole) splits the flyable area into parts, a
+    zone's flights take off in one part: the part of its take-off point (``takeoffs``: local
+    plan ``(2,)`` points, one for all zones or one per zone), else the part that holds most of
+    its views (:func:`home_part`).  The views in its other parts are unreachable.
+    """
+    xy = np.atleast_2d(np.asarray(xy, dtype=float))
+    ok = np.ones(len(xy), dtype=bool)
+    fly = flyable_area(zone)
+    if fly is None or fly.n_parts < 2 or not len(xy):
+        return ok
+    part = fly.part_of(xy)
+    owner = np.asarray(owner, dtype=np.int64)
+    for z in np.unique(owner):
+        m = owner == z
+        if takeoffs:
+            t = np.asarray(takeoffs[0] if len(takeoffs) == 1 else takeoffs[min(int(z), len(takeoffs) - 1)], dtype=float)
+            home = fly.part_of(t[None, :2])[0]
+            if home < 0:
+                continue  # outside the data: validate_takeoff says so
+        else:
+            p = part[m & (part >= 0)]
+            if not len(p):
+                continue
+            home = int(np.bincount(p, minlength=fly.n_parts).argmax())
+        ok[m] = (part[m] < 0) | (part[m] == home)
+    return ok
+
+
+def home_part(zone: SafeZone, points):
+    """The part of the flyable area (a polygon) that holds most of the plan ``points (n, 2+)``,
+    or the whole flyable area (None without one): where a flight over them takes off."""
+    fly = flyable_area(zone)
+    if fly is None or fly.n_parts < 2:
+        return None if fly is None else fly.polygon
+    part = fly.part_of(points)
+    part = part[part >= 0]
+    k = int(np.bincount(part, minlength=fly.n_parts).argmax()) if len(part) else 0
+    return shapely.get_parts(fly.polygon)[k]
 
 
 def safe_height_over(zone: SafeZone, a, b) -> float:
@@ -387,7 +473,13 @@ def connect(zone: SafeZone, a, b, clearance: float = 2.0, area: FlightArea | Non
     if zone.segments_clear(ea[None], eb[None])[0] and (area is None or area.segments_inside(ea, eb)[0]):
         mid = np.zeros((0, 3))
     else:
-        mid = _over(zone, ea, eb, _plan_route(area, ea, eb), clearance)
+        corners = _plan_route(zone, area, ea, eb)
+        if corners is None:
+            raise RouteError(
+                f"no route from ({a[0]:.1f}, {a[1]:.1f}, {a[2]:.1f}) to ({b[0]:.1f}, {b[1]:.1f}, {b[2]:.1f}) (local m) "
+                "inside the area the data covers: they lie on two sides of a gap in the data (water, a channel); "
+                "give a take-off point on the views' side or a {flight_area}", param="flight_area")
+        mid = _over(zone, ea, eb, corners, clearance)
     pts = np.vstack([out_a, mid, out_b[::-1]])
     path = np.vstack([a[None], pts, b[None]])
     if not zone.segments_clear(path[:-1], path[1:]).all():
@@ -412,14 +504,22 @@ def interpolated_images(length_m, speed: float, interval_s: float):
     return np.floor(np.asarray(length_m, dtype=float) / step + 1e-9).astype(np.int64)
 
 
-def _plan_route(area: FlightArea | None, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Plan corners ``(k, 2)`` between ``a`` and ``b`` inside ``area`` (none without an area, or
-    when no route exists: the straight leg is then the best there is, and the caller's check of
-    the finished paths reports it)."""
-    if area is None:
+def _plan_route(zone: SafeZone, area: FlightArea | None, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Plan corners ``(k, 2)`` between ``a`` and ``b``: the shortest route inside ``area``, else
+    (the ends lie in two parts of it: a channel, a hole cuts the zone's area) inside the whole
+    flyable area, whose paths the check against the zones' areas then reports.  None where no
+    route exists even there: the ends are in two parts of the flyable area, which the view
+    planner and :func:`build_flights` keep out of one flight (:meth:`FlightArea.part_of`)."""
+    fly = flyable_area(zone)
+    for where in (area, fly) if area is not fly else (area,):
+        if where is None:
+            continue
+        r = where.route(a, b)
+        if r is not None:
+            return r
+    if area is None and fly is None:
         return np.zeros((0, 2))
-    r = area.route(a, b)
-    return np.zeros((0, 2)) if r is None else r
+    return None
 
 
 def _lift(zone: SafeZone, xy: np.ndarray, z: np.ndarray, clearance: float) -> np.ndarray:
@@ -445,8 +545,8 @@ def _chain(zone: SafeZone, pts: np.ndarray, clearance: float, area: FlightArea |
 
 def _leg(zone: SafeZone, a: np.ndarray, b: np.ndarray, clearance: float, area: FlightArea | None) -> np.ndarray:
     """Waypoints strictly between two views: through the area's interior, then clear of the zone."""
-    corners = _plan_route(area, a, b)
-    if not len(corners):
+    corners = _plan_route(zone, area, a, b)
+    if corners is None or not len(corners):
         return connect(zone, a, b, clearance, area)[0]
     xy = np.vstack([a[None, :2], corners, b[None, :2]])
     s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(xy, axis=0).T))])
@@ -458,7 +558,12 @@ def _out_and_back(zone: SafeZone, takeoff: np.ndarray, view: np.ndarray, opts: F
                   area: FlightArea | None = None):
     """Waypoints and kinds from the take-off point to a view (or back), ground to ground."""
     a, b = (view, takeoff) if back else (takeoff, view)
-    corners = _plan_route(area, a, b)
+    corners = _plan_route(zone, area, a, b)
+    if corners is None:
+        raise RouteError(
+            f"no route between the take-off point and the view at ({view[0]:.1f}, {view[1]:.1f}, {view[2]:.1f}) "
+            "(local m) inside the area the data covers: they lie on two sides of a gap in the data (water, a "
+            "channel); give a take-off point on the views' side or a {flight_area}", param="flight_area")
     xy = np.vstack([a[None, :2], corners, b[None, :2]])
     over = max(safe_height_over(zone, xy[k], xy[k + 1]) for k in range(len(xy) - 1))
     z = max(over + opts.clearance, takeoff[2] + zone.min_agl)
@@ -525,6 +630,9 @@ def build_flights(
     # reported by the route to it)
     view_pos = np.asarray(view_pos, dtype=float)
     lost = ~reachable(zone, view_pos[order], area) & ~zone.contains(view_pos[order])
+    # ... and so is a view across a gap in the data from the take-off point (another part of the
+    # flyable area: no route joins them inside the area the data covers)
+    lost |= ~same_part(zone, takeoff, view_pos[order])
     if lost.any():
         if skipped is not None:
             skipped.extend(int(v) for v in order[lost])
