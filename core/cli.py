@@ -163,7 +163,8 @@ def _read_takeoffs(text: str, frame) -> list:
             pts = [shapely.geometry.shape(f.geometry) for f in src if f.geometry is not None]
     except fiona.errors.FionaError as exc:
         raise InputError(f"take-off layer {text!r} cannot be read ({exc})", param="takeoff") from None
-    pts = [p for p in pts if p.geom_type == "Point"]
+    # a MultiPoint's points count one each, as in Processing
+    pts = [p for g in pts for p in shapely.get_parts(g) if p.geom_type == "Point" and not p.is_empty]
     if not pts:
         raise InputError(f"take-off layer {text!r} has no points", param="takeoff")
     return [frame.from_crs(crs, [p.x], [p.y])[0, :2] for p in pts]

@@ -316,6 +316,11 @@ def build_obstacles(model, opts: SiteOptions, dsm=None, flight_area=None, view_d
         fa = polygons_only(shapely.make_valid(flight_area))
         if fa.is_empty or fa.area <= 0:
             raise InputError("{flight_area} has no polygon with area; give a polygon layer", param="flight_area")
+        if not fa.intersection(extent).area > 0:
+            gap = float(fa.distance(extent))
+            where = f"lies {gap:.0f} m from" if gap >= 0.5 else "only touches"
+            raise InputError(f"{{flight_area}} does not cover the site: it {where} the area the site's data covers; "
+                             "give a flight area over the site", param="flight_area")
         flyable = fa
         unknown = polygons_only(fa.difference(extent.buffer(-margin * _ARC - 0.01)), min_area=1.0)
         stats["flight_area_m2"] = round(float(fa.area), 1)

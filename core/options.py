@@ -26,7 +26,7 @@ from .errors import InputError, option_flag
 __all__ = [
     "Option", "OPTIONS", "GROUPS", "GROUP_TITLES", "COMMAND_GROUPS", "ALGORITHM_GROUPS", "CLI_ONLY",
     "PROCESSING_ONLY", "INTERNAL_FIELDS", "QT_TRANSLATE_NOOP", "TR_CONTEXT", "coerce", "check_rules",
-    "group", "option", "render", "cli_help", "add_arguments", "parameter_name",
+    "check_takeoff_count", "group", "option", "render", "cli_help", "add_arguments", "parameter_name",
 ]
 
 #: the translation context of every option label and help text
@@ -695,6 +695,23 @@ def check_rules(given: Mapping[str, object], skip: Iterable[str] = ()) -> None:
         if rule.kind == "needs" and has(a) and not has(b):
             metavar = OPTIONS[b].metavar
             raise InputError(f"{{{a}}} needs {{{b}}}" + (f" {metavar}" if metavar else ""), param=a)
+
+
+def check_takeoff_count(n_takeoffs: int, n_drones: int, n_user_zones: int | None = None) -> None:
+    """The take-off rule: one point for all zones, or one per zone (``{drones}`` zones, or the
+    polygons of ``{zones}`` when the user drew them).
+
+    The count is known once the take-off layer is read; :class:`~.plan.FlightPlanOptions`
+    checks it when it is made, which both front-ends do before planning or writing anything.
+    """
+    n_zones = n_drones if n_user_zones is None else n_user_zones
+    if n_zones < 1 or n_takeoffs in (1, n_zones):
+        return  # no zones: the zones' own check says so
+    which = f"{{drones}} {n_zones}" if n_user_zones is None else "the polygons of {zones}"
+    raise InputError(
+        f"{{takeoff}}: {n_takeoffs} points for {n_zones} zones ({which}); give one point for all zones "
+        "or one per zone", param="takeoff"
+    )
 
 
 # ---------------------------------------------------------------------------------------------

@@ -34,6 +34,7 @@ from .cluster import ClusterOptions, cluster_views
 from .drones import Drone
 from .errors import InputError
 from .grid import polygons_only
+from .options import check_takeoff_count
 from .progress import as_progress
 from .site import Site
 from .tour import plan_tour
@@ -44,6 +45,7 @@ from .trajectory import (
     build_flights,
     choose_takeoff,
     flyable_area,
+    home_part,
     validate_takeoff,
 )
 from .viewpoints import Views
@@ -68,11 +70,18 @@ class FlightPlanOptions:
     separate: bool = True
     #: farthest plan move (m) of a view off a zone border; None = 1.5 x margin (a view on a
     #: border needs margin, one in the corner of two borders up to 1.41 x margin); a view that
-    #: no zone's area takes within it gets a second search of its own zone's within twice that
+    #: no zone's area takes within it gets a second search within twice that (its own zone's
+    #: area first, then the nearest other zone's)
     max_view_shift: float | None = None
     #: fly each sub-zone's views in the order given (a lawn-mower grid's lines, ``ovp
     #: baseline``) instead of clusters and tours
     keep_order: bool = False
+
+    def __post_init__(self) -> None:
+        # checked here, where both front-ends make the options (before planning or writing)
+        if self.takeoffs is not None:
+            check_takeoff_count(len(self.takeoffs), self.n_drones,
+                                None if self.user_zones is None else len(self.user_zones))
 
 
 @dataclass
@@ -326,18 +335,22 @@ def zone_flights(shared: _ZoneShared, task: _ZoneTask, progress=None):
 
 def _takeoff(zone, z, area: FlightArea | None, view_xy: np.ndarray) -> np.ndarray:
     """Open ground in the zone's flight area, else (no open ground there) anywhere in the zone,
-    else (a zone over one building) the nearest open ground anywhere the data covers."""
-    if area is not None:
+    else (a zone over one building) the nearest open ground anywhere the data covers; always in
+    the part of the flyable area that holds most of the views (a gap in the data, water or a
+    channel, splits it: the views across it are then left out, :func:`build_flights`)."""
+    home = home_part(zone, view_xy)
+    candidates = ([area.polygon] if area is not None else []) + [z.polygon]
+    if home is not None:
+        candidates = [polygons_only(a.intersection(home)) for a in candidates] + [home]
+    for k, a in enumerate(candidates):
+        if a.is_empty:
+            continue
         try:
-            return choose_takeoff(zone, area.polygon, view_xy)
+            return choose_takeoff(zone, a, view_xy)
         except InputError:
-            pass
-    try:
-        return choose_takeoff(zone, z.polygon, view_xy)
-    except InputError:
-        if zone.flyable is None:
-            raise
-    return choose_takeoff(zone, zone.flyable, view_xy)
+            if k == len(candidates) - 1:
+                raise
+    raise InputError("no open ground for a take-off point in the zone; give one with {takeoff}", param="takeoff")
 
 
 def _path_inside(area, path: np.ndarray) -> bool:
@@ -416,24 +429,12 @@ def _keep_views_apart(zp: ZonePlan, areas: dict, views: Views, zone, max_shift: 
         inside = shapely.intersects_xy(a, pos[idx, 0], pos[idx, 1]) if not a.is_empty else np.zeros(len(idx), bool)
         for v in idx[~inside]:
             p = pos[v].copy()
-            got = _nudge(p, views.direction[v], targets[z.id], zone, max_shift)
-            to = z.id
-            if got is None:
-                here = shapely.Point(p[:2])
-                near = sorted((float(shapely.distance(here, t)), zid) for zid, t in targets.items()
-                              if zid != z.id and not t.is_empty)
-                for dist, zid in near:
-                    if dist > max_shift:
-                        break
-                    got = _nudge(p, views.direction[v], targets[zid], zone, max_shift)
-                    if got is not None:
-                        to = zid
-                        break
+            got, to = _move_into_an_area(p, views.direction[v], z.id, targets, zone, max_shift)
             if got is None and max_shift > 0:
-                # a view in a sliver of its zone (all of it within the border band): a second,
-                # wider search of its own zone's area, so that the drones stay apart
-                got = _nudge(p, views.direction[v], targets[z.id], zone, 2.0 * max_shift)
-                to = z.id
+                # a view in a sliver of its zone (all of it within the border band), or one a
+                # building keeps out of its own zone's area: a second, wider search (its own
+                # zone's area first, then the others'), so that the drones stay apart
+                got, to = _move_into_an_area(p, views.direction[v], z.id, targets, zone, 2.0 * max_shift)
             if got is None:
                 stats["unresolved_views"] += 1
                 continue
@@ -450,6 +451,23 @@ def _keep_views_apart(zp: ZonePlan, areas: dict, views: Views, zone, max_shift: 
     if reassigned:
         _recount(zp, work)
     return pos, stats
+
+
+def _move_into_an_area(p: np.ndarray, d: np.ndarray, own: int, targets: dict, zone, max_shift: float):
+    """:func:`_nudge` of the view at ``p`` into its own zone's target area, else into the
+    nearest other zone's that takes it within ``max_shift``: ``(nudge result or None, zone id)``."""
+    got = _nudge(p, d, targets[own], zone, max_shift)
+    if got is not None:
+        return got, own
+    here = shapely.Point(p[:2])
+    near = sorted((float(shapely.distance(here, t)), zid) for zid, t in targets.items() if zid != own and not t.is_empty)
+    for dist, zid in near:
+        if dist > max_shift:
+            break
+        got = _nudge(p, d, targets[zid], zone, max_shift)
+        if got is not None:
+            return got, zid
+    return None, own
 
 
 def _subzone_of(z, xy: np.ndarray) -> int:

@@ -220,8 +220,10 @@ class FlightParameters(FlightParameterNames):
         geoms, wkt = qgis_io.geometries_from_source(source, feedback.isCanceled)
         return geoms, parse_crs(wkt, name)
 
-    def zones_and_takeoffs(self, parameters, context, feedback, site, n_drones):
-        """User zones and take-off points in the model's local frame (``None`` when not given)."""
+    def zones_and_takeoffs(self, parameters, context, feedback, site):
+        """User zones and take-off points in the model's local frame (``None`` when not given);
+        their count is checked where the core's ``FlightPlanOptions`` is made
+        (``core.options.check_takeoff_count``)."""
         import shapely
 
         frame = site.model.frame
@@ -237,12 +239,6 @@ class FlightParameters(FlightParameterNames):
             geoms, crs = read
             points = [p for g in geoms for p in shapely.get_parts(g) if not p.is_empty]
             takeoffs = [frame.from_crs(crs, [p.x], [p.y])[0, :2] for p in points]
-            n_zones = len(zones) if zones is not None else n_drones
-            if len(takeoffs) not in (1, n_zones):
-                raise InputError(
-                    f"{{takeoff}}: {len(takeoffs)} points for {n_zones} zones; give one point "
-                    f"for all zones or one per zone", param="takeoff"
-                )
         return zones, takeoffs
 
     # -----------------------------------------------------------------------------------------
@@ -271,7 +267,7 @@ class FlightParameters(FlightParameterNames):
         timings["rough_model"] = round(time.perf_counter() - t, 3)
         site_params.report_model(site.model, feedback)
         site_params.report_obstacles(site, feedback)
-        zones, takeoffs = self.zones_and_takeoffs(parameters, context, feedback, site, settings["n_drones"])
+        zones, takeoffs = self.zones_and_takeoffs(parameters, context, feedback, site)
         options = FlightPlanOptions(
             **settings, user_zones=zones, takeoffs=takeoffs, seed=view_options.seed
         )

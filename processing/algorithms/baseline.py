@@ -115,7 +115,7 @@ class BaselineAlgorithm(SiteParameterNames, FlightParameterNames, MissionParamet
         rough_s = round(time.perf_counter() - t, 3)
         site_params.report_model(site.model, feedback)
         site_params.report_obstacles(site, feedback)
-        zones, takeoffs = flight.zones_and_takeoffs(parameters, context, feedback, site, settings["n_drones"])
+        zones, takeoffs = flight.zones_and_takeoffs(parameters, context, feedback, site)
         fopts = FlightPlanOptions(**settings, user_zones=zones, takeoffs=takeoffs, seed=opts.seed)
         bplan = plan_baseline(site, opts, fopts, prog.sub(0.05, 0.95), log=flight.audit_log(feedback))
         fplan = bplan.flights

@@ -138,7 +138,7 @@ class TrajectoriesAlgorithm(SiteParameterNames, FlightParameterNames, OvpAlgorit
         site_params.report_obstacles(site, feedback)
         self._check_inside(site, views, view_ids)
         feedback.pushInfo(self.tr("{0} views to fly.").format(len(views)))
-        zones, takeoffs = flight.zones_and_takeoffs(parameters, context, feedback, site, settings["n_drones"])
+        zones, takeoffs = flight.zones_and_takeoffs(parameters, context, feedback, site)
         options = FlightPlanOptions(**settings, user_zones=zones, takeoffs=takeoffs)
         t = time.perf_counter()
         fplan = plan_flights(site, views, options, progress=prog.sub(0.3, 1.0))

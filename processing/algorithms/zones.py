@@ -174,7 +174,7 @@ class ZonesAlgorithm(SiteParameterNames, FlightParameterNames, OvpAlgorithm):
         site_params.report_model(site.model, feedback)
         site_params.report_obstacles(site, feedback)
         model = site.model
-        drawn, _ = flight.zones_and_takeoffs(parameters, context, feedback, site, settings["n_drones"])
+        drawn, _ = flight.zones_and_takeoffs(parameters, context, feedback, site)
         zp = zone_plan(site, views, settings, drawn)
         prog(0.95)
         for z in zp.zones:
