@@ -22,6 +22,8 @@ from ovp_planner.core.sources import Footprints
 from ovp_planner.core.trajectory import ESCAPE_REACH, build_flights, escape, reachable
 from ovp_planner.core.viewpoints import initial_views
 
+from .property_runs import examples
+
 E0, N0 = 500000.0, 5000000.0
 
 
@@ -111,7 +113,7 @@ def test_the_view_planner_keeps_no_view_a_flight_cannot_reach(parts, kept):
 _RAN: list = []
 
 
-@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+@settings(max_examples=examples(60), suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 @given(
     boxes=st.lists(st.tuples(st.floats(0, 120), st.floats(0, 120), st.floats(6, 40), st.floats(6, 40), st.floats(8, 50),
                              st.sampled_from([0.0, 0.0, 0.3, 0.5, 0.7])),
@@ -150,7 +152,7 @@ def test_random_sites_with_overhangs(boxes, seed):
 
 
 def test_the_property_test_really_ran():
-    assert len(_RAN) >= 40
+    assert len(_RAN) >= examples(60) * 2 // 3  # some sites have no open ground or no views
 
 
 @pytest.mark.parametrize("drones", [1, 2])

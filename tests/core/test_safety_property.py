@@ -15,6 +15,7 @@ from ovp_planner.core.site import SiteInputs, build_site
 from ovp_planner.core.sources import Footprints, Raster
 from ovp_planner.core.trajectory import build_flights
 
+from .property_runs import examples
 from .small_site import random_views_and_takeoff
 
 E0, N0 = 500000.0, 5000000.0
@@ -54,7 +55,7 @@ def _min_clearance(pts, grid):
     return out
 
 
-@settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+@settings(max_examples=examples(100), suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 @given(
     boxes=st.lists(st.tuples(st.floats(0, 150), st.floats(0, 150), st.floats(6, 30), st.floats(6, 30), st.floats(4, 60)),
                    min_size=1, max_size=5),
@@ -93,4 +94,4 @@ def test_no_flight_sample_near_a_dsm_cell_on_random_sites(boxes, tree_seed, seed
 
 
 def test_the_property_test_really_ran():
-    assert len(_RAN) >= 100
+    assert len(_RAN) >= examples(100)

@@ -13,6 +13,7 @@ from ovp_planner.core.sample import campus_ground
 from ovp_planner.core.sources import Footprints
 
 from .conftest import to_frame
+from .property_runs import examples
 
 
 def _pt(model, x, y, above_ground):
@@ -116,7 +117,7 @@ def test_bad_margins():
 coord = st.floats(-60, 60, allow_nan=False)
 
 
-@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=examples(200), suppress_health_check=[HealthCheck.too_slow])
 @given(
     box=st.tuples(st.floats(-30, 0), st.floats(-30, 0), st.floats(5, 30), st.floats(5, 30), st.floats(3, 40)),
     margin=st.floats(0.5, 8),

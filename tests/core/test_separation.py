@@ -4,7 +4,7 @@ areas, views moved off the borders, legs routed inside the areas, checked on the
 import numpy as np
 import pytest
 import shapely
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 from ovp_planner.core.config import SiteOptions
 from ovp_planner.core.drones import drone_preset
@@ -15,6 +15,7 @@ from ovp_planner.core.trajectory import FlightArea, _buildings_only, build_fligh
 from ovp_planner.core.viewpoints import Views, orientation
 from ovp_planner.core.zones import ZoneOptions, _work_cut, flight_areas, make_zones, user_zones
 
+from .property_runs import examples
 from .test_zones import _random_site
 
 E0, N0 = 500000.0, 5000000.0
@@ -241,7 +242,7 @@ def test_shared_takeoff_is_reported_not_guaranteed():
 _RAN: list = []
 
 
-@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+@settings(max_examples=examples(60), suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 @given(
     boxes=st.lists(st.tuples(st.floats(0, 150), st.floats(0, 150), st.floats(6, 30), st.floats(6, 30), st.floats(4, 60)),
                    min_size=1, max_size=6),
@@ -250,6 +251,13 @@ _RAN: list = []
     beyond=st.booleans(),
     seed=st.integers(0, 2**16),
 )
+# found on random draws: a view just south of a tall building's dilation, which keeps it out of
+# its own zone's flight area north of the building (and a neighbour's is over 1.5 x margin away):
+# left unresolved, it took its flight out of the area (y 49) and 11.34 m from the other drone (y 47)
+@example(boxes=[(0.0, 0.0, 6.0, 6.0, 4.0), (0.0, 0.0, 6.0, 6.0, 4.0), (0.0, 49.0, 27.0, 12.0, 37.0)], n_drones=2,
+         margin=6.0, beyond=True, seed=2363)
+@example(boxes=[(0.0, 0.0, 6.0, 6.0, 4.0), (0.0, 0.0, 6.0, 6.0, 4.0), (0.0, 47.0, 27.0, 12.0, 37.0)], n_drones=2,
+         margin=6.0, beyond=True, seed=2363)
 def test_random_sites_keep_drones_apart(boxes, n_drones, margin, beyond, seed):
     site = _box_site(boxes, margin=margin)
     zone = site.zone
@@ -269,7 +277,7 @@ def test_random_sites_keep_drones_apart(boxes, n_drones, margin, beyond, seed):
 
 
 def test_the_property_test_really_ran():
-    assert len(_RAN) >= 60
+    assert len(_RAN) >= examples(60)
 
 
 # ---------------------------------------------------------------- the campus

@@ -21,6 +21,7 @@ from ovp_planner.core.trajectory import (
     interpolated_images,
 )
 
+from .property_runs import examples
 from .small_site import random_views_and_takeoff, small_site
 
 
@@ -123,7 +124,7 @@ def test_bad_inputs(site_views):
 _RAN: list = []
 
 
-@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+@settings(max_examples=examples(200), suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 @given(
     boxes=st.lists(st.tuples(st.floats(0, 150), st.floats(0, 150), st.floats(6, 30), st.floats(6, 30), st.floats(4, 60)),
                    min_size=1, max_size=6),
@@ -147,7 +148,7 @@ def test_no_leg_inside_the_safe_zone_on_random_sites(boxes, seed):
 
 
 def test_the_property_test_really_ran():
-    assert len(_RAN) >= 200
+    assert len(_RAN) >= examples(200)
 
 
 def test_takeoff_choice_and_validation(site_views):
