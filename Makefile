@@ -4,7 +4,7 @@ PY := $(VENV)/bin/python
 OUT ?= demo_out
 export QT_QPA_PLATFORM := offscreen
 
-.PHONY: demo test test-core test-qgis lint setup setup-qgis i18n zip bench bench-city bench-greedy bench-economy docs-report docs-screenshots styles model clean
+.PHONY: demo test test-core test-explore test-qgis lint setup setup-qgis i18n zip dist bench bench-city bench-greedy bench-economy docs-report docs-screenshots styles model clean
 
 setup:
 	@tools/setup.sh
@@ -27,6 +27,15 @@ test-core: setup
 	@if [ "$$(id -u)" = 0 ]; then export OVP_REQUIRE_BROWSER=1; fi; \
 	  $(VENV)/bin/pytest -p no:pytest_qgis tests/core
 
+# The Hypothesis property tests on fresh random draws, N examples each (`make test-explore
+# N=200`; CI runs them derandomised, the same examples on every run of a commit, see
+# tests/conftest.py).  A failure prints the case: add it as an @example regression.
+PROPERTY_TESTS := $(addprefix tests/core/,test_overhang.py test_safety_property.py test_safezone.py \
+  test_separation.py test_trajectory.py)
+test-explore: N ?= 1000
+test-explore: setup
+	OVP_RANDOM_SITES=$(N) $(VENV)/bin/pytest -p no:pytest_qgis $(PROPERTY_TESTS)
+
 test-qgis: setup
 	@if [ "$$(id -u)" = 0 ] || $(PY) -c 'import qgis.core' 2>/dev/null; then \
 	  OVP_REQUIRE_QGIS=1 $(VENV)/bin/pytest tests/qgis; \
@@ -37,6 +46,15 @@ i18n:
 
 zip: i18n
 	$(PY) tools/zip_plugin.py
+
+# the sdist and the wheel (dist/ovp_planner-VERSION*), built as pip builds them (PEP 517, isolated;
+# the wheel from the sdist) and checked: metadata and README as PyPI renders them, and the wheel's
+# layout (tests/core/test_install.py installs one and runs it)
+dist: setup i18n
+	rm -f dist/ovp_planner-*.whl dist/ovp_planner-*.tar.gz
+	$(PY) -m build --quiet --outdir dist .
+	$(VENV)/bin/twine check --strict dist/ovp_planner-*.whl dist/ovp_planner-*.tar.gz
+	$(VENV)/bin/check-wheel-contents dist/ovp_planner-*.whl
 
 bench: setup
 	$(PY) bench/run.py

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 from .errors import Cancelled, InputError, OvpError
 from .progress import as_progress
 
-__all__ = ["EngineOptions", "Engine", "have_dask", "peak_rss_mb", "WorkerLost"]
+__all__ = ["EngineOptions", "Engine", "have_dask", "package_version", "peak_rss_mb", "WorkerLost"]
 
 
 class WorkerLost(OvpError):
@@ -36,6 +36,46 @@ def have_dask() -> bool:
     except ImportError:
         return False
     return True
+
+
+def package_version() -> str:
+    """The installed ovp-planner's version (what ``ovp --version`` prints), or the plugin's
+    ``metadata.txt`` version where it is not installed as a distribution (QGIS's plugin folder)."""
+    from importlib import metadata
+
+    try:
+        return metadata.version("ovp-planner")
+    except metadata.PackageNotFoundError:
+        import configparser
+
+        cfg = configparser.ConfigParser(interpolation=None)
+        cfg.read(os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "metadata.txt"),
+                 encoding="utf-8")
+        return cfg.get("general", "version", fallback="unknown").strip() or "unknown"
+
+
+def _worker_version() -> str:
+    """Run on each worker at connect (by reference: a worker without ovp_planner cannot load it)."""
+    return package_version()
+
+
+def check_worker_versions(client, address: str) -> None:
+    """A one-line :class:`InputError` unless every worker of ``client`` runs this ovp-planner
+    version: a task's code is sent by reference and runs whatever version the worker imports, so
+    a worker with another version would plan differently (or fail deep inside a zone)."""
+    mine = package_version()
+    try:
+        theirs = client.run(_worker_version)
+    except Exception as exc:  # ModuleNotFoundError where a worker has no ovp_planner
+        why = f"{type(exc).__name__}: {exc}".replace("{", "(").replace("}", ")").splitlines()[0]
+        raise InputError(f"{{scheduler}} {address!r}: a Dask worker cannot load ovp_planner ({why}); install "
+                         f"ovp-planner {mine} on every worker", param="scheduler") from None
+    other = sorted((addr, ver) for addr, ver in theirs.items() if ver != mine)
+    if other:
+        addr, ver = other[0]
+        more = f" (and {len(other) - 1} more)" if len(other) > 1 else ""
+        raise InputError(f"{{scheduler}} {address!r}: the Dask worker {addr}{more} runs ovp-planner {ver}, this "
+                         f"client {mine}; install ovp-planner {mine} on every worker", param="scheduler")
 
 
 def peak_rss_mb() -> float:
@@ -167,6 +207,8 @@ class Engine:
         self.cluster = None
         self.workers = 0
         self._calls = 0
+        #: log handlers quietened while connected to a scheduler, with their levels
+        self._logs: list = []
 
     # ------------------------------------------------------------------ lifecycle
     def __enter__(self) -> Engine:
@@ -193,11 +235,26 @@ class Engine:
 
         o = self.options
         if o.scheduler:
+            # a worker lost mid-run is handled (its part re-runs elsewhere) or is one error line:
+            # Dask's client log lines ("Couldn't gather 1 keys, rescheduling") stay off stderr,
+            # as LocalCluster's silence_logs keeps the local cluster's, until close()
+            self._logs = []
+            for name in ("distributed", "distributed.client"):
+                for h in logging.getLogger(name).handlers:
+                    if isinstance(h, logging.StreamHandler) and h.level < logging.ERROR:
+                        self._logs.append((h, h.level))
+                        h.setLevel(logging.ERROR)
             try:
                 self.client = Client(o.scheduler, timeout="20s")
             except (OSError, TimeoutError) as exc:
+                self.close()
                 raise InputError(f"{{scheduler}} {o.scheduler!r}: no Dask scheduler answers there ({exc}); "
                                  "give the address of a running scheduler (tcp://host:8786)", param="scheduler") from None
+            try:
+                check_worker_versions(self.client, o.scheduler)
+            except Exception:
+                self.close()
+                raise
             self.workers = len(self.client.scheduler_info().get("workers", {}))
             return
         _python_for_workers()
@@ -230,6 +287,9 @@ class Engine:
         if self.cluster is not None:
             self.cluster.close()
             self.cluster = None
+        for h, level in self._logs:
+            h.setLevel(level)
+        self._logs = []
 
     @property
     def concurrency(self) -> int:

@@ -51,16 +51,20 @@ py=/usr/bin/python3
 if [ ! -x .venv/bin/python ]; then
   "$py" -m venv --system-site-packages .venv
 fi
-stamp=.venv/.installed-$(cat pyproject.toml | sha1sum | cut -c1-12)
+# pip shows the build backend's warnings even with -q; setuptools' only one here is a notice
+# that the editable install maps ovp_planner to this folder ("Editable installation.")
+quiet=(-W "ignore:Editable installation.:UserWarning")
+# the packages are found by setup.py, so a change there reinstalls too
+stamp=.venv/.installed-$(cat pyproject.toml setup.py | sha1sum | cut -c1-12)
 if [ ! -f "$stamp" ]; then
   .venv/bin/python -m pip install -q --upgrade pip >/dev/null
   extras=test
   if .venv/bin/python -c 'import qgis.core' >/dev/null 2>&1; then extras=test,qgis; fi
-  .venv/bin/python -m pip install -q -e ".[${extras}]"
+  .venv/bin/python "${quiet[@]}" -m pip install -q -e ".[${extras}]"
   rm -f .venv/.installed-*
   touch "$stamp"
 fi
 # A QGIS installed after the venv was made needs pytest-qgis too.
 if .venv/bin/python -c 'import qgis.core' >/dev/null 2>&1 && ! .venv/bin/python -c 'import pytest_qgis' >/dev/null 2>&1; then
-  .venv/bin/python -m pip install -q -e ".[test,qgis]"
+  .venv/bin/python "${quiet[@]}" -m pip install -q -e ".[test,qgis]"
 fi

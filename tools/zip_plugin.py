@@ -18,7 +18,7 @@ import zipfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 #: top-level entries that stay out of the plugin
-EXCLUDE = ("tests/", "bench/", "tools/", "docs/", ".ci/", ".gitignore", "Makefile", "pyproject.toml")
+EXCLUDE = ("tests/", "bench/", "tools/", "docs/", ".ci/", ".gitignore", "Makefile", "pyproject.toml", "setup.py")
 #: what plugins.qgis.org refuses a plugin without
 REQUIRED_METADATA = ("name", "qgisMinimumVersion", "description", "about", "version", "author", "email",
                      "repository")
