@@ -46,6 +46,8 @@ from .trajectory import (
     choose_takeoff,
     flyable_area,
     home_part,
+    same_part,
+    takeoff_parts,
     validate_takeoff,
 )
 from .viewpoints import Views
@@ -298,19 +300,37 @@ class _ZoneTask:
 def zone_flights(shared: _ZoneShared, task: _ZoneTask, progress=None):
     """One zone's take-off point, tours and flights (in a worker or in-process).
 
-    Returns ``(take-off (3,), flights, router, skipped views)``; ``router`` is the area its
-    flights route through when it is not the zone's flight area (a take-off outside it), else
-    None; the skipped views are those no flight can reach.
+    Where a gap in the data (water, a channel) splits the flyable area, each part that holds
+    enough views of the zone gets its own take-off point, and its views are flown from there
+    (:func:`~.trajectory.takeoff_parts`); the user's take-off point is the one of its part.
+
+    Returns ``(take-off (3,), flights, router, skipped views)``: the user's take-off point, else
+    the one of the zone's largest part; ``router`` is the area its flights route through when it is not the
+    zone's flight area (a take-off outside it), else None; the skipped views are those no
+    flight can reach.
     """
     zone, opts, pos = shared.site.zone, shared.options, shared.position
     z = task.zone
     prog = as_progress(progress)
+    xy = pos[task.members, :2]
+    groups = []
+    parts = takeoff_parts(zone, xy)
     if task.takeoff is not None:
-        takeoff = validate_takeoff(zone, task.region, task.takeoff, what=f"take-off point of zone {z.id}")
-    else:
-        takeoff = _takeoff(zone, z, task.router, pos[task.members, :2])
+        given = validate_takeoff(zone, task.region, task.takeoff, what=f"take-off point of zone {z.id}")
+        mine = same_part(zone, given, xy)
+        # the user's point flies its own part; other parts of the zone that it cannot reach
+        # (across water) take off from a point of their own
+        groups.append((given, mine))
+        parts = [m & ~mine for m in parts if (m & ~mine).any()]
+    for m in parts:
+        try:
+            groups.append((_takeoff(zone, z, task.router, xy[m]), m))
+        except InputError:
+            if not groups:
+                raise
+            # no open ground in a smaller part (an island): its views are left out
     router, changed = task.router, None
-    if router is not None and not router.segments_inside(takeoff, takeoff)[0]:
+    if router is not None and not all(router.segments_inside(t, t)[0] for t, _ in groups):
         # a take-off outside the zone's area: its flights route through all the data covers
         # (they are then not kept apart from the other zones', and the report says so)
         fly = flyable_area(zone)
@@ -318,11 +338,16 @@ def zone_flights(shared: _ZoneShared, task: _ZoneTask, progress=None):
             router = changed = fly
     flights: list[Flight] = []
     skipped: list[int] = []
+    flown = np.zeros(len(task.members), dtype=bool)
     next_id = 1
     n_sub = max(1, len(z.subzones))
     for k, sz in enumerate(z.subzones):
-        members = task.members[task.subzone == sz.id]
-        if len(members):
+        for takeoff, in_part in groups:
+            sel = (task.subzone == sz.id) & in_part & ~flown
+            flown |= sel
+            members = task.members[sel]
+            if not len(members):
+                continue
             order = members if opts.keep_order else \
                 members[_order_subzone(pos[members], shared.direction[members], takeoff, opts)]
             fl = build_flights(pos, order, takeoff, zone, opts.drone, opts.flight, z.id, sz.id, next_id, area=router,
@@ -330,7 +355,9 @@ def zone_flights(shared: _ZoneShared, task: _ZoneTask, progress=None):
             flights.extend(fl)
             next_id += len(fl)
         prog((k + 1) / n_sub)
-    return takeoff, flights, changed, skipped
+    # views in parts with no take-off point (no open ground there)
+    skipped.extend(int(v) for v in task.members[~flown & np.isin(task.subzone, [sz.id for sz in z.subzones])])
+    return groups[0][0], flights, changed, skipped
 
 
 def _takeoff(zone, z, area: FlightArea | None, view_xy: np.ndarray) -> np.ndarray:
@@ -503,6 +530,15 @@ def min_separation(flights: list[Flight], step: float = 1.0) -> float | None:
     return best
 
 
+def _starts(flights: list[Flight], takeoff: np.ndarray) -> np.ndarray:
+    """``(k, 3)``: ``takeoff`` and the other ground points the flights start from, in order."""
+    out = [np.asarray(takeoff, dtype=float)]
+    for f in flights:
+        if not any(np.allclose(f.path[0], p, atol=1e-6) for p in out):
+            out.append(f.path[0])
+    return np.array(out)
+
+
 def _zone_report(site: Site, z, flights: list[Flight], takeoff: np.ndarray, opts: FlightPlanOptions) -> dict:
     lon, lat, h = site.model.frame.to_wgs84(takeoff[None])[0]
     length = sum(f.stats["length_m"] for f in flights)
@@ -512,6 +548,10 @@ def _zone_report(site: Site, z, flights: list[Flight], takeoff: np.ndarray, opts
         "drone": opts.drone.name,
         "subzones": [{"id": int(s.id), "area_m2": round(float(s.area_m2), 1), "building_area_m2": round(float(s.building_area_m2), 1)} for s in z.subzones],
         "takeoff": [round(float(lon), 8), round(float(lat), 8), round(float(h), 3)],
+        # every take-off point its flights use: one more per part of the flyable area that
+        # water or a channel cuts off from the first (zone_flights)
+        "takeoffs": [[round(float(v), 8 if k < 2 else 3) for k, v in enumerate(p)]
+                     for p in site.model.frame.to_wgs84(_starts(flights, takeoff))],
         "trajectory_length_m": round(length, 1),
         "flights_count": len(flights),
         "planned_time_min": round(sum(f.stats["time_min"] for f in flights), 2),

@@ -51,6 +51,7 @@ __all__ = [
     "same_part",
     "home_part",
     "reach_mask",
+    "takeoff_parts",
 ]
 
 TAKEOFF, CLIMB, TRANSIT, DETOUR, VIEW, RETURN, LAND = "takeoff", "climb", "transit", "detour", "view", "return", "land"
@@ -85,9 +86,10 @@ class FlightOptions:
     #: most autopilot mission items in one flight (PX4 500, ArduPilot 700), counted as
     #: ``items_per_view`` per view, one per other waypoint, one more per ``split_leg_m`` of a
     #: leg (the autopilot's longest leg) and ``items_fixed`` for take-off, return and landing
-    #: consecutive waypoints closer than this (m) are merged or moved apart (DJI refuses
-    #: waypoints closer than 0.5 m; views closer than that are one station, see the writers)
-    min_spacing: float = 0.6
+    #: consecutive waypoints closer than this (m) are merged or moved apart; 1.0 m by default in
+    #: every format (DJI's SDK needs 0.5-2,000 m between adjacent waypoints: down to 0.5 is
+    #: allowed); views closer than that are one station (see the writers)
+    min_spacing: float = 1.0
     max_items: int | None = None
     items_per_view: int = 1
     split_leg_m: float | None = None
@@ -298,14 +300,40 @@ def same_part(zone: SafeZone, origin, points) -> np.ndarray:
     return (home < 0) | (part < 0) | (part == home)
 
 
+#: a part of the flyable area (cut off by water, a channel) gets a take-off point of its own when
+#: it holds at least this share of its zone's views; the views of smaller parts (islands, a
+#: quay between two channels) are unreachable
+MIN_PART_SHARE = 0.1
+
+
+def takeoff_parts(zone: SafeZone, xy: np.ndarray) -> list[np.ndarray]:
+    """The views (plan ``xy (n, 2)``) of one zone grouped by the take-off point they fly from:
+    ``(n,) bool`` masks, largest first.  One group without a flyable area or where it is in one
+    piece; else one per part of it that holds at least :data:`MIN_PART_SHARE` of the views (the
+    largest part also takes the views outside the flyable area); views in smaller parts are in
+    no group."""
+    xy = np.atleast_2d(np.asarray(xy, dtype=float))
+    fly = flyable_area(zone)
+    if fly is None or fly.n_parts < 2 or not len(xy):
+        return [np.ones(len(xy), dtype=bool)]
+    part = fly.part_of(xy)
+    count = np.bincount(part[part >= 0], minlength=fly.n_parts)
+    ranked = np.argsort(-count, kind="stable")
+    keep = [int(p) for p in ranked if count[p] > 0 and (p == ranked[0] or count[p] >= MIN_PART_SHARE * len(xy))]
+    groups = [part == p for p in keep]
+    groups[0] |= part < 0
+    return groups
+
+
 def reach_mask(zone: SafeZone, xy: np.ndarray, owner: np.ndarray, takeoffs=None) -> np.ndarray:
     """``(n,) bool``: which views (plan ``xy (n, 2)``, in zones ``owner (n,) int``) a flight from
     their zone's take-off area can reach through the area the data covers.
 
     Where a gap in the data (water, a channel, a hole) splits the flyable area into parts, a
-    zone's flights take off in one part: the part of its take-off point (``takeoffs``: local
-    plan ``(2,)`` points, one for all zones or one per zone), else the part that holds most of
-    its views (:func:`home_part`).  The views in its other parts are unreachable.
+    zone takes off in each part that holds enough of its views (:func:`takeoff_parts`), and in
+    the part of the user's take-off point (``takeoffs``: local plan ``(2,)`` points, one for all
+    zones or one per zone), which is its take-off point there.  The views in its other parts
+    are unreachable.
     """
     xy = np.atleast_2d(np.asarray(xy, dtype=float))
     ok = np.ones(len(xy), dtype=bool)
@@ -315,18 +343,14 @@ def reach_mask(zone: SafeZone, xy: np.ndarray, owner: np.ndarray, takeoffs=None)
     part = fly.part_of(xy)
     owner = np.asarray(owner, dtype=np.int64)
     for z in np.unique(owner):
-        m = owner == z
+        idx = np.flatnonzero(owner == z)
+        ok[idx] = False
+        for g in takeoff_parts(zone, xy[idx]):
+            ok[idx[g]] = True
         if takeoffs:
             t = np.asarray(takeoffs[0] if len(takeoffs) == 1 else takeoffs[min(int(z), len(takeoffs) - 1)], dtype=float)
             home = fly.part_of(t[None, :2])[0]
-            if home < 0:
-                continue  # outside the data: validate_takeoff says so
-        else:
-            p = part[m & (part >= 0)]
-            if not len(p):
-                continue
-            home = int(np.bincount(p, minlength=fly.n_parts).argmax())
-        ok[m] = (part[m] < 0) | (part[m] == home)
+            ok[idx] |= (part[idx] < 0) | (part[idx] == home) | (home < 0)
     return ok
 
 
@@ -718,8 +742,10 @@ def respace(zone: SafeZone, path: np.ndarray, kind: np.ndarray, view: np.ndarray
 
     A close pair's non-view waypoint (a detour, transit or return point; never the take-off,
     the landing or a view) is dropped when the leg that replaces it is clear, else lifted
-    until it is ``gap`` away when both its legs stay clear (and inside ``area``); identical
-    points always go.
+    until it is ``gap`` away when both its legs stay clear (and inside ``area``), else slid
+    along its other leg until it is; identical points always go.  Next to a view, "away" means
+    from every view of the station (the run of views closer than ``gap`` to each other), since
+    a writer flies a station from its first view's position.
     """
     path, kind, view = path.copy(), kind.copy(), view.copy()
 
@@ -727,12 +753,29 @@ def respace(zone: SafeZone, path: np.ndarray, kind: np.ndarray, view: np.ndarray
         ok = zone.segments_clear(a, b)
         return ok & area.segments_inside(a, b) if area is not None else ok
 
+    def station(j):
+        """Indices of the views of the station holding view ``j``."""
+        lo = hi = j
+        while lo > 0 and kind[lo - 1] == VIEW and np.linalg.norm(path[lo] - path[lo - 1]) < gap:
+            lo -= 1
+        while hi + 1 < len(path) and kind[hi + 1] == VIEW and np.linalg.norm(path[hi + 1] - path[hi]) < gap:
+            hi += 1
+        return np.arange(lo, hi + 1)
+
+    def near(j, other):
+        """The points ``j`` must keep ``gap`` from: ``other``, or its station's views."""
+        return path[station(other)] if kind[other] == VIEW else path[other][None]
+
     fixed = (TAKEOFF, LAND, VIEW)
     i = 1
     while i < len(path):
-        d = float(np.linalg.norm(path[i] - path[i - 1]))
         both_views = kind[i] == VIEW and kind[i - 1] == VIEW
-        if d >= gap or both_views:
+        if both_views:
+            i += 1
+            continue
+        j_free = i if kind[i] != VIEW else i - 1
+        d = float(np.min(np.linalg.norm(near(j_free, i - 1 if j_free == i else i) - path[j_free], axis=1)))
+        if d >= gap:
             i += 1
             continue
         cands = [j for j in (i, i - 1) if kind[j] not in fixed and 0 < j < len(path) - 1]
@@ -744,13 +787,28 @@ def respace(zone: SafeZone, path: np.ndarray, kind: np.ndarray, view: np.ndarray
                 break
         if not done:
             for j in cands:
-                other = path[i - 1] if j == i else path[i]
-                dh = float(np.hypot(*(path[j, :2] - other[:2])))
+                others = near(j, i - 1 if j == i else i)
+                dh = np.hypot(others[:, 0] - path[j, 0], others[:, 1] - path[j, 1])
                 q = path[j].copy()
-                q[2] = other[2] + math.sqrt(max(gap * gap - dh * dh, 0.0)) + 1e-3
+                q[2] = float(np.max(others[:, 2] + np.sqrt(np.maximum(gap * gap - dh * dh, 0.0)))) + 1e-3
                 if clear(np.array([path[j - 1], q]), np.array([q, path[j + 1]])).all():
                     path[j] = q
                     done = True
+                    break
+        if not done:
+            for j in cands:
+                # slide along the leg away from the close neighbour: that leg's rest stays clear
+                close = i - 1 if j == i else i
+                far = j + 1 if close == j - 1 else j - 1
+                others = near(j, close)
+                for t in np.linspace(0.1, 0.9, 9):
+                    q = path[j] + t * (path[far] - path[j])
+                    if np.min(np.linalg.norm(others - q, axis=1)) >= gap and \
+                            np.linalg.norm(path[far] - q) >= gap and clear(path[close][None], q[None])[0]:
+                        path[j] = q
+                        done = True
+                        break
+                if done:
                     break
         # after a change, look again from the pair before it (a lifted point has two neighbours)
         i = max(i - 1, 1) if done else i + 1

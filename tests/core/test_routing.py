@@ -113,9 +113,12 @@ def test_views_across_a_channel_without_a_crossing_are_left_out_not_refused():
     flights = build_flights(views, np.arange(3), takeoff, zone, drone_preset("M300"), skipped=skipped)
     assert sorted(np.concatenate([f.view_ids for f in flights])) == [0, 2]
     assert skipped == [1]
-    # before the optimisation: the zone's take-off area is the part with most views, or the user's
-    assert reach_mask(zone, views[:, :2], np.zeros(3, int)).tolist() == [True, False, True]
-    assert reach_mask(zone, views[:, :2], np.zeros(3, int), [views[1, :2]]).tolist() == [False, True, False]
+    # before the optimisation: a zone takes off on each bank that holds at least
+    # MIN_PART_SHARE of its views, and on the user's take-off point's
+    assert reach_mask(zone, views[:, :2], np.zeros(3, int)).all()
+    many = np.vstack([views[[0, 2]]] + [views[[0]] + [0.0, 2.0 * k, 0.0] for k in range(1, 20)] + [views[[1]]])
+    assert reach_mask(zone, many[:, :2], np.zeros(len(many), int)).tolist() == [True] * (len(many) - 1) + [False]
+    assert reach_mask(zone, many[:, :2], np.zeros(len(many), int), [many[-1, :2]]).all()
     # two zones, one per bank: each keeps its own
     assert reach_mask(zone, views[:, :2], np.array([0, 1, 0])).all()
 
@@ -133,7 +136,7 @@ def test_a_route_through_a_neck_narrower_than_the_simplification():
 
 
 @pytest.mark.parametrize("drones", [1, 2])
-def test_a_plan_over_a_split_site_drops_the_far_bank_before_optimising(tmp_path, drones):
+def test_a_plan_over_a_split_site_takes_off_on_each_bank(tmp_path, drones):
     from ovp_planner.core.camera import camera_preset
     from ovp_planner.core.pipeline import plan_site
     from ovp_planner.core.plan import FlightPlanOptions
@@ -144,18 +147,21 @@ def test_a_plan_over_a_split_site_drops_the_far_bank_before_optimising(tmp_path,
     fopts = FlightPlanOptions(drone=drone_preset("M300"), n_drones=drones)
     plan = plan_site(site, vopts, fopts)
     init = plan.views.report["initial_views"]
-    # one drone takes off on one bank: the other bank's candidates are counted, not optimised;
-    # two drones get a zone per bank (the zones cut where few views lie), and lose none
-    assert (init["unreachable"] > 0) == (drones == 1)
+    # each bank holds half the views: one drone takes off on both banks (two take-off points),
+    # two drones get a zone per bank (the zones cut where few views lie); no view is lost
+    assert init["unreachable"] == 0
     assert fplan_unreachable(plan) == 0
     fplan = plan.flights
     assert fplan.report["safety"]["ok"]
     fly = FlightArea(site.zone.flyable)
-    for z, t in fplan.takeoffs.items():
-        home = fly.part_of(t[None, :2])[0]
-        for f in fplan.flights:
-            if f.zone == z:
-                assert (fly.part_of(f.path[:, :2]) == home).all()
+    parts = set()
+    for f in fplan.flights:
+        home = fly.part_of(f.path[:1, :2])[0]
+        assert (fly.part_of(f.path[:, :2]) == home).all()  # no flight crosses the water
+        parts.add(home)
+    assert parts == {0, 1}
+    points = sum(len(z["takeoffs"]) for z in fplan.report["zones"])
+    assert points == 2
 
 
 def fplan_unreachable(plan) -> int:
