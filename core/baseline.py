@@ -553,15 +553,17 @@ def baseline_options(values) -> BaselineOptions:
     """The checked :class:`BaselineOptions` of the option values ``{name: value}`` of the groups
     ``baseline`` and ``baseline_evaluation`` (:mod:`.options`), from either front-end: ``ovp
     baseline``'s flags or ``ovp:baseline``'s parameters; a missing or ``None`` value is the
-    option's default."""
+    option's default (no camera: the ``drone``'s own, else the P1, :func:`.drones.default_camera`)."""
     from .camera import camera_preset
+    from .drones import default_camera
     from .options import group
 
     v = {o.name: o.default for g in ("baseline", "baseline_evaluation") for o in group(g)}
     v.update({k: values[k] for k in v if values.get(k) is not None})
     forward, side = parse_overlap(v["overlap"])
+    camera = v["camera"] or (default_camera(values["drone"]) if values.get("drone") else "P1")
     opts = BaselineOptions(
-        camera=camera_preset(v["camera"]), pattern=v["pattern"], gsd=v["gsd"], forward=forward, side=side,
+        camera=camera_preset(camera), pattern=v["pattern"], gsd=v["gsd"], forward=forward, side=side,
         buffer=v["buffer"], heading_deg=v["line_heading"], max_agl=v["max_agl"], t_h=v["th"], d_max=v["dmax"],
         seed=int(v["seed"]), evaluation_spacing=v["evaluation_spacing"], ground_margin=v["ground_margin"],
     )

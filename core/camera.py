@@ -166,6 +166,32 @@ _PRESETS = (
     Camera("IXM-RS150F", 40.0, 53.4, 40.0, 14204, 10652, -90.0, 0.0),
     # DJI Mavic 3 Enterprise wide camera (4/3 sensor, 12.29 mm = 24 mm equivalent)
     Camera("M3E", 12.29, 17.3, 13.0, 5280, 3956, -90.0, 35.0),
+    # --- DJI integrated cameras named by a WPML payload enum (``payloadEnumValue``, see
+    # core/missions/wpml.py), wide lens: the one mapping routes shoot with.  Sensor format,
+    # effective pixels, image size and 35 mm equivalent focal length: DJI's published
+    # specification pages (enterprise.dji.com/<product>/specs, "Wide Camera"); the real focal
+    # length is the equivalent one scaled by the sensor diagonal (f = f_eq * diag / 43.27 mm),
+    # and a 1/2", 1/1.32" or 1/1.3" format is taken as its nominal size (6.4 x 4.8, 9.7 x 7.3,
+    # 9.8 x 7.4 mm; the makers round these, so GSDs are good to a few per cent: unconfirmed
+    # against a calibration).  Pitch ranges: DJI WPML orientedShoot limits (formats.md: M3E/M3T
+    # [-90, 35], M3D/M4 [-90, 30], M30 [-120, 45], the M30's planning range kept to [-90, 45]).
+    # Mavic 3T wide: 1/2" CMOS, 48 MP (8000 x 6000), 24 mm equivalent (payload enum 67)
+    Camera("M3T", 4.44, 6.4, 4.8, 8000, 6000, -90.0, 35.0),
+    # Matrice 30T wide: 1/2" CMOS, 48 MP (8000 x 6000), 4.5 mm = 24 mm equivalent (payload enum 53)
+    Camera("M30T", 4.5, 6.4, 4.8, 8000, 6000, -90.0, 45.0),
+    # Matrice 3D (Dock 2) wide: 4/3 CMOS, 20 MP (5280 x 3956), 24 mm equivalent (payload enum 80)
+    Camera("M3D", 12.29, 17.3, 13.0, 5280, 3956, -90.0, 30.0),
+    # Matrice 3TD (Dock 2) wide: 1/1.32" CMOS, 48 MP (8064 x 6048), 24 mm equivalent (payload enum 81)
+    Camera("M3TD", 6.72, 9.7, 7.3, 8064, 6048, -90.0, 30.0),
+    # Matrice 4E wide: 4/3 CMOS, 20 MP (5280 x 3956), 24 mm equivalent (payload enum 88); the
+    # 70 mm medium tele and 168 mm tele are not planned with
+    Camera("M4E", 12.29, 17.3, 13.0, 5280, 3956, -90.0, 30.0),
+    # Matrice 4T wide: 1/1.3" CMOS, 48 MP (8064 x 6048), 24 mm equivalent (payload enum 89)
+    Camera("M4T", 6.8, 9.8, 7.4, 8064, 6048, -90.0, 30.0),
+    # Matrice 4D (Dock 3) wide: 4/3 CMOS, 20 MP (5280 x 3956), 24 mm equivalent (payload enum 98)
+    Camera("M4D", 12.29, 17.3, 13.0, 5280, 3956, -90.0, 30.0),
+    # Matrice 4TD (Dock 3) wide: 1/1.3" CMOS, 48 MP (8064 x 6048), 24 mm equivalent (payload enum 99)
+    Camera("M4TD", 6.8, 9.8, 7.4, 8064, 6048, -90.0, 30.0),
 )
 
 #: the preset cameras by name

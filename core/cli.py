@@ -181,7 +181,13 @@ def camera_from_args(a: argparse.Namespace):
             raise InputError("give {camera} NAME or a custom camera ({focal_mm} ...), not both", param="camera")
         pitch = a.pitch_range or (-90.0, 30.0)
         return Camera.custom(a.focal_mm, sensor_mm=a.sensor_mm, image_px=tuple(int(v) for v in a.image_px), pitch=pitch)
-    return camera_preset(a.camera or "P1")
+    if a.camera:
+        return camera_preset(a.camera)
+    from .drones import default_camera
+
+    # no camera given: the drone's own (M3E, M4E, ...), else the P1 on the mount (M300, M350, M400)
+    drone = getattr(a, "drone", None)
+    return camera_preset(default_camera(drone) if drone else "P1")
 
 
 def plan_options_from_args(a: argparse.Namespace):
@@ -636,7 +642,7 @@ def build_parser() -> argparse.ArgumentParser:
         "sub-zones by building area, clusters and tours (eq. 9), collision-free flights per "
         "battery with explicit take-off, transit and return legs. Adds site.gpkg layers zones, "
         "subzones, flights (LineStringZ) and waypoints (PointZ), zones[] to report.json, and "
-        "mission files: OUT/missions/zone_<k>/flight_<j>.{kmz,plan,waypoints,kml} (DJI WPML, "
+        "mission files: OUT/missions/zone_<k>/z<k>_f<j>.{kmz,plan,waypoints,kml} (DJI WPML, "
         "QGroundControl for PX4 or ArduPilot, QGC WPL 110, KML), OUT/missions/zone_<k>/zone_<k>.kml "
         "(the zone's drone) and OUT/missions/site.kml.",
     )
@@ -659,7 +665,7 @@ def build_parser() -> argparse.ArgumentParser:
         description="Run the pipeline on the embedded sample campus (footprints, DSM with its trees as "
         "obstacles, DTM; DJI P1, 1 cm GSD, 85%% overlap, two M300 drones): OUT/sample/ (inputs), OUT/model/, OUT/site.gpkg "
         "(buildings, safe_zone, model_points, initial_views, views, evaluation_points, zones, "
-        "subzones, flights, waypoints), OUT/missions/zone_<k>/flight_<j>.{kmz,plan,waypoints,kml} "
+        "subzones, flights, waypoints), OUT/missions/zone_<k>/z<k>_f<j>.{kmz,plan,waypoints,kml} "
         "(DJI WPML for M300 + P1, PX4 .plan, WPL 110, KML; heights relative to the take-off point), "
         "OUT/missions/zone_<k>/zone_<k>.kml, OUT/missions/site.kml, OUT/report.json.",
     )

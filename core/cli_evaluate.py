@@ -129,6 +129,13 @@ def cmd_evaluate(a: argparse.Namespace) -> int:
         if stats is not None:
             lines.append(f"missions: {stats['missions']}, {stats['photos']} photos, {stats['path_length_m'] / 1000:.2f} km, "
                          f"{stats['flight_time_min']:.0f} min")
+        for m in missions:
+            name = os.path.basename(str(m.stats.get("source", "")))
+            if m.stats.get("actions_not_read"):
+                lines.append(f"ovp: note: {name}: actions not read: "
+                             + ", ".join(f"{k} x{v}" for k, v in m.stats["actions_not_read"].items()))
+            for w in m.stats.get("warnings", []):
+                lines.append(f"ovp: warning: {name}: {w}")
         lines.append(f"wrote {a.out}")
         sys.stderr.write("\n".join(lines) + "\n")
     _audit_lines(audit)

@@ -42,6 +42,9 @@ def QT_TRANSLATE_NOOP(context: str, text: str) -> str:  # noqa: N802 (the name p
 UNIT_TEXT = QT_TRANSLATE_NOOP("OvpOptions", "Unit: {0}.")
 DEFAULT_TEXT = QT_TRANSLATE_NOOP("OvpOptions", "Default: {0}.")
 OPTIONAL_TEXT = QT_TRANSLATE_NOOP("OvpOptions", "Optional.")
+#: the camera's default (:func:`.drones.default_camera`): a drone with an integrated camera
+#: (M3E, M4E, P4RTK, ...) flies it, one with a payload mount (M300, M350, M400) the P1
+DRONE_CAMERA_TEXT = QT_TRANSLATE_NOOP("OvpOptions", "the drone's own camera, else P1")
 
 
 
@@ -212,9 +215,9 @@ _SAFE_ZONE = (
 
 _CAMERA = (
     _o("camera", "choice", QT_TRANSLATE_NOOP("OvpOptions", "Camera"),
-       QT_TRANSLATE_NOOP("OvpOptions", "Camera preset: P1, FC6310R, PSDK102S, IXM-RS150F, M3E, or a custom camera by its "
-                        "parameters."), choices=tuple(CAMERAS), metavar="NAME", default_text="P1",
-       processing_default="P1", target="ViewPlanOptions.camera"),
+       QT_TRANSLATE_NOOP("OvpOptions", "Camera preset: P1, FC6310R, PSDK102S, IXM-RS150F, M3E, M3T, M30T, M3D, M3TD, "
+                        "M4E, M4T, M4D, M4TD, or a custom camera by its parameters."), choices=tuple(CAMERAS),
+       metavar="NAME", default_text=DRONE_CAMERA_TEXT, target="ViewPlanOptions.camera"),
     _o("focal_mm", "float", QT_TRANSLATE_NOOP("OvpOptions", "Custom camera: focal length (mm)"),
        QT_TRANSLATE_NOOP("OvpOptions", "Custom camera: focal length."), unit="mm", minimum=0.0, exclusive_min=True, metavar="F",
        advanced=True, processing_default=35.0, target="ViewPlanOptions.camera"),
@@ -309,7 +312,8 @@ _FLIGHTS = (
        QT_TRANSLATE_NOOP("OvpOptions", "Number of drones = zones."), default=1, minimum=1, metavar="N",
        target="FlightPlanOptions.n_drones"),
     _o("drone", "choice", QT_TRANSLATE_NOOP("OvpOptions", "Drone"),
-       QT_TRANSLATE_NOOP("OvpOptions", "Drone preset: P4RTK, M300, M350, M3E, QUAD."), default="M300", choices=tuple(DRONES),
+       QT_TRANSLATE_NOOP("OvpOptions", "Drone preset: P4RTK, M300, M350, M400, M3E, M4E, M4T, M3D, M3TD, M4D, M4TD, "
+                        "QUAD."), default="M300", choices=tuple(DRONES),
        metavar="NAME", target="FlightPlanOptions.drone"),
     _o("zones", "vector", QT_TRANSLATE_NOOP("OvpOptions", "Your own zones (polygons; empty: automatic)"),
        QT_TRANSLATE_NOOP("OvpOptions", "Your own zone polygons (a vector layer) instead of automatic zones."), metavar="PATH",
@@ -361,8 +365,9 @@ _MISSIONS = (
 
 _BASELINE = (
     _o("camera", "choice", QT_TRANSLATE_NOOP("OvpOptions", "Camera"),
-       QT_TRANSLATE_NOOP("OvpOptions", "Camera preset: P1, M3E, FC6310R (one camera), PSDK102S, IXM-RS150F (five lenses)."),
-       default="P1", choices=tuple(CAMERAS), metavar="NAME", target="BaselineOptions.camera"),
+       QT_TRANSLATE_NOOP("OvpOptions", "Camera preset: P1, FC6310R, M3E, M3T, M30T, M3D, M3TD, M4E, M4T, M4D, M4TD (one "
+                        "camera), PSDK102S, IXM-RS150F (five lenses)."),
+       choices=tuple(CAMERAS), metavar="NAME", default_text=DRONE_CAMERA_TEXT, target="BaselineOptions.camera"),
     _o("pattern", "choice", QT_TRANSLATE_NOOP("OvpOptions", "Grid pattern"),
        QT_TRANSLATE_NOOP("OvpOptions", "penta: nadir + 4 obliques from every station in one pass; single: a nadir pass and four "
                         "oblique passes (gimbal -45°)."), choices=("penta", "single"),

@@ -184,7 +184,10 @@ def _mission_local(m, site, vertical_datum, geoid) -> tuple[np.ndarray, np.ndarr
     xyz = frame.from_wgs84(lon, lat)
     t = frame.from_wgs84([m.takeoff[1]], [m.takeoff[0]])[0]
     ground = float(site.zone.ground.height_at([t[0]], [t[1]])[0])
-    if m.height_ref == "relative":
+    if m.stats.get("above_ground"):
+        # terrain following without a DSM in the file: above the site's ground at each item
+        xyz[:, 2] = site.zone.ground.height_at(xyz[:, 0], xyz[:, 1]) + rel
+    elif m.height_ref == "relative":
         xyz[:, 2] = ground + rel
     else:
         absolute = float(m.takeoff[2]) + rel
@@ -237,6 +240,9 @@ def views_from_missions(missions, site, camera=None, vertical_datum: str | None 
         per.append({"mission": mission_name(m), "format": m.stats.get("format"), "zone": int(m.zone),
                     "flight": int(m.flight), "height_ref": m.height_ref, "photos": int(photo.sum()),
                     "takeoff_ground_m": round(ground + site.model.frame.origin[2], 3)})
+        for key in ("template", "actions_not_read", "actions_ignored", "warnings", "waylines"):
+            if m.stats.get(key):
+                per[-1][key] = m.stats[key]
     position = np.vstack(pos) if pos else np.zeros((0, 3))
     h = np.concatenate(heading) if heading else np.zeros(0)
     p = np.concatenate(pitch) if pitch else np.zeros(0)
@@ -514,9 +520,14 @@ def mission_statistics(missions, paths: list | None = None) -> dict:
         length = float(np.linalg.norm(np.diff(xyz, axis=0), axis=1).sum()) if len(xyz) > 1 else 0.0
         hover = float(sum(it.hold_s for it in m.items))
         speed = float(m.speed_m_s) if m.speed_m_s and m.speed_m_s > 0 else 5.0
+        seconds = length / speed + hover
+        if "route_time_s" in m.stats:
+            # a DJI route: its waylines at their own waypoint speeds, the climb to it and the
+            # return from it at the mission speed
+            seconds = float(m.stats["route_time_s"]) + max(length - float(m.stats.get("route_length_m", 0.0)), 0.0) / speed + hover
         per.append({"mission": mission_name(m), "zone": int(m.zone), "flight": int(m.flight), "photos": int(m.photos),
                     "path_length_m": round(length, 1), "speed_m_s": speed,
-                    "flight_time_min": round((length / speed + hover) / 60.0, 2)})
+                    "flight_time_min": round(seconds / 60.0, 2)})
     return {
         "missions": len(per),
         "photos": int(sum(p["photos"] for p in per)),

@@ -17,46 +17,46 @@
         <location filename="../processing/algorithms/baseline.py" line="55"/>
         <source>Plans the usual oblique photogrammetry flight at the same GSD as the optimised plan, to compare OVP against it (the command line&apos;s ovp baseline): a fixed-height lawn-mower grid with a nadir and four 45 degree oblique images per station.
 
-Camera: a five-lens camera (PSDK102S, IXM-RS150F) takes the nadir and the four obliques at each trigger, in one pass (PATTERN penta); a single camera (P1, M3E, FC6310R) flies five passes over the same stations, nadir, then the gimbal at -45 degrees looking along the line heading, +90, +180 and +270 degrees (PATTERN single). The lines are the nadir footprint&apos;s width x (1 - side overlap) apart and the photos its length x (1 - forward overlap), OVERLAP F,S in percent (80,70; the paper&apos;s flights used 85,85), along LINE_HEADING (empty: the site&apos;s longest side), over the site grown by BUFFER (empty: the height x tan 45 degrees). The height is the nadir distance of the GSD above the ground, raised to clear the safe-flying zone (MARGIN, MIN_AGL), up to MAX_AGL.
+Camera: a five-lens camera (PSDK102S, IXM-RS150F) takes the nadir and the four obliques at each trigger, in one pass (PATTERN penta); a single camera (P1, FC6310R, M3E and the other DJI presets; empty CAMERA: the DRONE&apos;s own camera, else the P1) flies five passes over the same stations, nadir, then the gimbal at -45 degrees looking along the line heading, +90, +180 and +270 degrees (PATTERN single). The lines are the nadir footprint&apos;s width x (1 - side overlap) apart and the photos its length x (1 - forward overlap), OVERLAP F,S in percent (80,70; the paper&apos;s flights used 85,85), along LINE_HEADING (empty: the site&apos;s longest side), over the site grown by BUFFER (empty: the height x tan 45 degrees). The height is the nadir distance of the GSD above the ground, raised to clear the safe-flying zone (MARGIN, MIN_AGL), up to MAX_AGL.
 
 Then the zones, flights in line order, the safety audit and the mission files as in Plan flights and export missions (DRONES, DRONE, TAKEOFF, FORMATS, ...; SHOT_TIME defaults to 0: photos on the move), and the photos&apos; levels on the evaluation points of Plan optimised views with the same TH, DMAX, SEED and spacing, so both compare.
 
 Outputs: Zones, Sub-zones, Flights, Waypoints, the photos (VIEWS), MISSIONS, a JSON REPORT (levels overall and by surface, counts, zones, safety, the grid), PHOTO_COUNT, LEVEL_I_PERCENT, FACADE_LEVEL_I_PERCENT, FLIGHT_COUNT and FILE_COUNT. An unsafe flight or a cancelled run writes nothing.</source>
         <translation>按与优化方案相同的 GSD 规划常规的倾斜摄影航线，用来与 OVP 对比（即命令行的 ovp baseline）：固定高度的往返式网格，每个站点一张垂直影像和四张 45 度倾斜影像。
 
-相机：五镜头相机（PSDK102S、IXM-RS150F）每次触发同时拍摄垂直影像和四张倾斜影像，一遍飞完（PATTERN penta）；单相机（P1、M3E、FC6310R）在相同站点上飞五遍：先垂直拍摄，再将云台置于 -45 度，依次朝航线方向、+90、+180 和 +270 度拍摄（PATTERN single）。航线间距为垂直影像覆盖宽度 x（1 - 旁向重叠度），拍照间距为其覆盖长度 x（1 - 航向重叠度），OVERLAP F,S 以百分比给出（80,70；论文中的飞行用 85,85）；航线方向为 LINE_HEADING（留空：沿场地最长边），覆盖范围为场地外扩 BUFFER（留空：飞行高度 x tan 45 度）。飞行高度为该 GSD 下垂直相机离地面的距离，必要时抬高以越过安全飞行区（MARGIN、MIN_AGL），最高为 MAX_AGL。
+相机：五镜头相机（PSDK102S、IXM-RS150F）每次触发同时拍摄垂直影像和四张倾斜影像，一遍飞完（PATTERN penta）；单相机（P1、FC6310R、M3E 及其他大疆预设；CAMERA 留空：DRONE 自带的相机，否则为 P1）在相同站点上飞五遍：先垂直拍摄，再将云台置于 -45 度，依次朝航线方向、+90、+180 和 +270 度拍摄（PATTERN single）。航线间距为垂直影像覆盖宽度 x（1 - 旁向重叠度），拍照间距为其覆盖长度 x（1 - 航向重叠度），OVERLAP F,S 以百分比给出（80,70；论文中的飞行用 85,85）；航线方向为 LINE_HEADING（留空：沿场地最长边），覆盖范围为场地外扩 BUFFER（留空：飞行高度 x tan 45 度）。飞行高度为该 GSD 下垂直相机离地面的距离，必要时抬高以越过安全飞行区（MARGIN、MIN_AGL），最高为 MAX_AGL。
 
 随后与“规划航线并导出任务”相同：分区、按航线顺序飞行的航线、安全审核和任务文件（DRONES、DRONE、TAKEOFF、FORMATS 等；SHOT_TIME 默认为 0：飞行中拍照）；并在与“规划优化视角”相同的评估点上（相同的 TH、DMAX、SEED 和间距）计算照片达到的等级，使两者可以对比。
 
 输出：分区、子分区、航线、航点、照片（VIEWS）、任务文件夹 MISSIONS、JSON 报告 REPORT（总体及按表面类型的等级、数量、分区、安全审核、网格）、PHOTO_COUNT、LEVEL_I_PERCENT、FACADE_LEVEL_I_PERCENT、FLIGHT_COUNT 和 FILE_COUNT。航线不安全或运行被取消时不写出任何内容。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/baseline.py" line="88"/>
+        <location filename="../processing/algorithms/baseline.py" line="89"/>
         <source>Grid photos</source>
         <translation>网格照片</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/baseline.py" line="91"/>
+        <location filename="../processing/algorithms/baseline.py" line="92"/>
         <source>Photos</source>
         <translation>照片</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/baseline.py" line="92"/>
+        <location filename="../processing/algorithms/baseline.py" line="93"/>
         <source>Evaluation points at level I (%)</source>
         <translation>I 级评估点（%）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/baseline.py" line="93"/>
+        <location filename="../processing/algorithms/baseline.py" line="94"/>
         <source>Facade points at level I (%)</source>
         <translation>I 级立面点（%）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/baseline.py" line="97"/>
+        <location filename="../processing/algorithms/baseline.py" line="98"/>
         <source>Cancelled: no outputs were written.</source>
         <translation>已取消：未写入任何输出。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/baseline.py" line="124"/>
+        <location filename="../processing/algorithms/baseline.py" line="126"/>
         <source>{0} grid, {1}: {2} lines x {3} pass(es), {4} stations, {5} photos, {6} % of the evaluation points at level I.</source>
         <translation>{0} 网格，{1}：{2} 条航线 x {3} 遍，{4} 个站点，{5} 张照片，{6} % 的评估点达到 I 级。</translation>
     </message>
@@ -333,9 +333,9 @@ Outputs: Evaluation points (h, level I-VI, surface), Holes (groups of points bel
 
 WAYPOINTS: the Waypoints layer of Plan trajectories for views or Plan flights per drone (PointZ with absolute heights, or a z_m field; zone, flight, sequence, action, heading_deg and pitch_deg), in any CRS. Each flight&apos;s first waypoint is its take-off point on the ground.
 
-FORMATS, any of: kml (Google Earth, zone_&lt;k&gt;/flight_&lt;j&gt;.kml, plus zone_&lt;k&gt;/zone_&lt;k&gt;.kml and site.kml), wpml (DJI WPML, flight_&lt;j&gt;.kmz for DJI Pilot 2; needs a DJI drone and a camera it carries), plan (QGroundControl .plan) and wpl (QGC WPL 110 .waypoints, for Mission Planner). Empty: every format the DRONE and CAMERA can fly. FIRMWARE, px4 or ardupilot, sets the commands of the .plan and .waypoints files. Every mission is checked before the first file is written; files of the same name in MISSIONS are replaced.
+FORMATS, any of: kml (Google Earth, zone_&lt;k&gt;/z&lt;k&gt;_f&lt;j&gt;.kml, plus zone_&lt;k&gt;/zone_&lt;k&gt;.kml and site.kml), wpml (DJI WPML, z&lt;k&gt;_f&lt;j&gt;.kmz for DJI Pilot 2; needs a DJI drone and a camera it carries), plan (QGroundControl .plan) and wpl (QGC WPL 110 .waypoints, for Mission Planner). Empty: every format the DRONE and CAMERA can fly. FIRMWARE, px4 or ardupilot, sets the commands of the .plan and .waypoints files. Every mission is checked before the first file is written; files of the same name in MISSIONS are replaced.
 
-DRONE (P4RTK, M300, M350, M3E, QUAD) and CAMERA (P1, FC6310R, PSDK102S, IXM-RS150F, M3E) name the DJI WPML drone and payload. SPEED is the cruise speed (m/s; empty: the drone preset&apos;s); each view hovers SHOT_TIME s for its photo.
+DRONE (P4RTK, M300, M350, M400, M3E, M4E, M4T, M3D, M3TD, M4D, M4TD, QUAD) and CAMERA (P1, FC6310R, PSDK102S, IXM-RS150F, M3E, M3T, M30T, M3D, M3TD, M4E, M4T, M4D, M4TD; empty: the drone&apos;s own camera, else the P1) name the DJI WPML drone and payload. SPEED is the cruise speed (m/s; empty: the drone preset&apos;s); each view hovers SHOT_TIME s for its photo.
 
 Heights: HEIGHT_REF relative writes heights above the take-off point; egm96 (orthometric) and wgs84 (ellipsoidal, for kml and wpml only: .plan and .waypoints take egm96 or relative) write absolute heights, which need the VERTICAL_DATUM of the site&apos;s heights (unknown: what the layer&apos;s CRS says, usually nothing) and an EGM96 geoid grid (GEOID, empty: the system&apos;s egm96_15.gtx of proj-data). Without them the export stops rather than write wrong heights.
 
@@ -344,21 +344,21 @@ Outputs: MISSIONS, the folder, and FILE_COUNT, the number of files written.</sou
 
 WAYPOINTS：“规划视角航线”或“按无人机规划航线”的航点图层（带绝对高度的 PointZ，或带 z_m 字段；zone、flight、sequence、action、heading_deg 和 pitch_deg），可为任意坐标系。每条航线的第一个航点是其地面上的起飞点。
 
-FORMATS，可选：kml（Google Earth，zone_&lt;k&gt;/flight_&lt;j&gt;.kml，另有 zone_&lt;k&gt;/zone_&lt;k&gt;.kml 和 site.kml）、wpml（DJI WPML，用于 DJI Pilot 2 的 flight_&lt;j&gt;.kmz；需要 DJI 无人机及其可搭载的相机）、plan（QGroundControl .plan）和 wpl（QGC WPL 110 .waypoints，用于 Mission Planner）。留空：DRONE 与 CAMERA 可飞行的所有格式。FIRMWARE（px4 或 ardupilot）决定 .plan 与 .waypoints 文件的指令。写入第一个文件前会检查所有任务；MISSIONS 中同名文件会被替换。
+FORMATS，可选：kml（Google Earth，zone_&lt;k&gt;/z&lt;k&gt;_f&lt;j&gt;.kml，另有 zone_&lt;k&gt;/zone_&lt;k&gt;.kml 和 site.kml）、wpml（DJI WPML，用于 DJI Pilot 2 的 z&lt;k&gt;_f&lt;j&gt;.kmz；需要 DJI 无人机及其可搭载的相机）、plan（QGroundControl .plan）和 wpl（QGC WPL 110 .waypoints，用于 Mission Planner）。留空：DRONE 与 CAMERA 可飞行的所有格式。FIRMWARE（px4 或 ardupilot）决定 .plan 与 .waypoints 文件的指令。写入第一个文件前会检查所有任务；MISSIONS 中同名文件会被替换。
 
-DRONE（P4RTK、M300、M350、M3E、QUAD）与 CAMERA（P1、FC6310R、PSDK102S、IXM-RS150F、M3E）指定 DJI WPML 的无人机与负载。SPEED 为巡航速度（米/秒；留空：按无人机预设）；每个视角拍照悬停 SHOT_TIME 秒。
+DRONE（P4RTK、M300、M350、M400、M3E、M4E、M4T、M3D、M3TD、M4D、M4TD、QUAD）与 CAMERA（P1、FC6310R、PSDK102S、IXM-RS150F、M3E、M3T、M30T、M3D、M3TD、M4E、M4T、M4D、M4TD；留空：无人机自带的相机，否则为 P1）指定 DJI WPML 的无人机与负载。SPEED 为巡航速度（米/秒；留空：按无人机预设）；每个视角拍照悬停 SHOT_TIME 秒。
 
 高度：HEIGHT_REF 为 relative 时写入相对起飞点的高度；egm96（正高）与 wgs84（椭球高，仅用于 kml 和 wpml：.plan 与 .waypoints 只接受 egm96 或 relative）写入绝对高度，需要场地高度的 VERTICAL_DATUM（unknown：按图层坐标系所示，通常无此信息）以及 EGM96 大地水准面格网（GEOID，留空：系统中 proj-data 的 egm96_15.gtx）。缺少它们时导出会停止，而不会写入错误的高度。
 
 输出：MISSIONS，即文件夹；FILE_COUNT，写入的文件数量。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="70"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="72"/>
         <source>Waypoints (from Plan trajectories or Plan flights)</source>
         <translation>航点（来自“规划视角航线”或“按无人机规划航线”）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/exportmissions.py" line="81"/>
+        <location filename="../processing/algorithms/exportmissions.py" line="83"/>
         <source>Cancelled: no files were written.</source>
         <translation>已取消：未写入任何文件。</translation>
     </message>
@@ -406,12 +406,12 @@ DRONE（P4RTK、M300、M350、M3E、QUAD）与 CAMERA（P1、FC6310R、PSDK102S�
         <translation>航线数量</translation>
     </message>
     <message>
-        <location filename="../processing/flight_params.py" line="285"/>
+        <location filename="../processing/flight_params.py" line="281"/>
         <source>{0} optimised views; {1} % of the evaluation points at level I.</source>
         <translation>{0} 个优化视角；{1} % 的评估点达到 I 级。</translation>
     </message>
     <message>
-        <location filename="../processing/flight_params.py" line="363"/>
+        <location filename="../processing/flight_params.py" line="359"/>
         <source>Zone {0}: {1} m2, {2} flights, {3} km, {4} min, {5} view and {6} interpolated images.</source>
         <translation>分区 {0}：{1} 平方米，{2} 条航线，{3} 公里，{4} 分钟，{5} 张视角影像和 {6} 张插值影像。</translation>
     </message>
@@ -434,23 +434,23 @@ DRONE（P4RTK、M300、M350、M3E、QUAD）与 CAMERA（P1、FC6310R、PSDK102S�
 
 Site, camera, view, zone and flight parameters: the same as in Plan flights per drone (the site, MARGIN, MIN_AGL and the flight area FLIGHT_AREA and EXTENT_BUFFER; CAMERA, GSD or DISTANCE, OVERLAP, TH and the advanced view parameters; DRONES or your ZONES, DRONE, TAKEOFF, ENDURANCE_MIN, RESERVE_MIN, SPEED, PHOTO_INTERVAL, SHOT_TIME, SUBZONE_AREA), and so is its safety audit: a flight closer than the margin to an obstacle, below the minimum height above ground or outside the flight area stops the run with an error before anything is written.
 
-Mission parameters: the same as in Export missions. FORMATS (kml, wpml, plan, wpl; empty: every one the DRONE and CAMERA can fly; the CAMERA of the views is the DJI WPML payload, so Custom gives no wpml), FIRMWARE (px4 or ardupilot), HEIGHT_REF (relative, egm96 or wgs84), VERTICAL_DATUM of the site&apos;s heights (unknown, egm96 or wgs84) and GEOID (an EGM96 grid; empty: the system&apos;s), which absolute heights need; they are checked before anything is planned.
+Mission parameters: the same as in Export missions. FORMATS (kml, wpml, plan, wpl; empty: every one the DRONE and CAMERA can fly; the CAMERA of the views, empty: the DRONE&apos;s own camera, else the P1, is the DJI WPML payload, so Custom gives no wpml), FIRMWARE (px4 or ardupilot), HEIGHT_REF (relative, egm96 or wgs84), VERTICAL_DATUM of the site&apos;s heights (unknown, egm96 or wgs84) and GEOID (an EGM96 grid; empty: the system&apos;s), which absolute heights need; they are checked before anything is planned.
 
-Outputs: the layers and report of Plan flights per drone (Zones, Sub-zones, Flights, Waypoints, Optimised views, REPORT, FLIGHT_COUNT) and MISSIONS, the folder with zone_&lt;k&gt;/flight_&lt;j&gt;.&lt;ext&gt; per flight and format (FILE_COUNT files). Every mission is checked before the first file or layer is written; a cancelled run writes nothing.
+Outputs: the layers and report of Plan flights per drone (Zones, Sub-zones, Flights, Waypoints, Optimised views, REPORT, FLIGHT_COUNT) and MISSIONS, the folder with zone_&lt;k&gt;/z&lt;k&gt;_f&lt;j&gt;.&lt;ext&gt; per flight and format (FILE_COUNT files). Every mission is checked before the first file or layer is written; a cancelled run writes nothing.
 
 Run time: the view planning takes most of it (about 30 s for the sample campus).</source>
         <translation>运行完整的 OVP 流程：规划场地的优化视角，按无人机与电池规划分区、子分区和航线（与“按无人机规划航线”相同），然后写出航线的任务文件（与“导出任务”处理其航点相同）。
 
 场地、相机、视角、分区与航线参数：与“按无人机规划航线”相同（场地、MARGIN、MIN_AGL 以及飞行区域 FLIGHT_AREA 和 EXTENT_BUFFER；CAMERA、GSD 或 DISTANCE、OVERLAP、TH 以及高级视角参数；DRONES 或自定义 ZONES、DRONE、TAKEOFF、ENDURANCE_MIN、RESERVE_MIN、SPEED、PHOTO_INTERVAL、SHOT_TIME、SUBZONE_AREA），其安全审核也相同：若某条航线距障碍物小于安全距离、低于最低离地高度或超出飞行区域，运行会在写入任何内容之前以错误终止。
 
-任务参数：与“导出任务”相同。FORMATS（kml、wpml、plan、wpl；留空：DRONE 与 CAMERA 可飞行的所有格式；视角的 CAMERA 即 DJI WPML 负载，因此 Custom 不生成 wpml）、FIRMWARE（px4 或 ardupilot）、HEIGHT_REF（relative、egm96 或 wgs84）、场地高度的 VERTICAL_DATUM（unknown、egm96 或 wgs84）以及 GEOID（EGM96 格网；留空：系统自带），绝对高度需要它们；它们在任何规划之前检查。
+任务参数：与“导出任务”相同。FORMATS（kml、wpml、plan、wpl；留空：DRONE 与 CAMERA 可飞行的所有格式；视角的 CAMERA（留空：DRONE 自带的相机，否则为 P1）即 DJI WPML 负载，因此 Custom 不生成 wpml）、FIRMWARE（px4 或 ardupilot）、HEIGHT_REF（relative、egm96 或 wgs84）、场地高度的 VERTICAL_DATUM（unknown、egm96 或 wgs84）以及 GEOID（EGM96 格网；留空：系统自带），绝对高度需要它们；它们在任何规划之前检查。
 
-输出：“按无人机规划航线”的图层与报告（分区、子分区、航线、航点、优化视角、REPORT、FLIGHT_COUNT），以及 MISSIONS，即每条航线每种格式一个 zone_&lt;k&gt;/flight_&lt;j&gt;.&lt;ext&gt; 的文件夹（FILE_COUNT 个文件）。写入第一个文件或图层前会检查所有任务；取消的运行不写入任何内容。
+输出：“按无人机规划航线”的图层与报告（分区、子分区、航线、航点、优化视角、REPORT、FLIGHT_COUNT），以及 MISSIONS，即每条航线每种格式一个 zone_&lt;k&gt;/z&lt;k&gt;_f&lt;j&gt;.&lt;ext&gt; 的文件夹（FILE_COUNT 个文件）。写入第一个文件或图层前会检查所有任务；取消的运行不写入任何内容。
 
 运行时间：大部分用于视角规划（示例校园约 30 秒）。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/fullpipeline.py" line="82"/>
+        <location filename="../processing/algorithms/fullpipeline.py" line="83"/>
         <source>Cancelled: no outputs were written.</source>
         <translation>已取消：未写入任何输出。</translation>
     </message>
@@ -478,7 +478,7 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
         <translation>任务文件数量</translation>
     </message>
     <message>
-        <location filename="../processing/mission_params.py" line="157"/>
+        <location filename="../processing/mission_params.py" line="158"/>
         <source>{0} mission files ({1}) for {2} flights in {3}.</source>
         <translation>已在 {3} 中为 {2} 条航线写入 {0} 个任务文件（{1}）。</translation>
     </message>
@@ -519,887 +519,872 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
         <translation>可选。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>Building footprints</source>
         <translation>建筑轮廓</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>Building footprints: any OGR polygon layer (GPKG, GeoJSON, Shapefile).</source>
         <translation>建筑轮廓：任意 OGR 面图层（GPKG、GeoJSON、Shapefile）。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>Layer of a multi-layer footprint file</source>
         <translation>多图层轮廓文件中的图层</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>Layer of a multi-layer footprint file.</source>
         <translation>多图层轮廓文件中的图层。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>Height field (empty: detect)</source>
         <translation>高度字段（留空：自动识别）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>Attribute with the building height.</source>
         <translation>存放建筑高度的属性字段。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>detect height, HEIGHT, building:height, building:levels, ...</source>
         <translation>自动识别 height、HEIGHT、building:height、building:levels 等</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>Default height for footprints without one (m; empty: skip them)</source>
         <translation>无高度轮廓的默认高度（米；留空：跳过这些轮廓）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>Height for footprints without one.</source>
         <translation>无高度的轮廓所用的高度。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>skip them</source>
         <translation>跳过这些轮廓</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>Storey height for storey fields (m)</source>
         <translation>楼层字段的层高（米）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>Metres per storey for level counts.</source>
         <translation>按层数计算高度时每层的米数。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>Ground elevation without a DTM (m)</source>
         <translation>无 DTM 时的地面高程（米）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>Ground height when there is no DTM.</source>
         <translation>没有 DTM 时的地面高度。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>0, or from the DSM</source>
         <translation>0，或取自 DSM</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>Digital surface model (DSM)</source>
         <translation>数字表面模型（DSM）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>Digital surface model raster: roofs per footprint, or a height-field model alone.</source>
         <translation>数字表面模型栅格：每个轮廓的屋顶，或单独构成高度场模型。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>Digital terrain model (DTM)</source>
         <translation>数字地形模型（DTM）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>Digital terrain model raster: the ground.</source>
         <translation>数字地形模型栅格：地面。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>Tiers: split multi-level roofs (needs a DSM)</source>
         <translation>分层：拆分多级屋顶（需要 DSM）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>Split footprints whose DSM roof has several levels into stacked boxes.</source>
         <translation>将 DSM 屋顶有多个高度层的轮廓拆分为叠放的盒体。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>Mesh (OBJ, PLY, GLB, glTF, STL)</source>
         <translation>网格（OBJ、PLY、GLB、glTF、STL）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>Rough model mesh (OBJ, PLY, GLB/glTF, STL).</source>
         <translation>粗略模型网格（OBJ、PLY、GLB/glTF、STL）。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>Mesh CRS</source>
         <translation>网格坐标参考系</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>CRS of the mesh coordinates (e.g. EPSG:32649).</source>
         <translation>网格坐标的坐标参考系（例如 EPSG:32649）。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>Mesh origin X,Y,Z (in the mesh CRS)</source>
         <translation>网格原点 X,Y,Z（网格坐标参考系中）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>Offset added to the mesh coordinates, in {mesh_crs}.</source>
         <translation>加到网格坐标上的偏移量，单位为 {mesh_crs} 的坐标。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>Mesh metadata.xml (ContextCapture SRS and origin)</source>
         <translation>网格 metadata.xml（ContextCapture 的 SRS 与原点）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>ContextCapture-style metadata.xml with SRS and SRSOrigin.</source>
         <translation>含 SRS 与 SRSOrigin 的 ContextCapture 风格 metadata.xml。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>Mesh similarity transform S,RZ,TX,TY,TZ</source>
         <translation>网格相似变换 S,RZ,TX,TY,TZ</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>Similarity transform for BIM/CAD meshes: scale, rotation about z (deg), translation; or 7 numbers S,RX,RY,RZ,TX,TY,TZ.</source>
         <translation>BIM/CAD 网格的相似变换：比例、绕 z 轴旋转（度）、平移；或 7 个数 S,RX,RY,RZ,TX,TY,TZ。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>Mesh up axis</source>
         <translation>网格向上轴</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>Mesh axis that points up (auto: Y for glTF/GLB, else Z).</source>
         <translation>网格中指向上方的轴（auto：glTF/GLB 为 Y，其余为 Z）。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>CityJSON file (buildings; 1.0, 1.1, 2.0)</source>
         <translation>CityJSON 文件（建筑物；1.0、1.1、2.0）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>CityJSON 1.0/1.1/2.0 file: its Building objects (and their BuildingParts) are the rough model; the ground is the lowest vertex of each building, or the DTM.</source>
         <translation>CityJSON 1.0/1.1/2.0 文件：其 Building 对象（及其 BuildingPart）构成粗略模型；地面取每栋建筑的最低顶点，或取自 DTM。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>CityJSON CRS (when the file has no referenceSystem)</source>
         <translation>CityJSON 坐标参考系（文件没有 referenceSystem 时）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>CRS of the CityJSON vertices when metadata.referenceSystem is missing (e.g. EPSG:7415); wins over the file&apos;s.</source>
         <translation>CityJSON 缺少 metadata.referenceSystem 时其顶点的坐标参考系（例如 EPSG:7415）；优先于文件中的设置。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>CityJSON: highest LoD to use (e.g. 1.2 or 2.2; empty: the highest)</source>
         <translation>CityJSON：使用的最高 LoD（如 1.2 或 2.2；留空：最高可用）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>CityJSON: per building the highest LoD up to this one (e.g. 1.2, 2.2).</source>
         <translation>CityJSON：每栋建筑使用不超过此值的最高 LoD（例如 1.2、2.2）。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>the highest it has</source>
         <translation>其最高 LoD</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>CityJSON model: mesh (the surfaces) or boxes (one per building part)</source>
         <translation>CityJSON 模型：mesh（网格，即原表面）或 boxes（盒体，每个建筑部件一个）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="125"/>
+        <location filename="../core/options.py" line="128"/>
         <source>CityJSON model: mesh (the surfaces as they are) or boxes (one per building part, up to its highest vertex).</source>
         <translation>CityJSON 模型：mesh（原样使用表面）或 boxes（每个建筑部件一个盒体，高至其最高顶点）。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="187"/>
+        <location filename="../core/options.py" line="190"/>
         <source>Safety margin around the model (m)</source>
         <translation>模型周围的安全距离（米）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="187"/>
+        <location filename="../core/options.py" line="190"/>
         <source>Horizontal dilation of the rough model: the safety margin.</source>
         <translation>粗略模型的水平膨胀量：安全距离。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="187"/>
+        <location filename="../core/options.py" line="190"/>
         <source>Vertical safety margin (m; empty: the margin)</source>
         <translation>垂直安全距离（米；留空：同安全距离）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="187"/>
+        <location filename="../core/options.py" line="190"/>
         <source>Vertical dilation of the rough model.</source>
         <translation>粗略模型的垂直膨胀量。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="187"/>
+        <location filename="../core/options.py" line="190"/>
         <source>Minimum flying height above ground (m)</source>
         <translation>最低离地飞行高度（米）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="187"/>
+        <location filename="../core/options.py" line="190"/>
         <source>Minimum flying height above ground.</source>
         <translation>离地最低飞行高度。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="187"/>
+        <location filename="../core/options.py" line="190"/>
         <source>Without a DSM or mesh, flights stay within this distance of the footprints (m; empty: the viewing distance + margin + 1 m)</source>
         <translation>无 DSM 或网格时，航线与建筑轮廓保持在此距离以内（米；留空：观测距离 + 安全距离 + 1 米）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="187"/>
+        <location filename="../core/options.py" line="190"/>
         <source>Without a DSM or mesh, flights stay within this distance of the footprints.</source>
         <translation>没有 DSM 或网格时，航线保持在轮廓的此距离以内。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="187"/>
+        <location filename="../core/options.py" line="190"/>
         <source>the viewing distance + margin + 1</source>
         <translation>拍摄距离 + 安全距离 + 1</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="187"/>
+        <location filename="../core/options.py" line="190"/>
         <source>Nodata holes inside a DSM or mesh</source>
         <translation>DSM 或网格内的无数据空洞</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="187"/>
+        <location filename="../core/options.py" line="190"/>
         <source>Nodata holes inside a DSM or mesh: obstacles as high as the highest cell around them, or no-fly columns.</source>
         <translation>DSM 或网格内的无数据空洞：视为与周围最高像元等高的障碍物，或视为禁飞柱。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="187"/>
+        <location filename="../core/options.py" line="190"/>
         <source>Allowed flight area (optional)</source>
         <translation>允许飞行区域（可选）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="187"/>
+        <location filename="../core/options.py" line="190"/>
         <source>Polygons that flights stay inside, instead of the area the data covers less the safety margin; where it reaches beyond the data, flights keep {min_agl} above the highest known obstacle within 50 m.</source>
         <translation>航线须位于其内的多边形，取代数据覆盖范围减去安全距离的区域；超出数据范围处，航线在 50 米内已知最高障碍物之上保持 {min_agl}。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="362"/>
+        <location filename="../core/options.py" line="366"/>
         <source>Camera</source>
         <translation>相机</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="213"/>
-        <source>Camera preset: P1, FC6310R, PSDK102S, IXM-RS150F, M3E, or a custom camera by its parameters.</source>
-        <translation>相机预设：P1、FC6310R、PSDK102S、IXM-RS150F、M3E，或按参数自定义相机。</translation>
-    </message>
-    <message>
-        <location filename="../core/options.py" line="213"/>
+        <location filename="../core/options.py" line="216"/>
         <source>Custom camera: focal length (mm)</source>
         <translation>自定义相机：焦距（毫米）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="213"/>
+        <location filename="../core/options.py" line="216"/>
         <source>Custom camera: focal length.</source>
         <translation>自定义相机：焦距。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="213"/>
+        <location filename="../core/options.py" line="216"/>
         <source>Custom camera: sensor size (mm)</source>
         <translation>自定义相机：传感器尺寸（毫米）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="213"/>
+        <location filename="../core/options.py" line="216"/>
         <source>Custom camera: sensor width and height.</source>
         <translation>自定义相机：传感器宽度和高度。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="213"/>
+        <location filename="../core/options.py" line="216"/>
         <source>Custom camera: sensor width (mm)</source>
         <translation>自定义相机：传感器宽度（毫米）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="213"/>
+        <location filename="../core/options.py" line="216"/>
         <source>Custom camera: sensor height (mm)</source>
         <translation>自定义相机：传感器高度（毫米）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="213"/>
+        <location filename="../core/options.py" line="216"/>
         <source>Custom camera: image size (pixels)</source>
         <translation>自定义相机：图像尺寸（像素）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="213"/>
+        <location filename="../core/options.py" line="216"/>
         <source>Custom camera: image width and height.</source>
         <translation>自定义相机：图像宽度和高度。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="213"/>
+        <location filename="../core/options.py" line="216"/>
         <source>Custom camera: image width (pixels)</source>
         <translation>自定义相机：图像宽度（像素）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="213"/>
+        <location filename="../core/options.py" line="216"/>
         <source>Custom camera: image height (pixels)</source>
         <translation>自定义相机：图像高度（像素）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="213"/>
+        <location filename="../core/options.py" line="216"/>
         <source>Custom camera: gimbal pitch limits MIN,MAX (deg)</source>
         <translation>自定义相机：云台俯仰范围 MIN,MAX（度）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="213"/>
+        <location filename="../core/options.py" line="216"/>
         <source>Custom camera: gimbal pitch limits.</source>
         <translation>自定义相机：云台俯仰范围。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="362"/>
+        <location filename="../core/options.py" line="366"/>
         <source>Ground sampling distance (m per pixel)</source>
         <translation>地面采样距离（米/像素）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="238"/>
+        <location filename="../core/options.py" line="241"/>
         <source>Target ground sampling distance.</source>
         <translation>目标地面采样距离。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="238"/>
+        <location filename="../core/options.py" line="241"/>
         <source>Viewing distance (m; overrides the GSD)</source>
         <translation>观测距离（米；覆盖 GSD）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="238"/>
+        <location filename="../core/options.py" line="241"/>
         <source>Viewing distance instead of a GSD.</source>
         <translation>以拍摄距离代替 GSD。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="238"/>
+        <location filename="../core/options.py" line="241"/>
         <source>Image overlap (between 0 and 1)</source>
         <translation>影像重叠度（0 到 1 之间）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="238"/>
+        <location filename="../core/options.py" line="241"/>
         <source>Image overlap for the Poisson-disk size, in (0, 1).</source>
         <translation>用于泊松圆盘尺寸的影像重叠度，取值在 (0, 1) 内。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="238"/>
+        <location filename="../core/options.py" line="241"/>
         <source>Reconstructability threshold TH</source>
         <translation>可重建性阈值 TH</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="238"/>
+        <location filename="../core/options.py" line="241"/>
         <source>Reconstructability every constraint point needs (level I).</source>
         <translation>每个约束点所需的可重建性（I 级）。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="238"/>
+        <location filename="../core/options.py" line="241"/>
         <source>Farthest distance that counts (m; empty: twice the viewing distance)</source>
         <translation>计入的最远距离（米；留空：观测距离的两倍）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="238"/>
+        <location filename="../core/options.py" line="241"/>
         <source>Farthest distance that counts.</source>
         <translation>计入的最远距离。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="238"/>
+        <location filename="../core/options.py" line="241"/>
         <source>2 x viewing distance</source>
         <translation>2 倍拍摄距离</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="238"/>
+        <location filename="../core/options.py" line="241"/>
         <source>Random seed</source>
         <translation>随机种子</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="238"/>
+        <location filename="../core/options.py" line="241"/>
         <source>Random seed.</source>
         <translation>随机种子。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="238"/>
+        <location filename="../core/options.py" line="241"/>
         <source>Initial view spacing (fraction of the disk size)</source>
         <translation>初始视角间距（圆盘大小的比例）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="238"/>
+        <location filename="../core/options.py" line="241"/>
         <source>Initial views at this fraction of the disk size D (1 = the paper&apos;s density).</source>
         <translation>初始视角间距为圆盘尺寸 D 的此比例（1 = 论文中的密度）。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="238"/>
+        <location filename="../core/options.py" line="241"/>
         <source>Constraint point spacing (m)</source>
         <translation>约束点间距（米）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="238"/>
+        <location filename="../core/options.py" line="241"/>
         <source>Spacing of the points the optimiser keeps reconstructable.</source>
         <translation>优化器保证可重建的点的间距。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="238"/>
+        <location filename="../core/options.py" line="241"/>
         <source>Ground constraint point spacing (m; empty: the constraint spacing)</source>
         <translation>地面约束点间距（米；留空：同约束点间距）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="238"/>
+        <location filename="../core/options.py" line="241"/>
         <source>Spacing of constraint points on open ground (4 plans faster, with more ground below level I).</source>
         <translation>开阔地面上约束点的间距（取 4 规划更快，但更多地面低于 I 级）。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="238"/>
+        <location filename="../core/options.py" line="241"/>
         <source>Evaluation point spacing (m)</source>
         <translation>评估点间距（米）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="238"/>
+        <location filename="../core/options.py" line="241"/>
         <source>Spacing of the independent evaluation points.</source>
         <translation>独立评估点的间距。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="238"/>
+        <location filename="../core/options.py" line="241"/>
         <source>Ground sampled around the buildings (m)</source>
         <translation>建筑周围采样的地面范围（米）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="238"/>
+        <location filename="../core/options.py" line="241"/>
         <source>Sample the ground within this distance of the buildings.</source>
         <translation>在建筑周围此距离内对地面采样。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="238"/>
+        <location filename="../core/options.py" line="241"/>
         <source>Highest view above the ground (m)</source>
         <translation>视角离地最大高度（米）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="238"/>
+        <location filename="../core/options.py" line="241"/>
         <source>Highest view above the ground.</source>
         <translation>视角离地的最高高度。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="238"/>
+        <location filename="../core/options.py" line="241"/>
         <source>Substitute better neighbouring views (step 2)</source>
         <translation>替换为更好的相邻视角（第 2 步）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="238"/>
+        <location filename="../core/options.py" line="241"/>
         <source>Skip the optimiser&apos;s step 2 (substituting better neighbouring views).</source>
         <translation>跳过优化器第 2 步（替换为更好的相邻视角）。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="238"/>
+        <location filename="../core/options.py" line="241"/>
         <source>Rounds of step 1 again after step 2, then step 2 (0: one pass)</source>
         <translation>第 2 步之后再次执行第 1 步、再执行第 2 步的轮数（0：只执行一遍）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="238"/>
+        <location filename="../core/options.py" line="241"/>
         <source>Run step 1 again after step 2, then step 2, up to this many times (0 = one pass).</source>
         <translation>第 2 步之后再运行第 1 步、然后第 2 步，最多重复此次数（0 = 只运行一遍）。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="284"/>
+        <location filename="../core/options.py" line="287"/>
         <source>Dask worker processes for the zones (empty: automatic; 0: in this process)</source>
         <translation>规划各分区的 Dask 工作进程数（留空：自动；0：在本进程内）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="284"/>
+        <location filename="../core/options.py" line="287"/>
         <source>Dask worker processes for the zones (0 = plan the zones one after another in this process).</source>
         <translation>用于各区域的 Dask 工作进程数（0 = 在本进程中逐个规划区域）。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="284"/>
+        <location filename="../core/options.py" line="287"/>
         <source>a local cluster of one per core when Dask is installed and the site is large</source>
         <translation>已安装 Dask 且场地较大时，每个核心一个进程的本地集群</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="284"/>
+        <location filename="../core/options.py" line="287"/>
         <source>Threads of each Dask worker</source>
         <translation>每个 Dask 工作进程的线程数</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="284"/>
+        <location filename="../core/options.py" line="287"/>
         <source>Threads of each Dask worker.</source>
         <translation>每个 Dask 工作进程的线程数。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="284"/>
+        <location filename="../core/options.py" line="287"/>
         <source>Running Dask scheduler (tcp://host:8786; empty: a local cluster)</source>
         <translation>正在运行的 Dask 调度器（tcp://host:8786；留空：本地集群）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="284"/>
+        <location filename="../core/options.py" line="287"/>
         <source>Use a running Dask scheduler (tcp://host:8786) instead of a local cluster.</source>
         <translation>使用正在运行的 Dask 调度器（tcp://host:8786），而非本地集群。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="284"/>
+        <location filename="../core/options.py" line="287"/>
         <source>Zone halo (m)</source>
         <translation>区域外延（米）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="284"/>
+        <location filename="../core/options.py" line="287"/>
         <source>A zone&apos;s optimiser may also keep views made for model points this far outside it (0: its own only; the next zones&apos; views count for its border points once the zones are merged).</source>
         <translation>区域的优化器也可保留为区域外此距离内模型点生成的视角（0：仅限本区域；区域合并后，相邻区域的视角也计入其边界点）。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="284"/>
+        <location filename="../core/options.py" line="287"/>
         <source>Memory budget of the run (GB; empty: 60 % of the RAM)</source>
         <translation>本次运行的内存预算（GB；留空：内存的 60 %）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="284"/>
+        <location filename="../core/options.py" line="287"/>
         <source>Memory the run may take; a zone whose visibility (estimated before allocating) exceeds its share is split into smaller parts.</source>
         <translation>本次运行可用的内存；可见性（分配前估算）超出其份额的区域会被拆分为更小的部分。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="284"/>
+        <location filename="../core/options.py" line="287"/>
         <source>60 % of the RAM</source>
         <translation>内存的 60 %</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="307"/>
+        <location filename="../core/options.py" line="310"/>
         <source>Number of drones (zones)</source>
         <translation>无人机数量（分区数）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="307"/>
+        <location filename="../core/options.py" line="310"/>
         <source>Number of drones = zones.</source>
         <translation>无人机数量 = 区域数量。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="307"/>
+        <location filename="../core/options.py" line="310"/>
         <source>Drone</source>
         <translation>无人机</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="307"/>
-        <source>Drone preset: P4RTK, M300, M350, M3E, QUAD.</source>
-        <translation>无人机预设：P4RTK、M300、M350、M3E、QUAD。</translation>
-    </message>
-    <message>
-        <location filename="../core/options.py" line="307"/>
+        <location filename="../core/options.py" line="310"/>
         <source>Your own zones (polygons; empty: automatic)</source>
         <translation>自定义分区（多边形；留空：自动）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="307"/>
+        <location filename="../core/options.py" line="310"/>
         <source>Your own zone polygons (a vector layer) instead of automatic zones.</source>
         <translation>用自己的区域多边形（矢量图层）代替自动划分的区域。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="307"/>
+        <location filename="../core/options.py" line="310"/>
         <source>Take-off points (one for all zones or one per zone)</source>
         <translation>起飞点（所有分区共用一个或每个分区一个）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="307"/>
+        <location filename="../core/options.py" line="310"/>
         <source>Take-off point(s): a point layer (one per zone, or one for all) or LON,LAT.</source>
         <translation>起飞点：点图层（每个区域一个，或全部共用一个）或 LON,LAT。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="307"/>
+        <location filename="../core/options.py" line="310"/>
         <source>Battery endurance (min; empty: the drone&apos;s)</source>
         <translation>电池续航（分钟；留空：按无人机预设）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="307"/>
+        <location filename="../core/options.py" line="310"/>
         <source>Battery endurance.</source>
         <translation>电池续航时间。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="307"/>
+        <location filename="../core/options.py" line="310"/>
         <source>from the drone preset</source>
         <translation>取自无人机预设</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="307"/>
+        <location filename="../core/options.py" line="310"/>
         <source>Battery reserve at landing (min; empty: the drone&apos;s)</source>
         <translation>降落时保留电量（分钟；留空：按无人机预设）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="307"/>
+        <location filename="../core/options.py" line="310"/>
         <source>Battery reserve at landing.</source>
         <translation>降落时的电池余量。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="307"/>
+        <location filename="../core/options.py" line="310"/>
         <source>Cruise speed (m/s; empty: the drone&apos;s)</source>
         <translation>巡航速度（米/秒；留空：按无人机预设）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="307"/>
+        <location filename="../core/options.py" line="310"/>
         <source>Cruise speed.</source>
         <translation>巡航速度。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="307"/>
+        <location filename="../core/options.py" line="310"/>
         <source>Seconds between photos on survey legs</source>
         <translation>测量航段上的拍照间隔（秒）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="307"/>
+        <location filename="../core/options.py" line="310"/>
         <source>Seconds between interpolated photos on survey legs.</source>
         <translation>测量航段上插值拍照的间隔秒数。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="307"/>
+        <location filename="../core/options.py" line="310"/>
         <source>Hover per view for the shot (s)</source>
         <translation>每个视角拍照悬停时间（秒）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="307"/>
+        <location filename="../core/options.py" line="310"/>
         <source>Hover per view for the shot.</source>
         <translation>每个视角拍照时的悬停时间。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="307"/>
+        <location filename="../core/options.py" line="310"/>
         <source>Building footprint per sub-zone (m2)</source>
         <translation>每个子分区的建筑占地面积（平方米）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="307"/>
+        <location filename="../core/options.py" line="310"/>
         <source>Building footprint per sub-zone.</source>
         <translation>每个子区域的建筑占地面积。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="340"/>
+        <location filename="../core/options.py" line="344"/>
         <source>Mission formats (empty: every one the drone can fly)</source>
         <translation>任务格式（留空：无人机可飞行的所有格式）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="340"/>
+        <location filename="../core/options.py" line="344"/>
         <source>Mission formats, comma-separated: kml, wpml (DJI KMZ), plan (QGroundControl), wpl (QGC WPL 110), or all; auto = all the drone and camera can fly (wpml only for DJI drone/payload presets).</source>
         <translation>任务格式，以逗号分隔：kml、wpml（DJI KMZ）、plan（QGroundControl）、wpl（QGC WPL 110）或 all；auto = 该无人机和相机可执行的所有格式（wpml 仅适用于 DJI 无人机/负载预设）。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="340"/>
+        <location filename="../core/options.py" line="344"/>
         <source>Autopilot of the .plan and .waypoints files</source>
         <translation>.plan 与 .waypoints 文件的飞控</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="340"/>
+        <location filename="../core/options.py" line="344"/>
         <source>Autopilot of the .plan/.waypoints files.</source>
         <translation>.plan/.waypoints 文件所用的飞控。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="340"/>
+        <location filename="../core/options.py" line="344"/>
         <source>Heights in the mission files</source>
         <translation>任务文件中的高度</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="340"/>
+        <location filename="../core/options.py" line="344"/>
         <source>Heights in the mission files: relative to the take-off point&apos;s ground, egm96 (orthometric/AMSL) or wgs84 (ellipsoidal; DJI WPML and KML only); absolute heights need the vertical datum of the site&apos;s heights and an EGM96 geoid grid.</source>
         <translation>任务文件中的高度：相对起飞点地面、egm96（正高/海拔）或 wgs84（椭球高；仅 DJI WPML 和 KML）；绝对高度需要场地高度的垂直基准和 EGM96 大地水准面格网。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="393"/>
+        <location filename="../core/options.py" line="398"/>
         <source>Vertical datum of the site&apos;s heights</source>
         <translation>场地高程的垂直基准</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="340"/>
+        <location filename="../core/options.py" line="344"/>
         <source>Datum of the site&apos;s heights (DSM/DTM/footprint/mesh).</source>
         <translation>场地高度（DSM/DTM/轮廓/网格）的基准。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="340"/>
+        <location filename="../core/options.py" line="344"/>
         <source>from a compound or 3D input CRS, else unknown</source>
         <translation>取自复合或三维输入坐标参考系，否则未知</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="340"/>
+        <location filename="../core/options.py" line="344"/>
         <source>EGM96 geoid grid (.gtx or GeoTIFF; empty: the system&apos;s)</source>
         <translation>EGM96 大地水准面格网（.gtx 或 GeoTIFF；留空：系统自带）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="340"/>
+        <location filename="../core/options.py" line="344"/>
         <source>EGM96 geoid grid (.gtx or GeoTIFF).</source>
         <translation>EGM96 大地水准面格网（.gtx 或 GeoTIFF）。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="362"/>
-        <source>Camera preset: P1, M3E, FC6310R (one camera), PSDK102S, IXM-RS150F (five lenses).</source>
-        <translation>相机预设：P1、M3E、FC6310R（单相机），PSDK102S、IXM-RS150F（五镜头）。</translation>
-    </message>
-    <message>
-        <location filename="../core/options.py" line="362"/>
+        <location filename="../core/options.py" line="366"/>
         <source>Grid pattern</source>
         <translation>网格模式</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="362"/>
+        <location filename="../core/options.py" line="366"/>
         <source>penta: nadir + 4 obliques from every station in one pass; single: a nadir pass and four oblique passes (gimbal -45°).</source>
         <translation>penta：每个站点一次飞行拍摄垂直 + 4 个倾斜影像；single：一次垂直飞行加四次倾斜飞行（云台 -45°）。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="362"/>
+        <location filename="../core/options.py" line="366"/>
         <source>penta for PSDK102S and IXM-RS150F, else single</source>
         <translation>PSDK102S 和 IXM-RS150F 为 penta，其余为 single</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="362"/>
+        <location filename="../core/options.py" line="366"/>
         <source>Nadir GSD on the ground, as ovp plan&apos;s.</source>
         <translation>地面上的垂直 GSD，与 ovp plan 相同。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="362"/>
+        <location filename="../core/options.py" line="366"/>
         <source>Forward and side overlap F,S (%)</source>
         <translation>航向和旁向重叠度 F,S（%）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="362"/>
+        <location filename="../core/options.py" line="366"/>
         <source>Forward and side overlap in percent (the usual grid defaults; the paper&apos;s oblique flights used 85,85).</source>
         <translation>航向和旁向重叠度百分比（常用网格默认值；论文中的倾斜飞行用 85,85）。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="362"/>
+        <location filename="../core/options.py" line="366"/>
         <source>Heading of the grid lines (deg)</source>
         <translation>网格航线方向（度）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="362"/>
+        <location filename="../core/options.py" line="366"/>
         <source>Heading of the lines, degrees clockwise from north.</source>
         <translation>航线方向，自正北顺时针的度数。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="362"/>
+        <location filename="../core/options.py" line="366"/>
         <source>along the site&apos;s longest side</source>
         <translation>沿场地最长边</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="362"/>
+        <location filename="../core/options.py" line="366"/>
         <source>Grid buffer beyond the buildings (m)</source>
         <translation>网格超出建筑的缓冲距离（米）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="362"/>
+        <location filename="../core/options.py" line="366"/>
         <source>How far the grid reaches beyond the buildings.</source>
         <translation>网格超出建筑的距离。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="362"/>
+        <location filename="../core/options.py" line="366"/>
         <source>the flight height x tan 45°, so the obliques see the outer facades</source>
         <translation>飞行高度 x tan 45°，使倾斜影像能拍到外立面</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="362"/>
+        <location filename="../core/options.py" line="366"/>
         <source>Highest flight above the ground (m)</source>
         <translation>离地最高飞行高度（米）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="362"/>
+        <location filename="../core/options.py" line="366"/>
         <source>Highest flight above the ground.</source>
         <translation>离地最高飞行高度。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="393"/>
+        <location filename="../core/options.py" line="398"/>
         <source>Mission files</source>
         <translation>任务文件</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="393"/>
+        <location filename="../core/options.py" line="398"/>
         <source>Mission file (.kmz, .plan, .waypoints, .kml) or a folder of them.</source>
         <translation>任务文件（.kmz、.plan、.waypoints、.kml）或包含它们的文件夹。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="393"/>
+        <location filename="../core/options.py" line="398"/>
         <source>Views layer</source>
         <translation>视角图层</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="393"/>
+        <location filename="../core/options.py" line="398"/>
         <source>A views layer (PointZ + heading_deg, pitch_deg) as ovp views/plan write it.</source>
         <translation>视角图层（PointZ + heading_deg、pitch_deg），格式同 ovp views/plan 的输出。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="393"/>
+        <location filename="../core/options.py" line="398"/>
         <source>Layer of the views file</source>
         <translation>视角文件中的图层</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="393"/>
+        <location filename="../core/options.py" line="398"/>
         <source>Layer of the views file.</source>
         <translation>视角文件中的图层。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="393"/>
+        <location filename="../core/options.py" line="398"/>
         <source>Datum of the site&apos;s heights.</source>
         <translation>场地高度的基准。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="393"/>
+        <location filename="../core/options.py" line="398"/>
         <source>from a compound or 3D input CRS, else taken as the missions&apos;</source>
         <translation>取自复合或三维输入坐标参考系，否则采用任务的基准</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="393"/>
+        <location filename="../core/options.py" line="398"/>
         <source>EGM96 geoid grid (empty: the system&apos;s)</source>
         <translation>EGM96 大地水准面格网（留空：使用系统自带的）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="393"/>
+        <location filename="../core/options.py" line="398"/>
         <source>EGM96 geoid grid for missions whose absolute heights are in another datum than the site&apos;s.</source>
         <translation>用于绝对高度基准与场地不同的任务的 EGM96 大地水准面格网。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="393"/>
+        <location filename="../core/options.py" line="398"/>
         <source>Home height tolerance (m)</source>
         <translation>起飞点高度容差（米）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="393"/>
+        <location filename="../core/options.py" line="398"/>
         <source>A declared home height further than this from the site&apos;s ground at home is flagged.</source>
         <translation>声明的返航点高度与场地在该处的地面相差超过此值时予以标记。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="393"/>
+        <location filename="../core/options.py" line="398"/>
         <source>Exit with status 3 when the audit finds a problem</source>
         <translation>审核发现问题时以状态 3 退出</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="393"/>
+        <location filename="../core/options.py" line="398"/>
         <source>Exit with status 3 when the audit finds a problem.</source>
         <translation>审核发现问题时以状态 3 退出。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="419"/>
+        <location filename="../core/options.py" line="424"/>
         <source>Plan folders</source>
         <translation>规划文件夹</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="419"/>
+        <location filename="../core/options.py" line="424"/>
         <source>Plan folders, each with report.json and site.gpkg.</source>
         <translation>规划文件夹，每个包含 report.json 和 site.gpkg。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="419"/>
+        <location filename="../core/options.py" line="424"/>
         <source>Labels (comma-separated)</source>
         <translation>标签（逗号分隔）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="419"/>
+        <location filename="../core/options.py" line="424"/>
         <source>One label per plan (default: the folder names); KIND:LABEL also sets the family drawn as one line in the trade-off curve.</source>
         <translation>每个规划一个标签（默认：文件夹名）；KIND:LABEL 还设置在权衡曲线中画成一条线的类别。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="419"/>
+        <location filename="../core/options.py" line="424"/>
         <source>Reference t_h of the levels.</source>
         <translation>各等级的参考 t_h。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="419"/>
+        <location filename="../core/options.py" line="424"/>
         <source>the first plan&apos;s t_h</source>
         <translation>第一个规划的 t_h</translation>
     </message>
@@ -1419,7 +1404,7 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
         <translation>CityJSON 文件 (*.json)</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="419"/>
+        <location filename="../core/options.py" line="424"/>
         <source>Reference reconstructability threshold TH (empty: the first plan&apos;s)</source>
         <translation>参考可重建性阈值 TH（留空：取第一个方案的）</translation>
     </message>
@@ -1432,6 +1417,26 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
         <location filename="../core/baseline.py" line="582"/>
         <source>Not used: a grid&apos;s photos are its stations, none in between.</source>
         <translation>未使用：网格的照片就是其站点，站点之间不拍照。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="47"/>
+        <source>the drone&apos;s own camera, else P1</source>
+        <translation>无人机自带的相机，否则为 P1</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="216"/>
+        <source>Camera preset: P1, FC6310R, PSDK102S, IXM-RS150F, M3E, M3T, M30T, M3D, M3TD, M4E, M4T, M4D, M4TD, or a custom camera by its parameters.</source>
+        <translation>相机预设：P1、FC6310R、PSDK102S、IXM-RS150F、M3E、M3T、M30T、M3D、M3TD、M4E、M4T、M4D、M4TD，或按参数自定义相机。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="310"/>
+        <source>Drone preset: P4RTK, M300, M350, M400, M3E, M4E, M4T, M3D, M3TD, M4D, M4TD, QUAD.</source>
+        <translation>无人机预设：P4RTK、M300、M350、M400、M3E、M4E、M4T、M3D、M3TD、M4D、M4TD、QUAD。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="366"/>
+        <source>Camera preset: P1, FC6310R, M3E, M3T, M30T, M3D, M3TD, M4E, M4T, M4D, M4TD (one camera), PSDK102S, IXM-RS150F (five lenses).</source>
+        <translation>相机预设：P1、FC6310R、M3E、M3T、M30T、M3D、M3TD、M4E、M4T、M4D、M4TD（单相机），PSDK102S、IXM-RS150F（五镜头）。</translation>
     </message>
 </context>
 <context>
@@ -1528,7 +1533,7 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
         <translation>航线</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planflights.py" line="105"/>
+        <location filename="../processing/algorithms/planflights.py" line="109"/>
         <source>Cancelled: no outputs were written.</source>
         <translation>已取消：未写入任何输出。</translation>
     </message>
@@ -1546,7 +1551,7 @@ Take-off: TAKEOFF is a point layer with one point for all zones or one per zone 
 
 Safety audit: before anything is written, every flight is sampled every 0.5 m and measured against the obstacles (the boxes, every DSM cell above the ground, the mesh); a sample closer than the margin, below the minimum height above ground or outside the flight area stops the run with an error. The log gives the audit in one line, the report its figures (safety).
 
-Drones: P4RTK (Phantom 4 RTK), M300 (Matrice 300 RTK), M350 (Matrice 350 RTK), M3E (Mavic 3 Enterprise), QUAD (a PX4/ArduPilot quadcopter).
+Drones: P4RTK (Phantom 4 RTK), M300 (Matrice 300 RTK), M350 (Matrice 350 RTK), M400 (Matrice 400), M3E (Mavic 3 Enterprise), M4E, M4T (Matrice 4E, 4T), M3D, M3TD (Matrice 3D, 3TD, Dock 2), M4D, M4TD (Matrice 4D, 4TD, Dock 3), QUAD (a PX4/ArduPilot quadcopter) An empty CAMERA is the drone&apos;s own camera (M3E, M4E, ...; the P4RTK&apos;s FC6310R), else the P1 (M300, M350, M400).
 
 Outputs, in the site&apos;s projected metre CRS: Zones (zone, area_m2, drone, subzones, flights) and Sub-zones (zone, subzone, label, area_m2, building_area_m2), polygons; Flights, LineStringZ with absolute heights (zone, subzone, flight, drone, length_m, time_min, views); Waypoints, PointZ (zone, flight, sequence, action: takeoff, climb, transit, detour, photo, return or land, heading_deg, pitch_deg, view_id, z_m); the optimised views, PointZ as in Plan optimised views; an optional JSON report (the view report plus zones[] with take-off point, length, time, images and flights per zone, safety: the audit, and site: the obstacle model). FLIGHT_COUNT is the number of flights.
 
@@ -1563,7 +1568,7 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
 
 安全审核：在写入任何内容之前，每条航线每隔 0.5 米采样一次，并与障碍物（盒体、DSM 中每个高于地面的像元、网格）比较；若有采样点距障碍物小于安全距离、低于最低离地高度或位于飞行区域之外，运行以错误终止。日志以一行给出审核结果，报告给出其各项数据（safety）。
 
-无人机：P4RTK（Phantom 4 RTK）、M300（Matrice 300 RTK）、M350（Matrice 350 RTK）、M3E（Mavic 3 Enterprise）、QUAD（PX4/ArduPilot 四旋翼）。
+无人机：P4RTK（Phantom 4 RTK）、M300（Matrice 300 RTK）、M350（Matrice 350 RTK）、M400（Matrice 400）、M3E（Mavic 3 Enterprise）、M4E、M4T（Matrice 4E、4T）、M3D、M3TD（Matrice 3D、3TD，机场 2）、M4D、M4TD（Matrice 4D、4TD，机场 3）、QUAD（PX4/ArduPilot 四旋翼）。CAMERA 留空时使用无人机自带的相机（M3E、M4E 等；P4RTK 为 FC6310R），否则为 P1（M300、M350、M400）。
 
 输出，位于场地的投影米制坐标系：分区（zone、area_m2、drone、subzones、flights）与子分区（zone、subzone、label、area_m2、building_area_m2），多边形；航线，带绝对高度的 LineStringZ（zone、subzone、flight、drone、length_m、time_min、views）；航点，PointZ（zone、flight、sequence、action：takeoff、climb、transit、detour、photo、return 或 land，heading_deg、pitch_deg、view_id、z_m）；优化视角，PointZ，与“规划优化视角”相同；可选的 JSON 报告（视角报告加上 zones[]，含每个分区的起飞点、长度、时间、影像与航线；safety：安全审核；site：障碍物模型）。FLIGHT_COUNT 为航线数量。
 
@@ -1768,7 +1773,7 @@ Site inputs: the same as in Rough model and safe-flying zone (footprints with a 
 
 Steps: model points are sampled on roofs, facades and the ground near the buildings (Poisson disk); each gets an initial view along its normal at the viewing distance, moved or tilted when it falls inside the safe-flying zone, above the maximum height, outside the gimbal range or behind an obstacle; the visibility of dense constraint points is ray-cast against the rough model; a two-step optimisation removes redundant views while every constraint point keeps a reconstructability h above TH (where the initial views reach it), then substitutes better neighbouring views.
 
-Camera: a preset (P1: DJI Zenmuse P1 35 mm; FC6310R: Phantom 4 RTK; PSDK102S; IXM-RS150F; M3E: Mavic 3 Enterprise) or Custom, from the focal length, sensor size and image size of the advanced parameters (gimbal pitch -90 to 30 degrees).
+Camera: a preset (P1: DJI Zenmuse P1 35 mm; FC6310R: Phantom 4 RTK; PSDK102S; IXM-RS150F; M3E: Mavic 3 Enterprise; M3T, M30T: Mavic 3T, Matrice 30T; M3D, M3TD: Matrice 3D, 3TD; M4E, M4T, M4D, M4TD: Matrice 4E, 4T, 4D, 4TD) or Custom, from the focal length, sensor size and image size of the advanced parameters (gimbal pitch -90 to 30 degrees). Empty: the P1.
 
 GSD (m per pixel) sets the viewing distance; DISTANCE (m) overrides it. It must be larger than the safety margin. OVERLAP, between 0 and 1, sets the size of the sampling disk. DMAX is the farthest distance that counts (empty: twice the viewing distance). Advanced: spacing of the initial views as a fraction of the disk size, spacing of constraint and evaluation points, ground sampled around the buildings, highest view above the ground, memory the visibility may take (estimated before it is allocated), the optimiser&apos;s substitution step and its rounds (step 1 again after step 2, then step 2).
 
@@ -1783,7 +1788,7 @@ Run time: about 30 s for the sample campus (18 buildings, P1 at 1 cm GSD); it gr
 
 步骤：在屋顶、立面和建筑附近的地面上采样模型点（泊松圆盘）；每个模型点沿其法线在观测距离处得到一个初始视角，若该视角位于安全飞行区内、高于最大高度、超出云台范围或被遮挡，则移动或倾斜视角；对粗略模型进行光线投射，计算密集约束点的可见性；两步优化先删除冗余视角，同时保证每个约束点的可重建性 h 高于 TH（在初始视角能达到的范围内），再替换为更好的相邻视角。
 
-相机：预设（P1：大疆禅思 P1 35 毫米；FC6310R：精灵 4 RTK；PSDK102S；IXM-RS150F；M3E：Mavic 3 行业版），或“Custom”（自定义），由高级参数中的焦距、传感器尺寸和图像尺寸确定（云台俯仰 -90 至 30 度）。
+相机：预设（P1：大疆禅思 P1 35 毫米；FC6310R：精灵 4 RTK；PSDK102S；IXM-RS150F；M3E：Mavic 3 行业版；M3T、M30T：Mavic 3T、Matrice 30T；M3D、M3TD：Matrice 3D、3TD；M4E、M4T、M4D、M4TD：Matrice 4E、4T、4D、4TD），或“Custom”（自定义），由高级参数中的焦距、传感器尺寸和图像尺寸确定（云台俯仰 -90 至 30 度）。留空：P1。
 
 GSD（米/像素）决定观测距离；DISTANCE（米）会覆盖它。观测距离必须大于安全距离。OVERLAP 取 0 到 1 之间，决定采样圆盘的大小。DMAX 为计入的最远距离（留空：观测距离的两倍）。高级参数：初始视角间距（圆盘大小的比例）、约束点和评估点的间距、建筑周围采样的地面范围、视角离地最大高度、可见性计算可占用的内存（分配前估算）、优化器的替换步骤及其轮数（第 2 步之后再次执行第 1 步，然后再执行第 2 步）。
 
@@ -1794,72 +1799,72 @@ GSD（米/像素）决定观测距离；DISTANCE（米）会覆盖它。观测�
 运行时间：示例校园（18 栋建筑，P1，1 厘米 GSD）约 30 秒；随拍摄表面增大、GSD 变细或重叠度提高而增加。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="119"/>
+        <location filename="../processing/algorithms/planviews.py" line="121"/>
         <source>Number of optimised views</source>
         <translation>优化视角数量</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="110"/>
+        <location filename="../processing/algorithms/planviews.py" line="112"/>
         <source>Optimised views</source>
         <translation>优化视角</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="110"/>
+        <location filename="../processing/algorithms/planviews.py" line="112"/>
         <source>Initial views</source>
         <translation>初始视角</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="110"/>
+        <location filename="../processing/algorithms/planviews.py" line="112"/>
         <source>Model points</source>
         <translation>模型点</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="110"/>
+        <location filename="../processing/algorithms/planviews.py" line="112"/>
         <source>Evaluation points</source>
         <translation>评估点</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="116"/>
+        <location filename="../processing/algorithms/planviews.py" line="118"/>
         <source>Report</source>
         <translation>报告</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="116"/>
+        <location filename="../processing/algorithms/planviews.py" line="118"/>
         <source>JSON files (*.json)</source>
         <translation>JSON 文件 (*.json)</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="120"/>
+        <location filename="../processing/algorithms/planviews.py" line="122"/>
         <source>Evaluation points at level I (%)</source>
         <translation>I 级评估点比例（%）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="124"/>
+        <location filename="../processing/algorithms/planviews.py" line="126"/>
         <source>Cancelled: no outputs were written.</source>
         <translation>已取消：未写入任何输出。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="177"/>
+        <location filename="../processing/algorithms/planviews.py" line="179"/>
         <source>{0} optimised views of {1} initial views ({2}, GSD {3} cm at {4} m).</source>
         <translation>{1} 个初始视角中保留 {0} 个优化视角（{2}，{4} 米处 GSD 为 {3} 厘米）。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="184"/>
+        <location filename="../processing/algorithms/planviews.py" line="186"/>
         <source>{0} of {1} constraint points cannot be reconstructed even by all initial views; the optimiser ignored them.</source>
         <translation>{1} 个约束点中有 {0} 个即使使用全部初始视角也无法重建；优化器已忽略这些点。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="190"/>
+        <location filename="../processing/algorithms/planviews.py" line="192"/>
         <source>Coverage levels on {0} independent evaluation points (level I: h &gt;= {1}):</source>
         <translation>{0} 个独立评估点上的覆盖等级（I 级：h &gt;= {1}）：</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="196"/>
+        <location filename="../processing/algorithms/planviews.py" line="198"/>
         <source>Levels on the optimiser&apos;s {0} constraint points:</source>
         <translation>优化器 {0} 个约束点上的等级：</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/planviews.py" line="200"/>
+        <location filename="../processing/algorithms/planviews.py" line="202"/>
         <source>Timings (s): {0}.</source>
         <translation>耗时（秒）：{0}。</translation>
     </message>
@@ -1963,22 +1968,22 @@ Outputs: Buildings (footprints with feature_id, the input feature id or an objec
         <translation>航线</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/trajectories.py" line="101"/>
+        <location filename="../processing/algorithms/trajectories.py" line="103"/>
         <source>Views (points with heading_deg and pitch_deg)</source>
         <translation>视角（带 heading_deg 和 pitch_deg 的点）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/trajectories.py" line="108"/>
+        <location filename="../processing/algorithms/trajectories.py" line="110"/>
         <source>Zones (polygons, e.g. from Zones and sub-zones; empty: automatic)</source>
         <translation>分区（多边形，例如来自“无人机分区与子分区”；留空：自动）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/trajectories.py" line="116"/>
+        <location filename="../processing/algorithms/trajectories.py" line="118"/>
         <source>Cancelled: no outputs were written.</source>
         <translation>已取消：未写入任何输出。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/trajectories.py" line="140"/>
+        <location filename="../processing/algorithms/trajectories.py" line="142"/>
         <source>{0} views to fly.</source>
         <translation>需飞行 {0} 个视角。</translation>
     </message>
@@ -1998,7 +2003,7 @@ Take-off: TAKEOFF is a point layer with one point for all zones or one per zone 
 
 Safety audit: before anything is written, every flight is sampled every 0.5 m and measured against the obstacles (the boxes, every DSM cell above the ground, the mesh); a sample closer than the margin, below the minimum height above ground or outside the flight area stops the run with an error. The log gives the audit in one line, the report its figures (safety).
 
-Drones: P4RTK (Phantom 4 RTK), M300 (Matrice 300 RTK), M350 (Matrice 350 RTK), M3E (Mavic 3 Enterprise), QUAD (a PX4/ArduPilot quadcopter).
+Drones: P4RTK (Phantom 4 RTK), M300 (Matrice 300 RTK), M350 (Matrice 350 RTK), M400 (Matrice 400), M3E (Mavic 3 Enterprise), M4E, M4T (Matrice 4E, 4T), M3D, M3TD (Matrice 3D, 3TD, Dock 2), M4D, M4TD (Matrice 4D, 4TD, Dock 3), QUAD (a PX4/ArduPilot quadcopter).
 
 Outputs, in the site&apos;s projected metre CRS: Flights, LineStringZ with absolute heights (zone, subzone, flight, drone, length_m, time_min, views); Waypoints, PointZ (zone, flight, sequence, action: takeoff, climb, transit, detour, photo, return or land, heading_deg, pitch_deg, view_id: the view&apos;s view_id or -1, z_m), the input of Export missions; an optional JSON report (zones[] with take-off point, length, time, images and flights per zone, the separation between drones, safety: the audit, site: the obstacle model, timings). FLIGHT_COUNT is the number of flights.</source>
         <translation>按分区、按电池规划拍摄给定视角（OVP）的航线，不规划视角：视角按原样飞行。
@@ -2015,7 +2020,7 @@ VIEWS：“规划优化视角”或“按无人机规划航线”的优化视角
 
 安全审核：在写入任何内容之前，每条航线每隔 0.5 米采样一次，并与障碍物（盒体、DSM 中每个高于地面的像元、网格）比较；若有采样点距障碍物小于安全距离、低于最低离地高度或位于飞行区域之外，运行以错误终止。日志以一行给出审核结果，报告给出其各项数据（safety）。
 
-无人机：P4RTK（Phantom 4 RTK）、M300（Matrice 300 RTK）、M350（Matrice 350 RTK）、M3E（Mavic 3 Enterprise）、QUAD（PX4/ArduPilot 四旋翼）。
+无人机：P4RTK（Phantom 4 RTK）、M300（Matrice 300 RTK）、M350（Matrice 350 RTK）、M400（Matrice 400）、M3E（Mavic 3 Enterprise）、M4E、M4T（Matrice 4E、4T）、M3D、M3TD（Matrice 3D、3TD，机场 2）、M4D、M4TD（Matrice 4D、4TD，机场 3）、QUAD（PX4/ArduPilot 四旋翼）。
 
 输出，位于场地的投影米制坐标系：航线，带绝对高度的 LineStringZ（zone、subzone、flight、drone、length_m、time_min、views）；航点，PointZ（zone、flight、sequence、action：takeoff、climb、transit、detour、photo、return 或 land，heading_deg、pitch_deg、view_id：视角的 view_id 或 -1，z_m），即“导出任务”的输入；可选的 JSON 报告（zones[]，含每个分区的起飞点、长度、时间、影像与航线，无人机之间的间距，safety：安全审核，site：障碍物模型，耗时）。FLIGHT_COUNT 为航线数量。</translation>
     </message>
@@ -2042,7 +2047,7 @@ VIEWS: the Optimised views layer of Plan optimised views or Plan flights per dro
 
 Zones: DRONES zones balanced by flight time, one per drone (each view costs its shot, SHOT_TIME s, plus the leg to its nearest neighbour at SPEED, empty: the DRONE preset&apos;s cruise speed); where the views are dense the zones are small. As the drones fly at the same time, a cut between zones goes, within a small loss of balance, where fewest views lie within the safety margin of it. A view outside the site grows the site by the views&apos; hull. Or ZONES, your own polygons, which must not overlap and must cover every view (DRONES is then not used). Each zone is split into sub-zones of at most SUBZONE_AREA m2 of building footprint.
 
-Drones: P4RTK (Phantom 4 RTK), M300 (Matrice 300 RTK), M350 (Matrice 350 RTK), M3E (Mavic 3 Enterprise), QUAD (a PX4/ArduPilot quadcopter).
+Drones: P4RTK (Phantom 4 RTK), M300 (Matrice 300 RTK), M350 (Matrice 350 RTK), M400 (Matrice 400), M3E (Mavic 3 Enterprise), M4E, M4T (Matrice 4E, 4T), M3D, M3TD (Matrice 3D, 3TD, Dock 2), M4D, M4TD (Matrice 4D, 4TD, Dock 3), QUAD (a PX4/ArduPilot quadcopter).
 
 Outputs, in the site&apos;s projected metre CRS: Zones (zone, area_m2, drone, subzones, flights: 0 as no flights are planned here, views, work_min, building_area_m2) and Sub-zones (zone, subzone, label, area_m2, building_area_m2, views, work_min), polygons that do not overlap; Views with zones, PointZ: the views with view_id, heading_deg, pitch_deg, z_m and target as read, plus zone and subzone. ZONE_COUNT is the number of zones.</source>
         <translation>为“规划优化视角”（OVP）得到的优化视角，将场地划分为每架无人机一个分区，并把每个分区划分为子分区。这些分区与“按无人机规划航线”所生成的相同；可将其作为分区交给“规划视角航线”。
@@ -2053,32 +2058,32 @@ VIEWS：“规划优化视角”或“按无人机规划航线”的优化视角
 
 分区：按飞行时间均衡划分 DRONES 个分区，每架无人机一个（每个视角的耗时为拍照时间 SHOT_TIME 秒，加上以 SPEED 飞到最近邻视角的航段，SPEED 留空：按 DRONE 预设的巡航速度）；视角密集处分区较小。由于各无人机同时飞行，分区之间的切线在略微牺牲均衡的前提下，放在安全距离内视角最少的位置。场地外的视角会以视角的凸包扩大场地。或使用 ZONES，即自定义多边形，它们不得重叠且必须覆盖所有视角（此时不使用 DRONES）。每个分区再划分为建筑占地面积不超过 SUBZONE_AREA 平方米的子分区。
 
-无人机：P4RTK（Phantom 4 RTK）、M300（Matrice 300 RTK）、M350（Matrice 350 RTK）、M3E（Mavic 3 Enterprise）、QUAD（PX4/ArduPilot 四旋翼）。
+无人机：P4RTK（Phantom 4 RTK）、M300（Matrice 300 RTK）、M350（Matrice 350 RTK）、M400（Matrice 400）、M3E（Mavic 3 Enterprise）、M4E、M4T（Matrice 4E、4T）、M3D、M3TD（Matrice 3D、3TD，机场 2）、M4D、M4TD（Matrice 4D、4TD，机场 3）、QUAD（PX4/ArduPilot 四旋翼）。
 
 输出，位于场地的投影米制坐标系：分区（zone、area_m2、drone、subzones、flights：0，此处未规划航线、views、work_min、building_area_m2）与子分区（zone、subzone、label、area_m2、building_area_m2、views、work_min），互不重叠的多边形；带分区的视角，PointZ：读入的视角及其 view_id、heading_deg、pitch_deg、z_m 和 target，另加 zone 与 subzone。ZONE_COUNT 为分区数量。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/zones.py" line="148"/>
+        <location filename="../processing/algorithms/zones.py" line="150"/>
         <source>Views (points with heading_deg and pitch_deg)</source>
         <translation>视角（带 heading_deg 和 pitch_deg 的点）</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/zones.py" line="153"/>
+        <location filename="../processing/algorithms/zones.py" line="155"/>
         <source>Views with zones</source>
         <translation>带分区的视角</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/zones.py" line="154"/>
+        <location filename="../processing/algorithms/zones.py" line="156"/>
         <source>Number of zones</source>
         <translation>分区数量</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/zones.py" line="158"/>
+        <location filename="../processing/algorithms/zones.py" line="160"/>
         <source>Cancelled: no outputs were written.</source>
         <translation>已取消：未写入任何输出。</translation>
     </message>
     <message>
-        <location filename="../processing/algorithms/zones.py" line="181"/>
+        <location filename="../processing/algorithms/zones.py" line="183"/>
         <source>Zone {0}: {1} m2, {2} views, {3} min of flight for the views, {4} sub-zones.</source>
         <translation>分区 {0}：{1} 平方米，{2} 个视角，视角飞行 {3} 分钟，{4} 个子分区。</translation>
     </message>

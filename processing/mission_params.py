@@ -13,9 +13,9 @@ from qgis.core import (
 from qgis.PyQt.QtCore import QCoreApplication
 
 from ..core.camera import CAMERAS
+from ..core.drones import default_camera
 from ..core.options import group, option
 from . import options as popt
-from .view_params import DEFAULT_CAMERA
 
 __all__ = [
     "MissionParameterNames",
@@ -101,7 +101,8 @@ class MissionParameters(MissionParameterNames):
         from ..core.missions.export import export_settings, vertical_datum_of
 
         alg = self.alg
-        camera = alg.parameterAsEnumString(parameters, self.CAMERA, context) or DEFAULT_CAMERA
+        # no CAMERA: the drone's own camera, else the P1 (as ovp plan)
+        camera = alg.parameterAsEnumString(parameters, self.CAMERA, context) or default_camera(drone_key)
         # An empty optional choice reads as [""] on QGIS 3.22.
         chosen = [f for f in alg.parameterAsEnumStrings(parameters, self.FORMATS, context) if f]
         datum = alg.parameterAsEnumString(parameters, self.VERTICAL_DATUM, context) or "unknown"

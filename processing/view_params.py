@@ -27,6 +27,7 @@ __all__ = [
 CUSTOM_CAMERA = "Custom"
 #: CAMERA values: the core's presets, then Custom (static strings: ``CAMERA=P1`` in qgis_process)
 CAMERA_CHOICES = [*CAMERAS, CUSTOM_CAMERA]
+#: the camera of an empty CAMERA where the algorithm has no DRONE (else the drone's own)
 DEFAULT_CAMERA = "P1"
 
 
@@ -108,7 +109,7 @@ class ViewParameters(ViewParameterNames):
         from ..core.camera import Camera, camera_preset
 
         alg = self.alg
-        name = alg.parameterAsEnumString(parameters, self.CAMERA, context) or DEFAULT_CAMERA
+        name = alg.parameterAsEnumString(parameters, self.CAMERA, context) or self._drone_camera(parameters, context)
         if name != CUSTOM_CAMERA:
             return camera_preset(name)
         v = popt.values(alg, parameters, context, "camera", ("focal_mm", "sensor_mm", "image_px", "pitch_range"))
@@ -117,6 +118,16 @@ class ViewParameters(ViewParameterNames):
             raise InputError(f"CAMERA={CUSTOM_CAMERA} needs {{{missing[0]}}}", param=missing[0])
         return Camera.custom(v["focal_mm"], sensor_mm=v["sensor_mm"], image_px=tuple(int(x) for x in v["image_px"]),
                              pitch=v.get("pitch_range") or (-90.0, 30.0))
+
+    def _drone_camera(self, parameters, context) -> str:
+        """The camera of an empty CAMERA: the DRONE's own (M3E, M4E, ...), else the P1, as
+        ``ovp plan`` (:func:`~..core.drones.default_camera`); the P1 where there is no DRONE."""
+        from ..core.drones import default_camera
+
+        if self.alg.parameterDefinition("DRONE") is None:
+            return DEFAULT_CAMERA
+        drone = self.alg.parameterAsEnumString(parameters, "DRONE", context)
+        return default_camera(drone) if drone else DEFAULT_CAMERA
 
     def engine(self, parameters, context):
         """The core ``EngineOptions`` (where the zones are planned), checked before planning."""

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import os
 import sys
+from dataclasses import replace
 
 #: the model's name in the file: the toolbox shows it; the algorithm id is the file's stem
 MODEL_NAME = "Plan a site (model)"
@@ -76,13 +77,15 @@ HELP = {
     "CAMERA": "The camera preset: it sets the viewing distance for the GSD and is the DJI WPML payload.",
     "GSD": "Ground sampling distance in m per pixel; it sets the viewing distance.",
     "DRONES": "Number of drones: one zone each.",
-    "exportmissions:MISSIONS": "The mission folder: zone_<k>/flight_<j>.<ext> per flight and format.",
+    "exportmissions:MISSIONS": "The mission folder: zone_<k>/z<k>_f<j>.<ext> per flight and format.",
     "ALG_CREATOR": "OVP Planner",
 }
 
 
 def build_model():
     """The model, built from the registered ``ovp:`` algorithms (the plugin must be loaded)."""
+    from ovp_planner.core.options import option
+    from ovp_planner.processing.options import help_text
     from qgis.core import (
         QgsApplication,
         QgsProcessingModelAlgorithm,
@@ -102,6 +105,11 @@ def build_model():
         if alg is None:
             raise RuntimeError(f"{alg_id} is not registered: load the plugin first")
         definition = alg.parameterDefinition(name).clone()
+        if name == "CAMERA":
+            # one CAMERA for the views (planviews has no DRONE) and the payload: the P1 unless chosen
+            definition.setDefaultValue("P1")
+            definition.setFlags(definition.flags() & ~QgsProcessingParameterDefinition.FlagOptional)
+            definition.setHelp(help_text(replace(option("camera"), default_text="P1")))
         component = QgsProcessingModelParameter(name)
         component.setPosition(QPointF(120.0 + 190.0 * (k % 5), 60.0 + 60.0 * (k // 5)))
         model.addModelParameter(definition, component)

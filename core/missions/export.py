@@ -2,10 +2,13 @@
 
 Layout (``out/missions``)::
 
-    zone_<k>/flight_<j>.kmz        DJI WPML (wpmz/template.kml + wpmz/waylines.wpml)
-    zone_<k>/flight_<j>.plan       QGroundControl plan (PX4 or ArduPilot)
-    zone_<k>/flight_<j>.waypoints  QGC WPL 110
-    zone_<k>/flight_<j>.kml        KML of the flight
+    zone_<k>/z<k>_f<j>.kmz        DJI WPML (wpmz/template.kml + wpmz/waylines.wpml)
+    zone_<k>/z<k>_f<j>.plan       QGroundControl plan (PX4 or ArduPilot)
+    zone_<k>/z<k>_f<j>.waypoints  QGC WPL 110
+    zone_<k>/z<k>_f<j>.kml        KML of the flight
+
+A flight's file stem ``z<k>_f<j>`` holds its zone: DJI's controllers name a route after its file,
+so two zones' first flights must not both be ``flight_1``.
     zone_<k>/zone_<k>.kml          KML of every flight of the zone's drone
     site.kml                       KML of the whole site
 
@@ -23,6 +26,7 @@ import numpy as np
 
 from ..errors import InputError
 from .model import Mission, check_height_ref, mission_from_flight
+from .wpml import route_name
 
 __all__ = [
     "MISSION_FORMATS",
@@ -316,7 +320,7 @@ def _render(missions: list[Mission], formats: list[str], firmware: str, drone: s
     by_zone: dict[int, list[Mission]] = {}
     for m in missions:
         by_zone.setdefault(m.zone, []).append(m)
-        stem = f"zone_{m.zone}/flight_{m.flight}"
+        stem = f"zone_{m.zone}/{route_name(m)}"
         if "wpml" in formats:
             files[f"{stem}.kmz"] = kmz_bytes(m, drone, camera, template_id=0)  # checks the DJI limits
         if "plan" in formats:

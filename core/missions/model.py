@@ -221,9 +221,10 @@ def mission_from_flight(flight, views, frame, speed: float, shot_time_s: float, 
                    vertical_datum=vertical_datum, takeoff_geoid_n=_n(n[0]), stats={"merged_views": merged})
 
 
-#: consecutive views closer than this (m) are shot from one station (DJI refuses waypoints
-#: closer than 0.5 m; a hover with two gimbal settings is what a pilot would fly)
-STATION_M = 0.5
+#: consecutive views closer than this (m) are shot from one station: the flight builder's default
+#: ``FlightOptions.min_spacing`` (1.0 m; DJI refuses waypoints closer than 0.5 m; a hover with
+#: two gimbal settings is what a pilot would fly)
+STATION_M = 1.0
 
 
 def _one_station(items: list[MissionItem], path: np.ndarray) -> int:

@@ -640,13 +640,17 @@ def _mission_from_raw(raw: list[dict], home: tuple[float, float, float], path, z
 def _ids_from_path(path) -> tuple[int, int]:
     import re
 
-    m_f = re.search(r"flight_(\d+)", os.path.basename(os.fspath(path)))
+    name = os.path.basename(os.fspath(path))
+    zf = re.match(r"z(\d+)_f(\d+)\.", name)  # our z<k>_f<j>.<ext>
+    if zf:
+        return int(zf.group(1)), int(zf.group(2))
+    m_f = re.search(r"flight_(\d+)", name)
     m_z = re.search(r"zone_(\d+)", os.fspath(path))
     return (int(m_z.group(1)) if m_z else 0, int(m_f.group(1)) if m_f else 0)
 
 
 def read_plan_mission(path) -> Mission:
-    """A ``.plan`` file back into the mission model (zone/flight ids from ``zone_<k>/flight_<j>``).
+    """A ``.plan`` file back into the mission model (zone/flight ids from ``z<k>_f<j>``, or ``zone_<k>/flight_<j>``).
 
     Items as :func:`read_plan` gives them, read as :func:`_mission_from_raw` says; home is
     ``plannedHomePosition`` [lat, lon, AMSL]; the speed ``hoverSpeed`` (``cruiseSpeed`` for

@@ -23,7 +23,8 @@ MISSION_SUFFIXES = (".kmz", ".kml", ".plan", ".waypoints", ".txt")
 #: one format per flight when a folder holds a flight in several: the first of these wins
 _RANK = {".kmz": 0, ".plan": 1, ".waypoints": 2, ".txt": 3, ".kml": 4}
 FORMATS = "DJI WPML .kmz, KML, QGroundControl .plan, QGC WPL 110 .waypoints/.txt"
-_FLIGHT = re.compile(r"^flight_(\d+)$")
+#: our per-flight file stems: ``z<zone>_f<flight>`` (and the former ``flight_<flight>``)
+_FLIGHT = re.compile(r"^(?:z\d+_f|flight_)(\d+)$")
 _ZONE = re.compile(r"^zone_(\d+)$")
 _SNIFF = 4096
 
@@ -38,7 +39,7 @@ def _is_wpl(path: pathlib.Path) -> bool:
 
 
 def _flight_key(p: pathlib.Path) -> tuple[str, str] | None:
-    """``(folder, flight_<j>)`` of one of our per-flight files, else None."""
+    """``(folder, z<k>_f<j>)`` of one of our per-flight files, else None."""
     return (str(p.parent), p.stem) if _FLIGHT.match(p.stem) else None
 
 
@@ -59,7 +60,7 @@ def mission_files(path) -> list[pathlib.Path]:
     """A file -> [it]; a folder -> the mission files under it (recursively, sorted).
 
     One format per flight when the same flight is there in several formats (our output folder
-    has ``missions/zone_k/flight_j.{kmz,plan,waypoints,kml}``): ``.kmz`` > ``.plan`` >
+    has ``missions/zone_k/zk_fj.{kmz,plan,waypoints,kml}``): ``.kmz`` > ``.plan`` >
     ``.waypoints`` > ``.txt`` > per-flight ``.kml``.  A multi-flight KML of ours (``zone_k.kml``,
     ``site.kml``) is skipped when every flight in it is already read from a per-flight file;
     ``.txt`` files count only when they are ``QGC WPL`` text (a folder's README is not a mission).
@@ -85,7 +86,7 @@ def mission_files(path) -> list[pathlib.Path]:
             rest.append(f)
         elif key not in best or _RANK[f.suffix.lower()] < _RANK[best[key].suffix.lower()]:
             best[key] = f
-    # flights read from per-flight files, as (zone, flight) from zone_<k>/flight_<j>
+    # flights read from per-flight files, as (zone, flight) from zone_<k>/z<k>_f<j>
     have = set()
     for f in best.values():
         z = _ZONE.match(f.parent.name)

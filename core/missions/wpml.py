@@ -61,7 +61,7 @@ from xml.sax.saxutils import escape
 import numpy as np
 
 from ..errors import InputError, OutputError
-from .model import Mission, MissionItem
+from .model import STATION_M, Mission, MissionItem
 from .safe import child, finite_number, local_name
 
 __all__ = [
@@ -105,40 +105,75 @@ class WpmlDrone:
     enum: int
     sub_enum: int
     name: str
-    gimbal_yaw: bool  # the payload gimbal yaws on its own (M300/M350 payload ports)
+    gimbal_yaw: bool  # the payload gimbal yaws on its own (M300/M350/M400 payload ports)
+    #: ``rotateYaw`` takes ``aircraftPathMode``: DJI documents it for the M300/M350 only
+    path_mode: bool = False
 
 
 @dataclass(frozen=True)
 class WpmlPayload:
-    """WPML identity of a camera preset (``payloadInfo``) and the drones that carry it."""
+    """WPML identity of a camera preset (``payloadInfo``) and the drones that carry it.
+
+    ``image_format``: ``payloadParam/imageFormat`` and ``takePhoto/payloadLensIndex`` (the lens
+    we plan with: ``visable`` on the M3D family as its exports write, ``wide`` on the
+    multi-lens M3E/M4 cameras, ``visable`` on the P1 and PSDK heads: unconfirmed for the M4 and
+    P1).  ``file_suffix``: DJI documents ``takePhoto/fileSuffix`` only for the H20/H30 families
+    on the M300/M350, none of our presets (formats.md also lists M30/M3E/M3D/M4; no real export
+    carries it), so it is not written.  ``custom_dir``: a ``customDirName`` action names the
+    flight's photo folder ``z<k>_f<j>``; written for the integrated cameras (M3E/M3D/M4
+    families, whose exports' action list has it: unconfirmed on the M4), not on the P1/PSDK
+    ports.  The views stay traceable by their order (photos are taken in route order).
+    """
 
     enum: int
     name: str
     drones: tuple[str, ...]
+    image_format: str = "visable"
+    file_suffix: bool = False
+    custom_dir: bool = False
 
 
-#: drone presets of :data:`~ovp_planner.core.drones.DRONES` -> WPML enums (None = no WPML)
+#: drone presets of :data:`~ovp_planner.core.drones.DRONES` -> WPML enums (None = no WPML);
+#: enums from DJI's Cloud API product-support table (../shared/data/wpml_exports/SOURCE.md)
 WPML_DRONES: dict[str, WpmlDrone | None] = {
-    "M300": WpmlDrone(60, 0, "Matrice 300 RTK", True),
-    "M350": WpmlDrone(89, 0, "Matrice 350 RTK", True),
+    "M300": WpmlDrone(60, 0, "Matrice 300 RTK", True, True),
+    "M350": WpmlDrone(89, 0, "Matrice 350 RTK", True, True),
+    "M400": WpmlDrone(103, 0, "Matrice 400", True),
     "M3E": WpmlDrone(77, 0, "Mavic 3 Enterprise (M3E)", False),
+    "M4E": WpmlDrone(99, 0, "Matrice 4E", False),
+    "M4T": WpmlDrone(99, 1, "Matrice 4T", False),
+    "M3D": WpmlDrone(91, 0, "Matrice 3D (Dock 2)", False),
+    "M3TD": WpmlDrone(91, 1, "Matrice 3TD (Dock 2)", False),
+    "M4D": WpmlDrone(100, 0, "Matrice 4D (Dock 3)", False),
+    "M4TD": WpmlDrone(100, 1, "Matrice 4TD (Dock 3)", False),
     "P4RTK": None,
     "QUAD": None,
 }
 #: camera presets of :data:`~ovp_planner.core.camera.CAMERAS` -> WPML payload enums (None = no WPML)
 WPML_PAYLOADS: dict[str, WpmlPayload | None] = {
-    "P1": WpmlPayload(50, "Zenmuse P1", ("M300", "M350")),
+    "P1": WpmlPayload(50, "Zenmuse P1", ("M300", "M350", "M400")),
     # third-party PSDK cameras on the M300/M350 gimbal ports: "PSDK Payload Device" (whether Pilot 2
     # triggers them with takePhoto is unconfirmed)
     "PSDK102S": WpmlPayload(65534, "PSDK payload (PSDK 102S)", ("M300", "M350")),
     "IXM-RS150F": WpmlPayload(65534, "PSDK payload (Phase One iXM-RS150F)", ("M300", "M350")),
-    "M3E": WpmlPayload(66, "Mavic 3E camera", ("M3E",)),
+    "M3E": WpmlPayload(66, "Mavic 3E camera", ("M3E",), "wide", custom_dir=True),
+    "M4E": WpmlPayload(88, "Matrice 4E camera", ("M4E",), "wide", custom_dir=True),
+    "M4T": WpmlPayload(89, "Matrice 4T camera", ("M4T",), "wide", custom_dir=True),
+    "M3D": WpmlPayload(80, "Matrice 3D camera", ("M3D",), "visable", custom_dir=True),
+    "M3TD": WpmlPayload(81, "Matrice 3TD camera", ("M3TD",), "visable", custom_dir=True),
+    "M4D": WpmlPayload(98, "Matrice 4D camera", ("M4D",), "wide", custom_dir=True),
+    "M4TD": WpmlPayload(99, "Matrice 4TD camera", ("M4TD",), "wide", custom_dir=True),
+    # read-only: the cameras of drones without a preset (their routes are read, not written)
+    "M3T": None,
+    "M30T": None,
     "FC6310R": None,
 }
 _NO_WPML = {
     "P4RTK": "drone P4RTK: DJI publishes no WPML drone enum for the Phantom 4 RTK and no WPML app flies it; "
              "export KML or .plan and plan it in DJI GS RTK instead ({formats} kml,plan)",
     "QUAD": "drone QUAD is not a DJI drone: WPML (KMZ) is DJI-only; use {formats} plan,wpl,kml",
+    "M3T": "camera M3T (Mavic 3T) is read from DJI routes but has no drone preset to write for; use M3E",
+    "M30T": "camera M30T (Matrice 30T) is read from DJI routes but has no drone preset to write for",
     "FC6310R": "camera FC6310R is the Phantom 4 RTK camera, which has no WPML payload; "
                "export KML or .plan and plan it in DJI GS RTK instead ({formats} kml,plan)",
 }
@@ -252,7 +287,7 @@ def wpml_route(mission: Mission) -> list[list[MissionItem]]:
     for it in items[1:]:
         head = route[-1][0]
         _, d = _steps(np.array([head.lat, it.lat]), np.array([head.lon, it.lon]), np.array([head.height, it.height]))
-        if d[0] < _DUP_M or (d[0] < MIN_SPACING_M and it.photo and all(m.photo for m in route[-1])):
+        if d[0] < _DUP_M or (d[0] < STATION_M and it.photo and all(m.photo for m in route[-1])):
             route[-1].append(it)
         else:
             route.append([it])
@@ -372,22 +407,30 @@ def _headings(wps: list[MissionItem]) -> list[float | None]:
     return out
 
 
-def _actions(group: list[MissionItem], k: int, gid: int, yaw0: float | None, gimbal_yaw: bool, zf: str,
-             view0: int) -> tuple | None:
+def _actions(group: list[MissionItem], k: int, gid: int, yaw0: float | None, dinfo: WpmlDrone, zf: str,
+             view0: int, payload: WpmlPayload, dirname: str | None = None) -> tuple | None:
     """The ``reachPoint`` action group of waypoint ``k`` (None when it has no action).
 
-    Per item, in order: ``rotateYaw`` (a later shot from the same spot facing elsewhere),
-    ``gimbalRotate`` (pitch; gimbal yaw too when the gimbal yaws by itself), ``hover``, ``takePhoto``.
+    ``customDirName`` first when ``dirname`` is given (the first waypoint, on payloads that
+    take it), then per item, in order: ``rotateYaw`` (a later shot from the same spot facing
+    elsewhere; ``aircraftPathMode`` only where DJI documents it, the M300/M350), ``gimbalRotate``
+    (pitch; gimbal yaw too when the gimbal yaws by itself), ``hover``, ``takePhoto``
+    (``fileSuffix`` ``z<zone>f<flight>v<k>`` only on payloads DJI documents it for).
     """
+    gimbal_yaw = dinfo.gimbal_yaw
     acts = []
+    if dirname is not None:
+        acts.append(("customDirName", [_w("payloadPositionIndex", 0), _w("directoryName", dirname)]))
     heading = yaw0
     view = view0
     for it in group:
         yaw = None if it.heading_deg is None else _deg180(it.heading_deg)
         if it.photo and yaw is not None and heading is not None and abs((yaw - heading + 180.0) % 360.0 - 180.0) > 1e-6:
             turn = (yaw - heading + 180.0) % 360.0 - 180.0
-            acts.append(("rotateYaw", [_w("aircraftHeading", _num(yaw)),
-                                       _w("aircraftPathMode", "clockwise" if turn > 0 else "counterClockwise")]))
+            rot = [_w("aircraftHeading", _num(yaw))]
+            if dinfo.path_mode:
+                rot.append(_w("aircraftPathMode", "clockwise" if turn > 0 else "counterClockwise"))
+            acts.append(("rotateYaw", rot))
         if it.photo and yaw is not None:
             heading = yaw
         if it.gimbal_pitch_deg is not None:
@@ -409,10 +452,12 @@ def _actions(group: list[MissionItem], k: int, gid: int, yaw0: float | None, gim
             acts.append(("hover", [_w("hoverTime", _num(it.hold_s))]))
         if it.photo:
             view += 1
+            suffix = [_w("fileSuffix", f"{zf}v{view}")] if payload.file_suffix else []
             acts.append(("takePhoto", [
-                _w("fileSuffix", f"{zf}v{view}"),
+                *suffix,
                 _w("payloadPositionIndex", 0),
                 _w("useGlobalPayloadLensIndex", 0),
+                _w("payloadLensIndex", payload.image_format),
             ]))
     if not acts:
         return None
@@ -439,14 +484,43 @@ def _mission_config(mission: Mission, wps: list[MissionItem], enums: tuple[int, 
         _w("takeOffSecurityHeight", _num(climb)),
     ]
     if ref_point is not None:
-        cfg.append(_w("takeOffRefPoint", ref_point))
+        # the take-off is on the ground: 0 m above it (real exports carry both)
+        cfg += [_w("takeOffRefPoint", ref_point), _w("takeOffRefPointAGLHeight", 0)]
     cfg += [
         _w("globalTransitionalSpeed", _num(mission.speed_m_s)),
         _w("globalRTHHeight", _num(math.ceil(rth))),
         _w("droneInfo", [_w("droneEnumValue", enums[0]), _w("droneSubEnumValue", enums[1])]),
+        # 0 = do not fly around custom flight-restriction areas (the value of every real export)
+        _w("waylineAvoidLimitAreaMode", 0),
         _w("payloadInfo", [_w("payloadEnumValue", enums[2]), _w("payloadSubEnumValue", 0), _w("payloadPositionIndex", 0)]),
     ]
     return cfg
+
+
+#: ``createTime``/``updateTime`` of every KMZ (Unix ms, 2024-01-01T00:00:00Z): fixed, so that the
+#: same mission gives the same bytes on every run (the project's byte-identical missions)
+CREATE_TIME_MS = 1704067200000
+
+
+def route_name(mission: Mission) -> str:
+    """The name of a flight's route, unique in a plan: ``z<zone>_f<flight>`` (the file stem of
+    every format, the KMZ author and photo folder), since DJI's controllers list a route by it."""
+    return f"z{int(mission.zone)}_f{int(mission.flight)}"
+
+
+def _payload_param(p: WpmlPayload) -> list:
+    """The template's ``payloadParam``.
+
+    ``focusMode`` ``firstPoint``: the camera focuses at the first waypoint and keeps it.  Our
+    views all stand at about the planned distance d from their surface (set by the GSD), so a
+    focus set at the first view holds for the others: at d = 25 m with the P1's 35 mm at f/5.6
+    (hyperfocal ~50 m) everything from ~17 m to ~50 m is sharp, and the integrated 24 mm-
+    equivalent cameras have deeper fields still.  ``meteringMode`` ``average``.  The lidar-only
+    fields of real exports (``returnMode``, ``samplingRate``, ``scanningMode``: L1/L2) are not
+    written, our payloads are cameras.
+    """
+    return [_w("payloadPositionIndex", 0), _w("focusMode", "firstPoint"), _w("meteringMode", "average"),
+            _w("imageFormat", p.image_format)]
 
 
 def kmz_bytes(mission: Mission, drone: str, camera: str, template_id: int = 0, *,
@@ -461,8 +535,8 @@ def kmz_bytes(mission: Mission, drone: str, camera: str, template_id: int = 0, *
     template_id : int
         ``templateId`` of both files, [0, 65535]
     create_time_ms : int or None
-        ``createTime``/``updateTime`` (Unix ms) in the template; None = no timestamp (the bytes
-        then depend on the mission only)
+        ``createTime``/``updateTime`` (Unix ms) in the template; None = :data:`CREATE_TIME_MS`,
+        a fixed value, so that the bytes depend on the mission only (never the wall clock)
 
     Returns
     -------
@@ -473,7 +547,9 @@ def kmz_bytes(mission: Mission, drone: str, camera: str, template_id: int = 0, *
 
     enums = wpml_enums(drone, camera)
     _, dinfo = _drone(drone)
+    _, pinfo = _payload(camera)
     cam = camera_preset(_payload(camera)[0])
+    name = route_name(mission)
     if not (isinstance(template_id, int) and 0 <= template_id <= MAX_INDEX):
         raise InputError(f"templateId {template_id!r} must be an integer in [0, {MAX_INDEX}]")
     check_wpml(mission, drone)
@@ -509,13 +585,17 @@ def kmz_bytes(mission: Mission, drone: str, camera: str, template_id: int = 0, *
     for k, it in enumerate(wps):
         point = ("Point", [("coordinates", f"{_fixed(it.lon, 8)},{_fixed(it.lat, 8)}")])
         yaw = None if headings[k] is None else _deg180(headings[k])
+        poi = [_w("waypointPoiPoint", "0.000000,0.000000,0.000000")]
         if yaw is None:
-            heading = [_w("waypointHeadingMode", "followWayline"), _w("waypointHeadingPathMode", "followBadArc")]
+            heading = [_w("waypointHeadingMode", "followWayline"), *poi, _w("waypointHeadingPathMode", "followBadArc"),
+                       _w("waypointHeadingPoiIndex", 0)]
         else:
-            heading = [_w("waypointHeadingMode", "smoothTransition"), _w("waypointHeadingAngle", _num(yaw)),
-                       _w("waypointHeadingAngleEnable", 1), _w("waypointHeadingPathMode", "followBadArc")]
+            heading = [_w("waypointHeadingMode", "smoothTransition"), _w("waypointHeadingAngle", _num(yaw)), *poi,
+                       _w("waypointHeadingAngleEnable", 1), _w("waypointHeadingPathMode", "followBadArc"),
+                       _w("waypointHeadingPoiIndex", 0)]
         turn = [_w("waypointTurnMode", _TURN), _w("waypointTurnDampingDist", 0)]
-        group = _actions(route[k], k, gid, yaw, dinfo.gimbal_yaw, f"z{mission.zone}f{mission.flight}", view)
+        group = _actions(route[k], k, gid, yaw, dinfo, f"z{mission.zone}f{mission.flight}", view, pinfo,
+                         name if k == 0 and pinfo.custom_dir else None)
         view += sum(1 for m in route[k] if m.photo)
         groups = [] if group is None else [group]
         gid += len(groups)
@@ -527,18 +607,24 @@ def kmz_bytes(mission: Mission, drone: str, camera: str, template_id: int = 0, *
             _w("useGlobalTurnParam", 0), _w("useStraightLine", 1),
             *groups, _w("isRisky", 0),
         ]))
+        # the gimbal's pitch held at the waypoint (its view's; 0 elsewhere, as DJI writes), yaw 0:
+        # informative, the action groups set the gimbal
+        pitch = next((m.gimbal_pitch_deg for m in route[k] if m.gimbal_pitch_deg is not None), None)
         wl_marks.append(("Placemark", [
             point, _w("index", k), _w("executeHeight", _fixed(exe_h[k], 3)), _w("waypointSpeed", speed),
             _w("waypointHeadingParam", heading), _w("waypointTurnParam", turn), _w("useStraightLine", 1), *groups,
+            _w("waypointGimbalHeadingParam", [_w("waypointGimbalPitchAngle", _num(pitch or 0.0)),
+                                              _w("waypointGimbalYawAngle", 0)]),
+            _w("isRisky", 0),
+            _w("waypointWorkType", 0),  # 0 = an ordinary waypoint (every real export)
         ]))
     _, legs = _steps(np.array([w.lat for w in wps]), np.array([w.lon for w in wps]), np.array(exe_h))
     distance = float(legs.sum())
     # straight legs at cruise speed plus the holds: a lower bound (no acceleration or turns)
     duration = distance / float(mission.speed_m_s) + sum(float(m.hold_s) for g in route for m in g)
 
-    head = [_w("author", AUTHOR)]
-    if create_time_ms is not None:
-        head += [_w("createTime", int(create_time_ms)), _w("updateTime", int(create_time_ms))]
+    stamp = CREATE_TIME_MS if create_time_ms is None else int(create_time_ms)
+    head = [_w("author", f"{AUTHOR} {name}"), _w("createTime", stamp), _w("updateTime", stamp)]
     template = _doc(head + [
         _w("missionConfig", _mission_config(mission, wps, enums, ref_point)),
         ("Folder", [
@@ -547,12 +633,16 @@ def kmz_bytes(mission: Mission, drone: str, camera: str, template_id: int = 0, *
             _w("waylineCoordinateSysParam", [_w("coordinateMode", "WGS84"), _w("heightMode", heights_mode)]),
             _w("autoFlightSpeed", speed),
             _w("globalHeight", _fixed(wps[0].height, 3)),
+            _w("caliFlightEnable", 0),  # no lidar calibration flight
+            # manual: the action groups set the gimbal, so the template placemarks carry no
+            # gimbalPitchAngle (a usePointSetting export's per-waypoint pitch)
             _w("gimbalPitchMode", "manual"),
             _w("globalWaypointHeadingParam", [_w("waypointHeadingMode", "followWayline"),
                                               _w("waypointHeadingPathMode", "followBadArc")]),
             _w("globalWaypointTurnMode", _TURN),
             _w("globalUseStraightLine", 1),
             *tpl_marks,
+            _w("payloadParam", _payload_param(pinfo)),
         ]),
     ])
     waylines = _doc([
@@ -689,13 +779,23 @@ class _Group:
     actions: list  # (actionActuatorFunc, actionActuatorFuncParam element)
 
 
+#: actions the reader applies (photos, gimbal, heading, hover)
+READ_ACTIONS = ("takePhoto", "orientedShoot", "gimbalRotate", "gimbalEvenlyRotate", "rotateYaw", "hover",
+                "startTimeLapse", "stopTimeLapse", "startSmartOblique", "stopSmartOblique")
+#: actions that change neither where photos are taken nor where the camera looks: counted in
+#: ``stats["actions_ignored"]`` (focus and zoom keep the wide-lens geometry the camera preset has)
+IGNORED_ACTIONS = ("focus", "zoom", "setFocusType", "customDirName", "gimbalAngleLock", "gimbalAngleUnlock",
+                   "startRecord", "stopRecord")
+_TRIGGERS = ("reachPoint", "betweenAdjacentPoints", "multipleTiming", "multipleDistance")
+
+
 def _groups(marks: list[_Mark], path) -> list[_Group]:
     out = []
     for m in marks:
         for grp in _children(m.pm, "actionGroup"):
             trig = child(grp, "actionTrigger")
             kind = _text(trig, "actionTriggerType", path, "reachPoint")
-            if kind not in ("reachPoint", "betweenAdjacentPoints", "multipleTiming", "multipleDistance"):
+            if kind not in _TRIGGERS:
                 raise InputError(f"{path}: actionTriggerType {kind!r} at waypoint {m.index} is not read "
                                  "(reachPoint, betweenAdjacentPoints, multipleTiming, multipleDistance)")
             param = _float(trig, "actionTriggerParam", path, 0.0)
@@ -706,10 +806,12 @@ def _groups(marks: list[_Mark], path) -> list[_Group]:
             end = int(_float(grp, "actionGroupEndIndex", path, start))
             if not 0 <= start <= end < len(marks):
                 raise InputError(f"{path}: action group indexes {start}..{end} are outside the {len(marks)} waypoints")
-            acts = [(_text(a, "actionActuatorFunc", path), child(a, "actionActuatorFuncParam"))
-                    for a in _children(grp, "action")]
-            out.append(_Group(start, end, kind, param, acts))
+            out.append(_Group(start, end, kind, param, _acts(grp, path)))
     return out
+
+
+def _acts(el, path) -> list:
+    return [(_text(a, "actionActuatorFunc", path), child(a, "actionActuatorFuncParam")) for a in _children(el, "action")]
 
 
 @dataclass
@@ -722,133 +824,365 @@ class _Shot:
     interval: bool = False
 
 
-class _Gimbal:
-    """What the aircraft and gimbal hold while the route is flown: the pitch persists from one
-    waypoint to the next until an action changes it; a gimbal yaw (north-based, or relative to
-    the aircraft) holds for the shots of the waypoint that set it."""
+def _tagged(el, ending: str, path, default: float = 0.0) -> float:
+    """The number of the first child whose local name ends with ``ending`` (``...EulerPitch``)."""
+    for c in el if el is not None else []:
+        if isinstance(c.tag, str) and local_name(c.tag).lower().endswith(ending.lower()) and (c.text or "").strip():
+            return finite_number(c.text.strip(), f"{path}: <wpml:{local_name(c.tag)}>")
+    return default
 
-    def __init__(self) -> None:
+
+class _Gimbal:
+    """What the aircraft and gimbal hold while a wayline is flown: the pitch persists from one
+    waypoint to the next until an action changes it; a gimbal yaw (north-based, or relative to
+    the aircraft) holds until the aircraft heading is set again.  Time-lapse and Smart Oblique
+    windows (``start...``/``stop...``) are opened and closed here; :func:`_shots` fires them."""
+
+    def __init__(self, counts: dict, ignored: dict) -> None:
         self.pitch: float | None = None
         self.heading: float | None = None  # aircraft
         self.gyaw: float | None = None  # camera heading from the gimbal, degrees from north
+        self.gyaw_rel: float | None = None  # gimbal yaw relative to the aircraft
         self.hold = 0.0
+        self.timelapse: float | None = None  # seconds between photos while it runs
+        self.oblique: list | None = None  # smart oblique points: (pitch, roll, yaw, stay)
+        self.even: float | None = None  # gimbalEvenlyRotate target pitch at the next waypoint
+        self.counts, self.ignored = counts, ignored
+        self.started: list[str] = []  # windows opened by the last run
+
+    def camera_heading(self) -> float | None:
+        if self.gyaw_rel is not None and self.heading is not None:
+            return (self.heading + self.gyaw_rel) % 360.0
+        return self.gyaw if self.gyaw is not None else self.heading
 
     def run(self, acts, path, shots: list[_Shot], t: float = 0.0, interval: bool = False) -> None:
+        self.started = []
         for func, par in acts:
-            if par is None:
+            if func not in READ_ACTIONS:
+                table = self.ignored if func in IGNORED_ACTIONS else self.counts
+                table[func] = table.get(func, 0) + 1
                 continue
-            if func == "rotateYaw":
+            if func == "stopTimeLapse":
+                self.timelapse = None
+                self.started.append("-timelapse")
+            elif func == "stopSmartOblique":
+                self.oblique = None
+                self.started.append("-oblique")
+            elif func == "startTimeLapse":
+                dt = _tagged(par, "minShootInterval", path, 0.0)
+                if not dt > 0:
+                    raise InputError(f"{path}: startTimeLapse has minShootInterval {dt:g}; it must be > 0 s")
+                self.timelapse = dt
+                self.started.append("timelapse")
+            elif func == "startSmartOblique":
+                pts = []
+                for p in (c for c in (par if par is not None else []) if isinstance(c.tag, str)
+                          and local_name(c.tag) == "smartObliquePoint"):
+                    pts.append((_tagged(p, "Pitch", path), _tagged(p, "Roll", path), _tagged(p, "Yaw", path),
+                                _tagged(p, "StayTime", path, 0.0)))
+                if not pts:
+                    raise InputError(f"{path}: startSmartOblique has no smartObliquePoint")
+                self.oblique = pts
+                self.started.append("oblique")
+            elif par is None:
+                continue
+            elif func == "rotateYaw":
                 self.heading = _float(par, "aircraftHeading", path) % 360.0
                 self.gyaw = None
-            elif func in ("gimbalRotate", "gimbalEvenlyRotate"):
-                if func == "gimbalEvenlyRotate" or _text(par, "gimbalPitchRotateEnable", path, "0") == "1":
+            elif func == "gimbalEvenlyRotate":
+                self.even = _float(par, "gimbalPitchRotateAngle", path)
+            elif func == "gimbalRotate":
+                if _text(par, "gimbalPitchRotateEnable", path, "0") == "1":
                     self.pitch = _float(par, "gimbalPitchRotateAngle", path)
                 if _text(par, "gimbalYawRotateEnable", path, "0") == "1":
                     yaw = _float(par, "gimbalYawRotateAngle", path)
-                    base = _text(par, "gimbalHeadingYawBase", path, "north")
-                    if base == "aircraft":
-                        self.gyaw = None if self.heading is None else (self.heading + yaw) % 360.0
+                    if _text(par, "gimbalHeadingYawBase", path, "north") == "aircraft":
+                        self.gyaw, self.gyaw_rel = None, yaw
                     else:
-                        self.gyaw = yaw % 360.0
+                        self.gyaw, self.gyaw_rel = yaw % 360.0, None
             elif func == "hover":
                 self.hold += _float(par, "hoverTime", path)
             elif func in ("takePhoto", "orientedShoot"):
                 if func == "orientedShoot":
+                    # its own gimbal angles and aircraft heading (the M3 series' gimbal does not
+                    # yaw on its own: gimbalYawRotateAngle is the aircraftHeading it turns to)
                     self.pitch = _float(par, "gimbalPitchRotateAngle", path, self.pitch if self.pitch is not None else 0.0)
                     if child(par, "aircraftHeading") is not None:
                         self.heading = _float(par, "aircraftHeading", path) % 360.0
-                        self.gyaw = None
-                head = self.gyaw if self.gyaw is not None else self.heading
-                shots.append(_Shot(head, self.pitch, self.hold, _text(par, "fileSuffix", path, ""), t, interval))
+                        self.gyaw = self.gyaw_rel = None
+                    elif child(par, "gimbalYawRotateAngle") is not None:
+                        self.gyaw, self.gyaw_rel = _float(par, "gimbalYawRotateAngle", path) % 360.0, None
+                shots.append(_Shot(self.camera_heading(), self.pitch, self.hold, _text(par, "fileSuffix", path, ""), t, interval))
                 self.hold = 0.0
 
 
-def _shots(marks: list[_Mark], headings: list[float | None], path) -> tuple[list[list[_Shot]], list[float | None]]:
-    """Per waypoint, the photos taken at it and along the leg out of it (in order), and the gimbal
-    pitch held at each waypoint.
+def _leg_heading(marks: list[_Mark], headings: list[float | None], k: int, path) -> float | None:
+    """The aircraft heading flown on the leg out of waypoint ``k``: along the leg for
+    ``followWayline`` (and when the waypoint sets none), else the waypoint's own."""
+    hp = child(marks[k].pm, "waypointHeadingParam")
+    mode = _text(hp, "waypointHeadingMode", path, "followWayline") if hp is not None else "followWayline"
+    along = _bearing(marks[k].lat, marks[k].lon, marks[k + 1].lat, marks[k + 1].lon)
+    if mode == "followWayline" or headings[k] is None:
+        return along if along is not None else headings[k]
+    return headings[k]
 
-    ``reachPoint`` groups run at every waypoint of their index range; ``betweenAdjacentPoints``
-    groups once at their start (a ``gimbalEvenlyRotate`` reaches its pitch at the next
+
+@dataclass
+class _Due:
+    """A running interval trigger: the next photo at ``nxt`` seconds (``by`` "t") or metres
+    ("s") of the wayline; ``step`` between photos (a callable for Smart Oblique's stay times)."""
+
+    nxt: float
+    step: object
+    by: str
+    kind: str  # "group" (multipleTiming/multipleDistance), "timelapse", "oblique"
+    acts: list | None = None
+    end: int | None = None
+    pts: list | None = None
+    i: int = 0
+
+    def advance(self) -> None:
+        self.nxt += float(self.step()) if callable(self.step) else float(self.step)
+
+
+def _shots(marks: list[_Mark], headings: list[float | None], path, start_actions=(), counts=None, ignored=None):
+    """Per waypoint of one wayline, the photos taken at it and along the leg out of it (in
+    order), the gimbal pitch held at each waypoint, and the wayline's flight time (s) and 3D
+    length (m) at its waypoint speeds.
+
+    ``startActionGroup`` actions run before waypoint 0.  ``reachPoint`` groups run at every
+    waypoint of their index range; ``betweenAdjacentPoints`` groups once at their start (a
+    ``gimbalEvenlyRotate`` turns the pitch evenly to its angle over the leg to the next
     waypoint); ``multipleDistance``/``multipleTiming`` groups fire at their start waypoint and
-    then every ``actionTriggerParam`` metres (seconds at the leg's ``waypointSpeed``) of 3D path
-    up to their end waypoint.
+    then every ``actionTriggerParam`` metres of 3D path (seconds of flight at the legs'
+    ``waypointSpeed``) up to their end waypoint included.  A ``startTimeLapse`` photographs
+    from where it is started every ``minShootInterval`` seconds of flight until a
+    ``stopTimeLapse`` runs (a photo due at that waypoint included) or the wayline ends; a
+    ``startSmartOblique`` takes one photo per ``smartObliquePoint`` in turn (its Euler pitch,
+    and its yaw relative to the aircraft heading), each point's ``smartObliqueStayTime``
+    (at least :data:`OBLIQUE_MIN_S`) after the one before, cycling until ``stopSmartOblique``.
+    Photos on a leg are placed where they fall due, at the leg's constant speed (no
+    acceleration, no corner cutting).
     """
+    counts = {} if counts is None else counts
+    ignored = {} if ignored is None else ignored
     groups = _groups(marks, path)
-    state = _Gimbal()
-    per: list[list[_Shot]] = []
+    state = _Gimbal(counts, ignored)
+    n = len(marks)
+    per: list[list[_Shot]] = [[] for _ in marks]
     pitch: list[float | None] = []
-    since: dict[int, float] = {}  # interval group -> metres flown since its last photo
     lat = np.array([m.lat for m in marks])
     lon = np.array([m.lon for m in marks])
     h = np.array([m.h for m in marks], dtype=float)
-    _, legs = _steps(lat, lon, h) if len(marks) > 1 else (None, np.zeros(0))
-    for k, m in enumerate(marks):
+    legs = _steps(lat, lon, h)[1] if n > 1 else np.zeros(0)
+    dur = np.array([legs[k] / max(marks[k].speed, 1e-3) for k in range(n - 1)])
+    axis = {"t": np.concatenate([[0.0], np.cumsum(dur)]), "s": np.concatenate([[0.0], np.cumsum(legs)])}
+    due: list[_Due] = []
+    eps = 1e-6
+
+    def open_windows(k: int) -> None:
+        for what in state.started:  # in the order the actions ran: one window of a kind at a time
+            due[:] = [d for d in due if d.kind != what.lstrip("-")]
+            if what.startswith("-"):
+                continue
+            if what == "timelapse":
+                due.append(_Due(axis["t"][k], state.timelapse, "t", "timelapse"))
+            else:
+                pts = list(state.oblique)
+                cyc = {"i": 0}
+
+                def step(pts=pts, cyc=cyc):
+                    v = max(pts[cyc["i"] % len(pts)][3], OBLIQUE_MIN_S)
+                    cyc["i"] += 1
+                    return v
+
+                due.append(_Due(axis["t"][k], step, "t", "oblique", pts=pts))
+        state.started = []
+
+    def fire(d: _Due, shots: list[_Shot], frac: float, heading) -> None:
+        state.heading = heading
+        if frac > 0.0:
+            state.gyaw = None
+        if d.kind == "group":
+            state.run(d.acts, path, shots, frac, True)
+        elif d.kind == "timelapse":
+            shots.append(_Shot(state.camera_heading(), state.pitch, 0.0, "", frac, True))
+        else:
+            op, _, oy, _ = d.pts[d.i % len(d.pts)]
+            d.i += 1
+            base = state.heading
+            shots.append(_Shot(None if base is None else (base + oy) % 360.0, op, 0.0, "", frac, True))
+
+    def fire_at(k: int) -> None:
+        for d in due:
+            while d.nxt <= axis[d.by][k] + eps:
+                fire(d, per[k], 0.0, headings[k])
+                d.advance()
+
+    if start_actions:
+        state.heading = headings[0]
+        state.run(list(start_actions), path, per[0])
+        open_windows(0)
+    for k in range(n):
         state.heading, state.gyaw, state.hold = headings[k], None, 0.0
-        shots: list[_Shot] = []
+        if state.even is not None:  # a gimbalEvenlyRotate reached its angle
+            state.pitch, state.even = state.even, None
+        fire_at(k)
         for g in groups:
             if g.trigger == "reachPoint" and g.start <= k <= g.end or g.trigger == "betweenAdjacentPoints" and g.start == k:
-                state.run(g.actions, path, shots)
-        for gi, g in enumerate(groups):
-            if g.trigger in ("multipleTiming", "multipleDistance") and g.start <= k <= g.end:
-                if k == g.start:
-                    state.run(g.actions, path, shots, 0.0, True)
-                    since[gi] = 0.0
-                if k == g.end or k >= len(legs):
-                    continue
-                step = g.param if g.trigger == "multipleDistance" else g.param * m.speed
-                leg = float(legs[k])
-                # photo positions on this leg: where the distance since the last one reaches a step
-                ds = np.arange(step - since[gi], leg + 1e-3, step) if leg > 0 else np.zeros(0)  # 1 mm: keep one due at the waypoint
-                head = _bearing(m.lat, m.lon, marks[k + 1].lat, marks[k + 1].lon) if headings[k] is None else headings[k]
-                for d in ds:
-                    state.heading, state.gyaw = head, None
-                    state.run(g.actions, path, shots, float(d / leg), True)
-                since[gi] = leg - float(ds[-1]) if len(ds) else since[gi] + leg
-        shots.sort(key=lambda s: s.t)  # stable: a waypoint's own shots first, then along the leg
-        per.append(shots)
+                state.run(g.actions, path, per[k])
+                open_windows(k)
+        if state.timelapse is None:
+            due[:] = [d for d in due if d.kind != "timelapse"]
+        if state.oblique is None:
+            due[:] = [d for d in due if d.kind != "oblique"]
+        for g in groups:
+            if g.trigger in ("multipleTiming", "multipleDistance") and g.start == k:
+                by = "t" if g.trigger == "multipleTiming" else "s"
+                due.append(_Due(axis[by][k], g.param, by, "group", g.actions, g.end))
+        fire_at(k)
+        due[:] = [d for d in due if d.end is None or d.end > k]
         pitch.append(state.pitch)
-    return per, pitch
+        if k + 1 >= n:
+            break
+        # along the leg out of k: every photo due before the next waypoint
+        head = _leg_heading(marks, headings, k, path)
+        p0, target = state.pitch, state.even
+        along = []
+        for d in due:
+            a0, a1 = axis[d.by][k], axis[d.by][k + 1]
+            while d.nxt < a1 - eps:
+                along.append(((d.nxt - a0) / (a1 - a0) if a1 > a0 else 0.0, d.nxt, len(along), d))
+                d.advance()
+        for frac, _, _, d in sorted(along, key=lambda x: x[:3]):
+            if target is not None and p0 is not None:
+                state.pitch = p0 + frac * (target - p0)
+            fire(d, per[k], max(frac, 1e-9), head)
+        state.pitch = p0
+    for shots in per:
+        shots.sort(key=lambda s: s.t)  # stable: a waypoint's own shots first, then along the leg
+    return per, pitch, float(axis["t"][-1]), float(axis["s"][-1])
+
+
+#: the shortest time between two Smart Oblique photos (s) when a point's stay time is 0
+OBLIQUE_MIN_S = 1.0
+
+
+#: payload enums of cameras the reader knows beyond the writable presets (``WPML_PAYLOADS``)
+READ_PAYLOADS = {67: "M3T", 53: "M30T"}
+#: drone names by (droneEnumValue, droneSubEnumValue) for the reader (product-support table)
+READ_DRONES = {(60, 0): "M300", (89, 0): "M350", (103, 0): "M400", (67, 0): "M30", (67, 1): "M30T",
+               (77, 0): "M3E", (77, 1): "M3T", (77, 2): "M3M", (77, 3): "M3TA", (91, 0): "M3D", (91, 1): "M3TD",
+               (99, 0): "M4E", (99, 1): "M4T", (100, 0): "M4D", (100, 1): "M4TD"}
 
 
 def _payload_name(cfg, drone_name: str, path) -> str | None:
     """Our camera preset for the file's ``payloadEnumValue`` when exactly one preset has it
-    (the M3E's integrated camera for an M3E without payloadInfo), else None."""
+    (the drone's integrated camera for an M3E/M3D/M4 without payloadInfo), else None."""
     pinfo = child(cfg, "payloadInfo")
     enum = int(_float(pinfo, "payloadEnumValue", path, -1)) if pinfo is not None else -1
     names = [k for k, v in WPML_PAYLOADS.items() if v is not None and v.enum == enum]
     if len(names) == 1:
         return names[0]
-    if enum == -1 and drone_name == "M3E":
-        return "M3E"
+    if enum in READ_PAYLOADS:
+        return READ_PAYLOADS[enum]
+    if enum == -1:
+        from ..drones import DEFAULT_CAMERA
+
+        return DEFAULT_CAMERA.get(drone_name) if drone_name != "P4RTK" else None
     return None
 
 
-def read_kmz(path, entries: dict[str, bytes] | None = None) -> Mission:
-    """The :class:`Mission` of a DJI WPML ``.kmz`` (waylines.wpml; template.kml optional, cross-checked).
+MAPPING_TEMPLATES = ("mapping2d", "mapping3d", "mappingStrip", "mappingPrism")
 
-    ``waylines.wpml`` alone is enough; when ``template.kml`` is there too, its templateId, height
-    mode, waypoint positions and heights must agree with it.  The KMZ is read through
+
+def _template_meta(tfolder, path) -> dict:
+    """A mapping template's settings as metadata: its type, area polygon (lon, lat) and the
+    scalar settings of its Placemark and coordinate system (overlaps, direction, shoot type,
+    shoot height, surface following, DSM file, ...)."""
+    meta: dict = {"type": _text(tfolder, "templateType", path, "")}
+    pm = child(tfolder, "Placemark")
+    settings: dict = {}
+    for el in (child(tfolder, "waylineCoordinateSysParam"), pm, child(pm, "overlap") if pm is not None else None,
+               child(tfolder, "payloadParam")):
+        for c in el if el is not None else []:
+            if isinstance(c.tag, str) and len(c) == 0 and (c.text or "").strip():
+                settings[local_name(c.tag)] = c.text.strip()
+    for tag in ("autoFlightSpeed",):
+        if child(tfolder, tag) is not None:
+            settings[tag] = _text(tfolder, tag, path)
+    meta["settings"] = settings
+    if pm is not None:
+        coords = [c for c in pm.iter() if isinstance(c.tag, str) and local_name(c.tag) == "coordinates"]
+        ring = []
+        for c in coords[:1]:
+            for tok in (c.text or "").split():
+                try:
+                    v = [float(x) for x in tok.split(",")]
+                except ValueError:
+                    raise InputError(f"{path}: template polygon coordinate {tok!r} is not 'lon,lat[,h]'") from None
+                if len(v) >= 2:
+                    ring.append((v[0], v[1]))
+        meta["polygon"] = ring
+    return meta
+
+
+def _dsm_sampler(entries: dict, tpl_folder, path):
+    """``f(lon, lat) -> heights`` from the KMZ's DSM (``wpmz/res/dsm/*.tif``), else None."""
+    name = None
+    sysp = child(tpl_folder, "waylineCoordinateSysParam") if tpl_folder is not None else None
+    if sysp is not None and child(sysp, "dsmFile") is not None:
+        name = _text(sysp, "dsmFile", path)
+    if name not in entries:
+        name = next((n for n in sorted(entries) if n.startswith("wpmz/res/dsm/") and n.lower().endswith((".tif", ".tiff"))), None)
+    if name is None:
+        return None
+    import rasterio
+    from rasterio.io import MemoryFile
+    from rasterio.warp import transform as warp
+
+    data = entries[name]
+
+    def sample(lon, lat):
+        with MemoryFile(data) as mf, mf.open() as ds:
+            xs, ys = (lon, lat) if ds.crs is None or ds.crs.to_epsg() == 4326 else warp("EPSG:4326", ds.crs, list(lon), list(lat))
+            vals = np.array([v[0] for v in ds.sample(list(zip(xs, ys)))], dtype=float)
+            if ds.nodata is not None:
+                vals[vals == ds.nodata] = np.nan
+        return vals
+
+    del rasterio
+    return sample
+
+
+def read_kmz(path, entries: dict[str, bytes] | None = None) -> Mission:
+    """The :class:`Mission` of a DJI WPML ``.kmz``: the flown route of ``waylines.wpml``.
+
+    Every wayline (``Folder``) is flown in order, as one flight (a mapping3d route has five).
+    ``template.kml`` is optional: a ``waypoint`` template's templateId, height mode, waypoint
+    positions and heights must agree with the waylines; a mapping template (``mapping2d``,
+    ``mapping3d``, ``mappingStrip``, ``mappingPrism``) holds an area polygon and settings, not
+    waypoints: they are kept in ``stats["template"]``.  The KMZ is read through
     :func:`~.safe.open_kmz` and its XML through :func:`~.safe.parse_xml` (no DTD, no zip-slip,
     at most ``MAX_KMZ_BYTES``); ``entries`` are its already-read entries.
 
-    Raises :class:`InputError` (one line) for a file that is not a KMZ, has no waylines.wpml or
-    no waypoint in it, non-contiguous indexes, terrain-following heights, or a template that
-    disagrees with it.
+    Heights (``executeHeightMode``): ``relativeToStartPoint``; ``WGS84`` (ellipsoidal) and
+    ``EGM96`` with a ``takeOffRefPoint`` (ellipsoidal take-off); ``realTimeFollowSurface``
+    above the KMZ's DSM (``wpmz/res/dsm/``) when there is one, else above the site's ground
+    (``stats["above_ground"]``, with a warning in ``stats["warnings"]``).
 
-    Restored: waypoint positions; heights relative to the take-off (and for absolute files the
-    datum, each item's geoid height and the take-off ground from ``takeOffRefPoint``); one
-    ``view`` item per photo (``takePhoto``/``orientedShoot``) of ``reachPoint`` and
-    ``betweenAdjacentPoints`` groups, and of ``multipleDistance``/``multipleTiming`` groups
-    expanded along the legs (see :func:`_shots`), each with the camera heading in force (a
-    north-based gimbal yaw, else ``rotateYaw``/``orientedShoot`` aircraft heading, else the
-    waypoint's heading mode), the gimbal pitch in force (it persists from waypoint to
-    waypoint) and the hover.  The ground take-off and landing items are rebuilt at the
-    take-off point; the first/last waypoints above it become ``climb``/``return``, every other
-    waypoint without a photo ``transit`` (detours are not told apart; headings of non-view
-    waypoints are dropped).  Zone and flight come from the photos' ``fileSuffix`` written by
-    :func:`kmz_bytes` (``z<zone>f<flight>v<k>``), else 0.  ``stats``: ``format`` "wpml",
-    ``home_declared`` (a ``takeOffRefPoint``), ``payload`` (our camera preset, when the
-    payload enum names one), ``interval_photos``.
+    Photos: one ``view`` item per photo (:func:`_shots`: takePhoto, orientedShoot, time-lapse,
+    Smart Oblique, multipleTiming/multipleDistance), each with the camera heading and gimbal
+    pitch in force and the hover.  Actions that are not read are counted by name in
+    ``stats["actions_not_read"]`` (``stats["actions_ignored"]``: focus, zoom, ... that move no
+    photo).  Zone and flight: from the file name ``z<k>_f<j>``, the author ``OVP Planner
+    z<k>_f<j>``, a ``customDirName`` or the photos' ``fileSuffix`` (``z<k>f<j>v<i>``), else 0.
+    ``stats``: ``format`` "wpml", ``home_declared``, ``payload``, ``interval_photos``,
+    ``route_time_s``/``route_length_m`` (the waylines at their waypoint speeds), ``waylines``,
+    ``template``, ``warnings``.
+
+    Raises :class:`InputError` (one line) for a file that is not a KMZ, has no waylines.wpml
+    or no waypoint in it, non-contiguous indexes, or a template that disagrees with it.
     """
     from .safe import open_kmz, parse_xml
 
@@ -862,18 +1196,23 @@ def read_kmz(path, entries: dict[str, bytes] | None = None) -> Mission:
     folders = _children(doc, "Folder") if doc is not None else []
     if not folders:
         raise InputError(f"{path}: waylines.wpml has no wayline Folder; not a DJI WPML mission")
-    folder = folders[0]
-    mode = _text(folder, "executeHeightMode", path)
-    if mode not in ("relativeToStartPoint", "WGS84"):
-        raise InputError(f"{path}: executeHeightMode {mode!r} is not relativeToStartPoint or WGS84 (terrain following is not read)")
-    marks = _marks(folder, path, template=False)
-    if len(marks) < 1:
+    modes = {_text(f, "executeHeightMode", path) for f in folders}
+    if len(modes) > 1:
+        raise InputError(f"{path}: the waylines mix executeHeightModes {sorted(modes)}")
+    mode = modes.pop()
+    if mode not in ("relativeToStartPoint", "WGS84", "EGM96", "realTimeFollowSurface"):
+        raise InputError(f"{path}: executeHeightMode {mode!r} is not relativeToStartPoint, WGS84, EGM96 or realTimeFollowSurface")
+    lines = [_marks(f, path, template=False) for f in folders]
+    if not any(lines):
         raise InputError(f"{path}: the wayline has no waypoint; not a mission")
     cfg = child(doc, "missionConfig")
-    speed = _float(folder, "autoFlightSpeed", path)
+    speed = _float(folders[0], "autoFlightSpeed", path)
+    transit_speed = _float(cfg, "globalTransitionalSpeed", path, speed) if cfg is not None else speed
     dinfo = child(cfg, "droneInfo")
     drone_enum = int(_float(dinfo, "droneEnumValue", path, -1)) if dinfo is not None else -1
-    drone_name = next((k for k, v in WPML_DRONES.items() if v is not None and v.enum == drone_enum), "")
+    drone_sub = int(_float(dinfo, "droneSubEnumValue", path, 0)) if dinfo is not None else 0
+    drone_name = READ_DRONES.get((drone_enum, drone_sub)) or next(
+        (k for k, v in WPML_DRONES.items() if v is not None and v.enum == drone_enum), "")
 
     def ref_point(c):
         rp = child(c, "takeOffRefPoint")
@@ -890,67 +1229,169 @@ def read_kmz(path, entries: dict[str, bytes] | None = None) -> Mission:
     tmarks = None
     ref = ref_point(cfg)
     global_hp = None
+    meta = None
+    tfolder = None
+    author = ""
     if tpl_root is not None:
         tdoc = child(tpl_root, "Document")
         tfolder = child(tdoc, "Folder") if tdoc is not None else None
         if tfolder is None:
             raise InputError(f"{path}: template.kml has no Folder")
-        if _text(tfolder, "templateId", path) != _text(folder, "templateId", path):
+        if child(tdoc, "author") is not None:
+            author = _text(tdoc, "author", path, "")
+        if _text(tfolder, "templateId", path) != _text(folders[0], "templateId", path):
             raise InputError(f"{path}: template.kml and waylines.wpml have different templateIds")
-        tmode = _text(child(tfolder, "waylineCoordinateSysParam"), "heightMode", path)
-        if (tmode == "relativeToStartPoint") != (mode == "relativeToStartPoint"):
-            raise InputError(f"{path}: template heightMode {tmode} does not match waylines executeHeightMode {mode}")
-        tmarks = _marks(tfolder, path, template=True)
-        if len(tmarks) != len(marks):
-            raise InputError(f"{path}: template.kml has {len(tmarks)} waypoints, waylines.wpml {len(marks)}")
-        for a, b in zip(marks, tmarks):
-            same_h = abs(a.h - (b.h if mode == "relativeToStartPoint" else b.ell)) < 2e-3
-            if abs(a.lat - b.lat) > 1e-7 or abs(a.lon - b.lon) > 1e-7 or not same_h:
-                raise InputError(f"{path}: template.kml and waylines.wpml disagree at waypoint {a.index}")
+        ttype = _text(tfolder, "templateType", path, "waypoint")
         ref = ref_point(child(tdoc, "missionConfig")) or ref
-        global_hp = child(tfolder, "globalWaypointHeadingParam")
+        if ttype in MAPPING_TEMPLATES:
+            meta = _template_meta(tfolder, path)
+        else:
+            tmode = _text(child(tfolder, "waylineCoordinateSysParam"), "heightMode", path)
+            if (tmode == "relativeToStartPoint") != (mode == "relativeToStartPoint"):
+                raise InputError(f"{path}: template heightMode {tmode} does not match waylines executeHeightMode {mode}")
+            tmarks = _marks(tfolder, path, template=True)
+            marks = [m for line in lines for m in line]
+            if len(tmarks) != len(marks) or len(lines) != 1:
+                raise InputError(f"{path}: template.kml has {len(tmarks)} waypoints, waylines.wpml {len(marks)}")
+            for a, b in zip(marks, tmarks):
+                same_h = abs(a.h - (b.h if mode == "relativeToStartPoint" else b.ell)) < 2e-3
+                if abs(a.lat - b.lat) > 1e-7 or abs(a.lon - b.lon) > 1e-7 or not same_h:
+                    raise InputError(f"{path}: template.kml and waylines.wpml disagree at waypoint {a.index}")
+            global_hp = child(tfolder, "globalWaypointHeadingParam")
+            if mode != "WGS84":
+                tmarks = None  # only the WGS84 case takes its geoid heights from the template
 
+    marks = [m for line in lines for m in line]
+    warnings: list[str] = []
     lat0, lon0 = (ref[0], ref[1]) if ref is not None else (marks[0].lat, marks[0].lon)
+    geoid = [None] * len(marks)
+    above_ground = False
     if mode == "relativeToStartPoint":
         rel = [m.h for m in marks]
-        geoid = [None] * len(marks)
         height_ref, datum, ground, n0 = "relative", ("wgs84" if ref is not None else None), (ref[2] if ref else 0.0), None
-    elif tmarks is not None and ref is not None:
+    elif mode == "realTimeFollowSurface":
+        dsm = _dsm_sampler(entries, tfolder, path)
+        surf = dsm(np.array([m.lon for m in marks]), np.array([m.lat for m in marks])) if dsm is not None else None
+        if surf is not None and np.isfinite(surf).all() and ref is not None:
+            # the DSM's heights taken as ellipsoidal, as DJI's take-off point (unconfirmed)
+            rel = [float(s) + m.h - ref[2] for s, m in zip(surf, marks)]
+            height_ref, datum, ground, n0 = "wgs84", "wgs84", ref[2], None
+            warnings.append("terrain following: heights above the KMZ's DSM, its heights taken as ellipsoidal")
+        else:
+            rel = [m.h for m in marks]
+            height_ref, datum, ground, n0 = "relative", None, (ref[2] if ref else 0.0), None
+            above_ground = True
+            warnings.append("terrain following (realTimeFollowSurface) without a usable DSM in the KMZ: "
+                            "heights taken above the site's ground at each waypoint")
+    elif mode == "WGS84" and tmarks is not None and ref is not None:
         geoid = [t.ell - t.h for t in tmarks]
         near = int(np.argmin([_horizontal(lat0, lon0, m.lat, m.lon) for m in marks]))
         n0 = geoid[near]  # the climb point is straight above the take-off: same geoid height
         ground = ref[2] - n0
         rel = [t.h - ground for t in tmarks]
         height_ref, datum = "egm96", "egm96"
-    elif ref is not None:
-        # waylines only: ellipsoidal execute heights above the ellipsoidal take-off ground
+    elif mode == "WGS84" and ref is not None:
+        # ellipsoidal execute heights above the ellipsoidal take-off ground
         rel = [m.h - ref[2] for m in marks]
-        geoid = [None] * len(marks)
         height_ref, datum, ground, n0 = "wgs84", "wgs84", ref[2], None
+    elif mode == "EGM96" and ref is not None:
+        from .geoid import find_geoid
+
+        try:
+            grid = find_geoid(None)
+            n0 = float(grid.height(np.array([lat0]), np.array([lon0]))[0])
+        except InputError:
+            grid, n0 = None, 0.0
+            warnings.append("EGM96 heights: no geoid grid, the take-off's geoid height taken as 0 m")
+        ground = ref[2] - n0  # takeOffRefPoint is ellipsoidal
+        rel = [m.h - ground for m in marks]
+        height_ref, datum = "egm96", "egm96"
+        n0 = None if grid is None else round(n0, 4)
     else:
-        raise InputError(f"{path}: ellipsoidal (WGS84) heights need a takeOffRefPoint to be made relative to the take-off")
-    shots, pitches = _shots(marks, _aircraft_headings(marks, global_hp, path), path)
+        raise InputError(f"{path}: {mode} heights need a takeOffRefPoint to be made relative to the take-off")
+
+    counts: dict = {}
+    ignored: dict = {}
     items = [MissionItem("takeoff", lat0, lon0, 0.0, geoid_n=n0)]
-    last = len(marks) - 1
-    for k, m in enumerate(marks):
-        above = _horizontal(lat0, lon0, m.lat, m.lon) < _ABOVE_M
-        if not any(sh.t == 0.0 for sh in shots[k]):
-            action = "climb" if k == 0 and above else "return" if k == last and above else "transit"
-            items.append(MissionItem(action, m.lat, m.lon, rel[k], None, pitches[k], False, 0.0, geoid[k]))
-        for sh in shots[k]:
-            nxt = marks[min(k + 1, last)]
-            t = sh.t
-            g = geoid[k] if geoid[k] is None else geoid[k] + t * (geoid[min(k + 1, last)] - geoid[k])
-            items.append(MissionItem("view", m.lat + t * (nxt.lat - m.lat), m.lon + t * (nxt.lon - m.lon),
-                                     rel[k] + t * (rel[min(k + 1, last)] - rel[k]),
-                                     None if sh.heading is None else sh.heading % 360.0, sh.pitch, True, sh.hold, g))
+    suffixes = []
+    interval = 0
+    route_t = route_s = 0.0
+    base = 0
+    last_all = len(marks) - 1
+    prev = None
+    for line_no, (f, line) in enumerate(zip(folders, lines)):
+        if not line:
+            continue
+        hp = global_hp if line_no == 0 else None
+        start = _acts(child(f, "startActionGroup"), path) if child(f, "startActionGroup") is not None else []
+        shots, pitches, t_line, s_line = _shots(line, _aircraft_headings(line, hp, path), path, start, counts, ignored)
+        route_t += t_line
+        route_s += s_line
+        if prev is not None:  # between waylines: straight, at the transitional speed
+            a, b = prev, line[0]
+            _, d = _steps(np.array([a.lat, b.lat]), np.array([a.lon, b.lon]), np.array([a.h, b.h]))
+            route_s += float(d[0])
+            route_t += float(d[0]) / max(transit_speed, 1e-3)
+        prev = line[-1]
+        last = len(line) - 1
+        for k, m in enumerate(line):
+            g_k = base + k
+            r_k = rel[g_k]
+            r_n = rel[base + min(k + 1, last)]
+            above = _horizontal(lat0, lon0, m.lat, m.lon) < _ABOVE_M
+            if not any(sh.t == 0.0 for sh in shots[k]):
+                action = "climb" if g_k == 0 and above else "return" if g_k == last_all and above else "transit"
+                items.append(MissionItem(action, m.lat, m.lon, r_k, None, pitches[k], False, 0.0, geoid[g_k]))
+            for sh in shots[k]:
+                nxt = line[min(k + 1, last)]
+                t = sh.t
+                gk, gn = geoid[g_k], geoid[base + min(k + 1, last)]
+                gval = gk if gk is None or gn is None else gk + t * (gn - gk)
+                items.append(MissionItem("view", m.lat + t * (nxt.lat - m.lat), m.lon + t * (nxt.lon - m.lon),
+                                         r_k + t * (r_n - r_k), None if sh.heading is None else sh.heading % 360.0,
+                                         sh.pitch, True, sh.hold, gval))
+                suffixes.append(sh.suffix)
+                interval += sh.interval
+        base += len(line)
     items.append(MissionItem("land", lat0, lon0, 0.0, geoid_n=n0))
-    ids = {_SUFFIX.match(sh.suffix).groups()[:2] for s in shots for sh in s if _SUFFIX.match(sh.suffix)}
-    zone, flight = (int(v) for v in ids.pop()) if len(ids) == 1 else (0, 0)
-    stats = {"format": "wpml", "source": str(path), "home_declared": ref is not None,
-             "interval_photos": sum(sh.interval for s in shots for sh in s)}
+    zone, flight = _zone_flight(path, author, suffixes, lines)
+    stats = {"format": "wpml", "source": str(path), "home_declared": ref is not None, "interval_photos": interval,
+             "route_time_s": round(route_t, 3), "route_length_m": round(route_s, 3), "waylines": len(folders),
+             "actions_not_read": dict(sorted(counts.items())), "actions_ignored": dict(sorted(ignored.items())),
+             "warnings": warnings, "above_ground": above_ground}
+    if meta is not None:
+        stats["template"] = meta
     payload = _payload_name(cfg, drone_name, path)
     if payload is not None:
         stats["payload"] = payload
     return Mission(zone, flight, items, height_ref, (lat0, lon0, float(ground)), speed, drone_name,
                    stats=stats, vertical_datum=datum, takeoff_geoid_n=n0)
+
+
+_ZF = re.compile(r"z(\d+)_f(\d+)")
+
+
+def _zone_flight(path, author: str, suffixes: list[str], lines) -> tuple[int, int]:
+    """``(zone, flight)`` of one of our routes: from ``customDirName``/the author/file name
+    ``z<k>_f<j>``, or the legacy photo ``fileSuffix`` ``z<k>f<j>v<i>``; else ``(0, 0)``."""
+    for line in lines:
+        for m in line:
+            for grp in _children(m.pm, "actionGroup"):
+                for a in _children(grp, "action"):
+                    if _text(a, "actionActuatorFunc", path, "") == "customDirName":
+                        par = child(a, "actionActuatorFuncParam")
+                        hit = _ZF.fullmatch(_text(par, "directoryName", path, "")) if par is not None else None
+                        if hit:
+                            return int(hit.group(1)), int(hit.group(2))
+    hit = _ZF.search(author or "")
+    if hit and author.startswith(AUTHOR):
+        return int(hit.group(1)), int(hit.group(2))
+    stem = os.path.splitext(os.path.basename(os.fspath(path)))[0] if path is not None else ""
+    hit = _ZF.fullmatch(stem)
+    if hit:
+        return int(hit.group(1)), int(hit.group(2))
+    ids = {_SUFFIX.match(s).groups()[:2] for s in suffixes if _SUFFIX.match(s)}
+    if len(ids) == 1:
+        z, f = ids.pop()
+        return int(z), int(f)
+    return 0, 0

@@ -57,7 +57,8 @@ class BaselineAlgorithm(SiteParameterNames, FlightParameterNames, MissionParamet
             "compare OVP against it (the command line's ovp baseline): a fixed-height lawn-mower grid "
             "with a nadir and four 45 degree oblique images per station.\n\n"
             "Camera: a five-lens camera (PSDK102S, IXM-RS150F) takes the nadir and the four obliques "
-            "at each trigger, in one pass (PATTERN penta); a single camera (P1, M3E, FC6310R) flies "
+            "at each trigger, in one pass (PATTERN penta); a single camera (P1, FC6310R, M3E and the "
+            "other DJI presets; empty CAMERA: the DRONE's own camera, else the P1) flies "
             "five passes over the same stations, nadir, then the gimbal at -45 degrees looking along "
             "the line heading, +90, +180 and +270 degrees (PATTERN single). The lines are the nadir "
             "footprint's width x (1 - side overlap) apart and the photos its length x (1 - forward "
@@ -104,9 +105,10 @@ class BaselineAlgorithm(SiteParameterNames, FlightParameterNames, MissionParamet
         # every option checked before the site is read, as ovp baseline does
         values = {**popt.values(self, parameters, context, "baseline"),
                   **popt.values(self, parameters, context, "baseline_evaluation")}
-        opts = baseline_options(values)
-        settings = flight.settings(parameters, context)
         drone_key = self.parameterAsEnumString(parameters, self.DRONE, context) or "M300"
+        # no CAMERA: the drone's own camera, else the P1 (as ovp baseline)
+        opts = baseline_options({**values, "drone": drone_key})
+        settings = flight.settings(parameters, context)
         export = mission.read(parameters, context, drone_key)
         inputs, site_options = site_params.read(parameters, context, feedback)
         prog = qgis_io.progress_for(feedback)

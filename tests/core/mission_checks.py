@@ -44,7 +44,7 @@ def _no_repeat(points, what: str) -> None:
 
 def check_missions(out, drone: str = "M300", camera: str = "P1", firmware: str = "px4", schema=None) -> dict:
     """Check every mission file under ``out/missions``; returns counts per format."""
-    files = sorted(glob.glob(os.path.join(str(out), "missions", "zone_*", "flight_*.*")))
+    files = sorted(glob.glob(os.path.join(str(out), "missions", "zone_*", "z*_f*.*")))
     assert files, f"no mission files under {out}"
     counts = {"plan": 0, "waypoints": 0, "kmz": 0, "kml": 0}
     for f in files:

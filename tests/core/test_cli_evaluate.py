@@ -69,7 +69,7 @@ def test_views_layer(tmp_path, small_files, plan_out):  # noqa: F811
 
 
 def _shifted_plan(plan_out, tmp_path, dlat: float = 0.0, dhome: float = 0.0):
-    src = sorted((plan_out / "missions").glob("zone_*/flight_*.plan"))[0]
+    src = sorted((plan_out / "missions").glob("zone_*/z*_f*.plan"))[0]
     data = json.loads(src.read_text())
     m = data["mission"]
     m["plannedHomePosition"][0] += dlat

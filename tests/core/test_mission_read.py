@@ -39,7 +39,7 @@ def mission():
 def out(tmp_path, mission):
     d = tmp_path / "missions" / f"zone_{mission.zone}"
     d.mkdir(parents=True)
-    stem = d / f"flight_{mission.flight}"
+    stem = d / f"z{mission.zone}_f{mission.flight}"
     write_kmz(mission, stem.with_suffix(".kmz"), "M300", "P1")
     write_plan(mission, stem.with_suffix(".plan"), "px4")
     write_wpl(mission, stem.with_suffix(".waypoints"), "ardupilot")
@@ -55,7 +55,7 @@ def _photos(m):
 
 def test_our_four_formats_read_back_to_the_same_photos(out, mission):
     ref = _photos(mission)
-    stem = out / f"zone_{mission.zone}" / f"flight_{mission.flight}"
+    stem = out / f"zone_{mission.zone}" / f"z{mission.zone}_f{mission.flight}"
     for suffix, fmt in ((".kmz", "wpml"), (".plan", "plan"), (".waypoints", "wpl"), (".kml", "kml")):
         (m,) = read_missions(stem.with_suffix(suffix))
         assert m.stats["format"] == fmt and m.stats["source"] == str(stem.with_suffix(suffix))
@@ -73,7 +73,7 @@ def test_our_four_formats_read_back_to_the_same_photos(out, mission):
 
 def test_a_folder_reads_each_flight_once(out, mission):
     files = mission_files(out)
-    assert [f.name for f in files] == [f"flight_{mission.flight}.kmz"]  # zone and site KMLs repeat it
+    assert [f.name for f in files] == [f"z{mission.zone}_f{mission.flight}.kmz"]  # zone and site KMLs repeat it
     (stem,) = files
     stem.unlink()
     assert [f.suffix for f in mission_files(out)] == [".plan"]
@@ -81,7 +81,7 @@ def test_a_folder_reads_each_flight_once(out, mission):
 
 
 def test_format_by_content_not_suffix(out, mission, tmp_path):
-    src = out / f"zone_{mission.zone}" / f"flight_{mission.flight}.plan"
+    src = out / f"zone_{mission.zone}" / f"z{mission.zone}_f{mission.flight}.plan"
     odd = tmp_path / "mission.txt"
     odd.write_bytes(src.read_bytes())
     (m,) = read_missions(odd)

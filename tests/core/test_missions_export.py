@@ -39,7 +39,7 @@ def test_layout_and_report(planned_out):
     assert len({z for z, _ in flights}) == 2
     expected = {"missions/site.kml"}
     for z, f in flights:
-        expected |= {f"missions/zone_{z}/flight_{f}.{ext}" for ext in ("kmz", "plan", "waypoints", "kml")}
+        expected |= {f"missions/zone_{z}/z{z}_f{f}.{ext}" for ext in ("kmz", "plan", "waypoints", "kml")}
         expected.add(f"missions/zone_{z}/zone_{z}.kml")
     written = {p.relative_to(out).as_posix() for p in (out / "missions").rglob("*") if p.is_file()}
     assert written == expected == set(report["mission_files"])
@@ -49,7 +49,7 @@ def test_layout_and_report(planned_out):
 
 def test_every_format_reads_back_the_same_waypoints(planned_out):
     out = planned_out[0] / "missions"
-    for plan in sorted(out.glob("zone_*/flight_*.plan")):
+    for plan in sorted(out.glob("zone_*/z*_f*.plan")):
         assert validate_plan(json.loads(plan.read_text())) == []
         ref = read_plan_mission(plan)
         views_ref = [it for it in ref.items if it.photo]
@@ -63,7 +63,7 @@ def test_every_format_reads_back_the_same_waypoints(planned_out):
                 assert b.heading_deg == pytest.approx(a.heading_deg, abs=0.01) or abs(abs(b.heading_deg - a.heading_deg) - 360) < 0.01
                 assert b.gimbal_pitch_deg == pytest.approx(a.gimbal_pitch_deg, abs=0.01)
     site = read_kml(out / "site.kml")
-    assert len(site) == len(list(out.glob("zone_*/flight_*.plan")))
+    assert len(site) == len(list(out.glob("zone_*/z*_f*.plan")))
 
 
 def _one(missions):
@@ -182,7 +182,7 @@ def test_absolute_heights_egm96(tmp_path, small_files):  # noqa: F811
     assert r.returncode == 0, r.stderr
     report = json.loads((out / "report.json").read_text())
     assert report["missions"]["geoid"].endswith(".gtx") or report["missions"]["geoid"].endswith(".tif")
-    for plan in sorted((out / "missions").glob("zone_*/flight_*.plan")):
+    for plan in sorted((out / "missions").glob("zone_*/z*_f*.plan")):
         data = json.loads(plan.read_text())
         assert data["mission"]["globalPlanAltitudeMode"] == 2
         home = data["mission"]["plannedHomePosition"][2]
@@ -207,7 +207,7 @@ def test_demo_missions_pass_the_upload_checks(demo_out):
     from ovp_planner.core.missions.wpml import check_wpml
 
     out = demo_out / "missions"
-    plans = sorted(out.glob("zone_*/flight_*.plan"))
+    plans = sorted(out.glob("zone_*/z*_f*.plan"))
     assert len(plans) >= 4
     limit = drone_preset("M300").max_waypoints
     for plan in plans:

@@ -21,6 +21,7 @@ from ovp_planner.core.missions import (
     write_plan,
 )
 from ovp_planner.core.missions.wpml import (
+    CREATE_TIME_MS,
     MIN_SPACING_M,
     WPML_DRONES,
     WPML_PAYLOADS,
@@ -350,7 +351,9 @@ def test_indexes_and_group_ids(mission, drone, camera):
         marks = _find_all(root, "Placemark")
         assert [int(_val(pm, "index")) for pm in marks] == list(range(n))
         ids = [int(e.text) for e in _find_all(root, "actionGroupId")]
-        assert len(ids) == len(set(ids)) == 3
+        # one group per view, and the photo-folder group (customDirName) at the first waypoint
+        # on payloads that take it
+        assert len(ids) == len(set(ids)) == 3 + WPML_PAYLOADS[camera].custom_dir
         for pm in marks:
             for grp in _find_all(pm, "actionGroup"):
                 assert _val(grp, "actionGroupStartIndex") == _val(grp, "actionGroupEndIndex") == _val(pm, "index")
@@ -378,7 +381,8 @@ def test_deterministic_bytes(mission, tmp_path):
     with zipfile.ZipFile(a) as zf:
         assert zf.namelist() == ["wpmz/template.kml", "wpmz/waylines.wpml"]
         assert all(i.date_time == (1980, 1, 1, 0, 0, 0) for i in zf.infolist())
-        assert b"createTime" not in zf.read("wpmz/template.kml")
+        # fixed times, not the wall clock: the same mission gives the same bytes
+        assert _find_all(_files(a.read_bytes())["wpmz/template.kml"], "createTime")[0].text == str(CREATE_TIME_MS)
     stamped = kmz_bytes(mission, "M350", "P1", create_time_ms=1700000000000)
     assert stamped != a.read_bytes()
     assert _find_all(_files(stamped)["wpmz/template.kml"], "createTime")[0].text == "1700000000000"
@@ -417,25 +421,30 @@ def test_close_views_become_one_multishot_waypoint(tmp_path):
     m = _line_mission(3, 5.0)
     v = m.items[2]  # the first view
     dlon = np.degrees(0.4 / (R * np.cos(np.radians(v.lat))))
-    # a second orientation 0.4 m from the first view, a third one 0.3 m further (0.7 m from the first)
+    # a second orientation 0.4 m from the first view, a third one 0.3 m further (0.7 m from the
+    # first): all three within the 1.0 m station (STATION_M), one waypoint
     m.items.insert(3, MissionItem("view", v.lat, v.lon + dlon, 30.0, 200.0, -20.0, True, 1.5))
     m.items.insert(4, MissionItem("view", v.lat, v.lon + 1.75 * dlon, 30.0, 10.0, -60.0, True, 1.0))
     route = wpml_route(m)
-    assert [len(g) for g in route] == [1, 2, 1, 1, 1, 1]
+    assert [len(g) for g in route] == [1, 3, 1, 1, 1]
     check_wpml(m, "M300")
     path = tmp_path / "multi.kmz"
     write_kmz(m, path, "M3E", "M3E")
     wl = _files(path.read_bytes())["wpmz/waylines.wpml"]
     pm = _find_all(wl, "Placemark")[1]
     assert [e.text for e in _find_all(pm, "actionActuatorFunc")] == [
-        "gimbalRotate", "hover", "takePhoto", "rotateYaw", "gimbalRotate", "hover", "takePhoto"]
+        "gimbalRotate", "hover", "takePhoto", "rotateYaw", "gimbalRotate", "hover", "takePhoto",
+        "rotateYaw", "gimbalRotate", "hover", "takePhoto"]
     turn = _find_all(pm, "actionActuatorFuncParam")[3]
-    assert float(_val(turn, "aircraftHeading")) == -160.0 and _val(turn, "aircraftPathMode") == "clockwise"  # 90 -> 200: +110
+    # 90 -> 200: no aircraftPathMode on the M3E (DJI documents it for the M300/M350 only)
+    assert float(_val(turn, "aircraftHeading")) == -160.0 and not _find_all(turn, "aircraftPathMode")
     views = [it for it in read_kmz(path).items if it.photo]
     assert [(v.heading_deg, v.gimbal_pitch_deg, v.hold_s) for v in views] == [
         (90.0, -45.0, 1.0), (200.0, -20.0, 1.5), (10.0, -60.0, 1.0), (90.0, -45.0, 1.0), (90.0, -45.0, 1.0)]
-    # both shots of the merged waypoint are taken from the first view's position
-    assert (views[1].lat, views[1].lon) == (views[0].lat, views[0].lon)
+    # the three shots of the merged waypoint are taken from the first view's position
+    assert (views[1].lat, views[1].lon) == (views[2].lat, views[2].lon) == (views[0].lat, views[0].lon)
+    m300 = _files(kmz_bytes(m, "M300", "P1"))["wpmz/waylines.wpml"]
+    assert [e.text for e in _find_all(m300, "aircraftPathMode")] == ["clockwise", "clockwise"]  # 90 -> 200 -> 10
     assert read_kmz(path).photos == m.photos == 5
     # a view 0.3 m from a non-view waypoint cannot be merged: refused
     m.items.insert(2, MissionItem("transit", v.lat, v.lon - 0.75 * dlon, 30.0))

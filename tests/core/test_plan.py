@@ -155,8 +155,8 @@ def test_plan_cli_writes_valid_mission_files(tmp_path, small_files, firmware):
     assert r.returncode == 0, r.stderr
     report = json.loads((out / "report.json").read_text())
     n_flights = sum(z["flights_count"] for z in report["zones"])
-    plans = sorted((out / "missions").glob("zone_*/flight_*.plan"))
-    wpls = sorted((out / "missions").glob("zone_*/flight_*.waypoints"))
+    plans = sorted((out / "missions").glob("zone_*/z*_f*.plan"))
+    wpls = sorted((out / "missions").glob("zone_*/z*_f*.waypoints"))
     files = report["mission_files"]  # the files written (a count in older reports)
     assert len(plans) == len(wpls) == n_flights == (len(files) if isinstance(files, list) else files) // 2
     for p, w in zip(plans, wpls):

@@ -66,7 +66,7 @@ def _levels(site, views, cam, pts):
 def test_each_format_gives_the_plans_levels(planned, points, ext):
     site, cam, result, out = planned
     direct = _levels(site, result.views.views, cam, points)
-    files = sorted(out.glob(f"zone_*/flight_*.{ext}"))
+    files = sorted(out.glob(f"zone_*/z*_f*.{ext}"))
     assert files
     missions = [m for f in files for m in read_mission_files(f)]
     views, info = views_from_missions(missions, site, cam)
@@ -105,7 +105,7 @@ def test_own_missions_pass_the_audit(planned):
     assert a["ok"], a["reasons"]
     # a relative KMZ over a site of unknown datum has no takeOffRefPoint: no home to check
     assert all(e["home_open_ground"] is None for e in a["missions"])
-    ms_plan = [m for f in sorted(out.glob("zone_*/flight_*.plan")) for m in read_mission_files(f)]
+    ms_plan = [m for f in sorted(out.glob("zone_*/z*_f*.plan")) for m in read_mission_files(f)]
     a = audit_missions(site, ms_plan)
     assert a["ok"], a["reasons"]
     assert all(abs(e["home_offset_m"]) < 0.01 and e["home_open_ground"] for e in a["missions"])
@@ -113,7 +113,7 @@ def test_own_missions_pass_the_audit(planned):
 
 def _plan_mission(planned):
     out = planned[3]
-    (m,) = read_mission_files(sorted(out.glob("zone_*/flight_*.plan"))[0])
+    (m,) = read_mission_files(sorted(out.glob("zone_*/z*_f*.plan"))[0])
     return m
 
 
@@ -197,7 +197,8 @@ def test_a_mission_far_from_the_site_is_refused(planned, points):
     paths = [f.path for f in mission_flights([m], site)]
     with pytest.raises(InputError, match=r"mission flight_1\.plan is 5\.\d km from the site's extent; give the site"):
         check_near_site(site, views, info["mission_of_view"], ["flight_1.plan"], D_MAX, points, paths)
-    with pytest.raises(InputError, match=r"mission flight_1\.plan is 5\.\d km from the site's extent"):
+    # the audit names the mission by its file (zone_1/z1_f1.plan)
+    with pytest.raises(InputError, match=r"mission z1_f1\.plan is 5\.\d km from the site's extent"):
         audit_missions(site, [m])
 
 

@@ -56,7 +56,7 @@ def test_cli_and_fullpipeline_write_the_same_mission_files(site, campus, tmp_pat
     assert ours == theirs
     flights = {(f["zone"], f["flight"]) for f in res["FLIGHTS"].getFeatures()}
     assert len({z for z, _ in flights}) == 2
-    expected = {f"zone_{z}/flight_{j}.{e}" for z, j in flights for e in ("kml", "kmz", "plan", "waypoints")}
+    expected = {f"zone_{z}/z{z}_f{j}.{e}" for z, j in flights for e in ("kml", "kmz", "plan", "waypoints")}
     assert expected | {f"zone_{z}/zone_{z}.kml" for z, _ in flights} | {"site.kml"} == ours
     differ = sorted(rel for rel in ours if (cli / "missions" / rel).read_bytes() != (alg / rel).read_bytes())
     assert differ == [], f"{len(differ)} of {len(ours)} mission files differ"

@@ -63,13 +63,16 @@ def test_parameters(plugin):
     assert params["HEIGHT_REF"].options() == ["relative", "egm96", "wgs84"]
     assert params["HEIGHT_REF"].defaultValue() == "relative"
     assert params["VERTICAL_DATUM"].options() == ["unknown", "egm96", "wgs84"]
-    assert params["CAMERA"].defaultValue() == "P1" and "Custom" not in params["CAMERA"].options()
+    # no default: an empty CAMERA is the DRONE's own camera, else the P1 (core.drones.default_camera)
+    assert params["CAMERA"].defaultValue() is None and params["CAMERA"].flags() & FLAG_OPTIONAL
+    assert "Custom" not in params["CAMERA"].options()
+    assert {"P1", "M3E", "M4E", "M4TD", "M30T"} <= set(params["CAMERA"].options())
     assert params["GEOID"].flags() & FLAG_OPTIONAL
     assert params["MISSIONS"].type() == "folderDestination"
     assert {"MISSIONS", "FILE_COUNT"} <= {o.name() for o in alg.outputDefinitions()}
     help_text = alg.shortHelpString()
     for word in ("WAYPOINTS", "FORMATS", "FIRMWARE", "DRONE", "CAMERA", "SPEED", "SHOT_TIME", "HEIGHT_REF",
-                 "VERTICAL_DATUM", "GEOID", "MISSIONS", "FILE_COUNT", "zone_<k>/flight_<j>"):
+                 "VERTICAL_DATUM", "GEOID", "MISSIONS", "FILE_COUNT", "zone_<k>/z<k>_f<j>"):
         assert word in help_text, word
 
 
@@ -84,7 +87,7 @@ def test_every_format(waypoints, tmp_path):
                "CAMERA": "P1", "MISSIONS": str(out)}, fb)
     assert Path(res["MISSIONS"]) == out
     flights = _flights(waypoints)
-    expected = {f"zone_{z}/flight_{j}.{e}" for z, j in flights for e in EXT.values()}
+    expected = {f"zone_{z}/z{z}_f{j}.{e}" for z, j in flights for e in EXT.values()}
     expected |= {f"zone_{z}/zone_{z}.kml" for z, _ in flights} | {"site.kml"}
     assert files(out) == expected
     assert res["FILE_COUNT"] == len(expected) and type(res["FILE_COUNT"]) is int
@@ -92,7 +95,7 @@ def test_every_format(waypoints, tmp_path):
     for (z, j), wps in flights.items():
         photos = [w for w in wps if w["action"] == "photo"]
         for ext, read in readers.items():
-            m = read(out / f"zone_{z}" / f"flight_{j}.{ext}")
+            m = read(out / f"zone_{z}" / f"z{z}_f{j}.{ext}")
             assert m.photos == len(photos), (ext, z, j)
             views = [it for it in m.items if it.photo]
             # photo heights above the take-off point: the layer's z less the take-off's
@@ -100,12 +103,12 @@ def test_every_format(waypoints, tmp_path):
             for it, w in zip(views, photos):
                 assert it.height == pytest.approx(w["z_m"] - z0, abs=0.05), ext
                 assert it.gimbal_pitch_deg == pytest.approx(w["pitch_deg"], abs=0.05), ext
-        kml = read_kml(out / f"zone_{z}" / f"flight_{j}.kml")
+        kml = read_kml(out / f"zone_{z}" / f"z{z}_f{j}.kml")
         assert len(kml) == 1 and kml[0].photos == len(photos)
         assert len(kml[0].items) == len(wps)
     site = read_kml(out / "site.kml")
     assert len(site) == len(flights)
-    with zipfile.ZipFile(out / "zone_1" / "flight_1.kmz") as kmz:
+    with zipfile.ZipFile(out / "zone_1" / "z1_f1.kmz") as kmz:
         assert {"wpmz/template.kml", "wpmz/waylines.wpml"} <= set(kmz.namelist())
     assert max(fb.progress) == 100
     assert any("mission files" in m for m in fb.infos)
@@ -120,7 +123,7 @@ def test_defaults_for_a_px4_quad(waypoints, tmp_path):
     assert res["FILE_COUNT"] == len(files(out))
     from ovp_planner.core.missions.qgc import read_wpl
 
-    rows = read_wpl(next(out.rglob("flight_1.waypoints")))
+    rows = read_wpl(next(out.rglob("z1_f1.waypoints")))
     assert rows and all("lat" in r for r in rows)
 
 
@@ -135,8 +138,8 @@ def test_absolute_heights_with_geoid(waypoints, tmp_path):
     run({"WAYPOINTS": waypoints, "FORMATS": ["plan"], "MISSIONS": str(rel)})
     run({"WAYPOINTS": waypoints, "FORMATS": ["plan"], "HEIGHT_REF": "egm96", "VERTICAL_DATUM": "wgs84",
          "GEOID": GEOID_GRID, "MISSIONS": str(ell)})
-    a = read_plan(rel / "zone_1" / "flight_1.plan")
-    b = read_plan(ell / "zone_1" / "flight_1.plan")
+    a = read_plan(rel / "zone_1" / "z1_f1.plan")
+    b = read_plan(ell / "zone_1" / "z1_f1.plan")
     assert len(a) == len(b)
     first = next(f for f in waypoints.getFeatures() if (f["zone"], f["flight"], f["sequence"]) == (1, 1, 0))
     z0 = first["z_m"]

@@ -58,7 +58,7 @@ def test_parameters(plugin):
     assert {*SINKS, "REPORT", "FLIGHT_COUNT", "MISSIONS", "FILE_COUNT"} <= outputs
     help_text = alg.shortHelpString()
     for word in ("DRONES", "TAKEOFF", "CAMERA", "FORMATS", "FIRMWARE", "HEIGHT_REF", "VERTICAL_DATUM",
-                 "GEOID", "MISSIONS", "FILE_COUNT", "FLIGHT_COUNT", "zone_<k>/flight_<j>"):
+                 "GEOID", "MISSIONS", "FILE_COUNT", "FLIGHT_COUNT", "zone_<k>/z<k>_f<j>"):
         assert word in help_text, word
 
 
@@ -95,7 +95,7 @@ def test_layers_and_missions(site, tmp_path):
     assert note == obstacles["notes"][:1] and "EXTENT_BUFFER" in note[0] and "--" not in note[0]
     flights = {(f["zone"], f["flight"]) for f in res["FLIGHTS"].getFeatures()}
     # P1 on the M300: every format, WPML included
-    expected = {f"zone_{z}/flight_{j}.{e}" for z, j in flights for e in ("kml", "kmz", "plan", "waypoints")}
+    expected = {f"zone_{z}/z{z}_f{j}.{e}" for z, j in flights for e in ("kml", "kmz", "plan", "waypoints")}
     expected |= {f"zone_{z}/zone_{z}.kml" for z, _ in flights} | {"site.kml"}
     assert Path(res["MISSIONS"]) == out
     assert files(out) == expected and res["FILE_COUNT"] == len(expected)
@@ -118,6 +118,33 @@ def test_custom_camera_gives_no_wpml_and_ardupilot(site, tmp_path):
     doc = json.loads(next(out.rglob("*.plan")).read_text(encoding="utf-8"))
     assert doc["mission"]["firmwareType"] == 3  # MAV_AUTOPILOT_ARDUPILOTMEGA
     assert res["FILE_COUNT"] == 2 * res["FLIGHT_COUNT"]
+
+
+def test_m4e_without_camera_flies_its_own_camera(site, tmp_path):
+    """DRONE M4E and no CAMERA: the views and the WPML payload are the M4E's own camera (drone
+    enum 99, payload 88), as ovp plan --drone M4E; ovp:exportmissions without CAMERA agrees."""
+    import re
+    import zipfile
+
+    out = tmp_path / "m"
+    assert "CAMERA" not in site
+    # the M4E's wider lens: a larger disk at the same OVERLAP, so a higher one for enough views
+    res = run({**site, "OVERLAP": 0.7, "DRONE": "M4E", "FORMATS": ["wpml"], **temporary(SINKS), "MISSIONS": str(out)})
+    kmzs = sorted(out.rglob("*.kmz"))
+    assert kmzs and res["FILE_COUNT"] == len(kmzs) == res["FLIGHT_COUNT"]
+    for k in kmzs:
+        with zipfile.ZipFile(k) as z:
+            wl = z.read("wpmz/waylines.wpml").decode("utf-8")
+        assert set(re.findall(r"<wpml:droneEnumValue>(\d+)<", wl)) == {"99"}, k.name
+        assert set(re.findall(r"<wpml:payloadEnumValue>(\d+)<", wl)) == {"88"}, k.name
+    again = tmp_path / "again"
+    ex = run({"WAYPOINTS": res["WAYPOINTS"], "DRONE": "M4E", "FORMATS": ["wpml"], "MISSIONS": str(again)},
+             alg="ovp:exportmissions")
+    assert ex["FILE_COUNT"] == res["FILE_COUNT"]
+    for k in kmzs:
+        rel = k.relative_to(out)
+        with zipfile.ZipFile(k) as a, zipfile.ZipFile(again / rel) as b:
+            assert a.read("wpmz/waylines.wpml") == b.read("wpmz/waylines.wpml"), rel
 
 
 def test_error_before_planning(site, tmp_path):

@@ -118,7 +118,7 @@ def test_model_runs_end_to_end_into_mission_files(plugin, tmp_path):
     flights = {(f["zone"], f["flight"]) for f in res["trajectories:FLIGHTS"].getFeatures()}
     assert {z for z, _ in flights} == {1, 2}
     # P1 on the M300 and FORMATS empty: every format, one file per flight each
-    expected = {f"zone_{z}/flight_{j}.{e}" for z, j in flights for e in ("kml", "kmz", "plan", "waypoints")}
+    expected = {f"zone_{z}/z{z}_f{j}.{e}" for z, j in flights for e in ("kml", "kmz", "plan", "waypoints")}
     expected |= {f"zone_{z}/zone_{z}.kml" for z, _ in flights} | {"site.kml"}
     assert Path(res["exportmissions:MISSIONS"]) == out and files(out) == expected
     missions = read_missions(out)
