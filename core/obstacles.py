@@ -20,8 +20,9 @@ the margin from everything the inputs show, which is more:
   around them (``nodata_holes="highest"``), or no-fly columns (``"nofly"``).
 * **Meshes**: the mesh's highest surface per cell (a conservative rasterisation).
 
-The **data extent** is the area the data covers: the DSM's valid cells (holes filled), a
-mesh's footprint, or — for footprints alone, with or without a DTM — the footprints' convex
+The **data extent** is the area the data covers: the DSM's valid cells (holes filled), the
+cells inside a mesh's plan footprint (holes filled; :func:`mesh_plan_cover`: never the
+conservative rasterisation, which reaches beyond the mesh and closes narrow gaps), or — for footprints alone, with or without a DTM — the footprints' convex
 hull buffered by ``extent_buffer`` (default: the viewing distance plus the margin, plus 1 m so that a view
 at exactly the viewing distance from a facade lies inside).  Obstacles other than buildings
 are then unknown, and :attr:`Obstacles.notes` says so.  Flights stay inside the extent shrunk
@@ -45,7 +46,7 @@ from .config import SiteOptions
 from .errors import InputError
 from .grid import Grid, cells_to_polygons, polygons_only, simplify_inward
 
-__all__ = ["Obstacles", "build_obstacles", "cut_spikes", "fill_nodata_holes", "dsm_obstacle_grid"]
+__all__ = ["Obstacles", "build_obstacles", "cut_spikes", "fill_nodata_holes", "dsm_obstacle_grid", "mesh_plan_cover"]
 
 #: horizontal reach (m) of "the highest known obstacle" around a cell without data
 UNKNOWN_REACH = 50.0
@@ -182,6 +183,10 @@ def cut_spikes(top: Grid, max_area: float, jump: float) -> tuple[Grid, int]:
     return Grid(out, top.x0, top.y0, top.cell), int(cut.sum())
 
 
+#: the height of a no-fly hole's column (local m): above any flight
+_NOFLY_Z = 1e6
+
+
 def fill_nodata_holes(top: Grid, covered: np.ndarray, mode: str = "highest") -> tuple[Grid, int]:
     """Nodata cells inside the covered area (``covered`` with its holes filled) as obstacles:
     each hole up to the highest valid cell around it, or (``"nofly"``) a column no flight may
@@ -194,7 +199,7 @@ def fill_nodata_holes(top: Grid, covered: np.ndarray, mode: str = "highest") -> 
         return top, 0
     out = top.z.copy()
     if mode == "nofly":
-        out[holes] = 1e6
+        out[holes] = _NOFLY_Z
         return Grid(out, top.x0, top.y0, top.cell), int(holes.sum())
     labels, n = ndimage.label(holes, structure=np.ones((3, 3), bool))
     ring = ndimage.binary_dilation(holes, structure=np.ones((3, 3), bool)) & valid
@@ -227,6 +232,76 @@ def _pad_grid(g: Grid, bounds) -> Grid:
         return g
     z = np.pad(g.z, ((bottom, top), (left, right)), constant_values=np.nan)
     return Grid(z, g.x0 - left * c, g.y0 - bottom * c, c)
+
+
+def mesh_plan_cover(vertices: np.ndarray, faces: np.ndarray, grid: Grid, chunk: int = 4_000_000) -> np.ndarray:
+    """The cells of ``grid`` inside the mesh's plan footprint (the union of its triangles'
+    plan projections): ``(ny, nx) bool``, a cell True when its centre, its four corners and
+    the midpoints of its four sides all lie in some triangle (edges included, to 1e-6 cell).
+
+    Not conservative, unlike :func:`.grid.rasterize_triangles_max`: a cell that the footprint
+    covers only in part is out, so the cells never reach beyond the footprint (short of a slit
+    narrower than half a cell between the sampled points), and a gap of a cell between two
+    parts of the mesh stays open.  Triangles without plan area (walls) cover nothing.  By
+    scanlines (each triangle's span on each lattice row), so a large triangle costs its rows,
+    not its points.
+    """
+    ny, nx = grid.z.shape
+    h = grid.cell / 2.0  # the lattice of centres, corners and side midpoints, in half cells
+    lx, ly = 2 * nx + 1, 2 * ny + 1
+    diff = np.zeros(ly * (lx + 1), dtype=np.int64)
+    tri = (np.asarray(vertices, dtype=float)[np.asarray(faces, dtype=np.int64)][:, :, :2]
+           - np.array([grid.x0, grid.y0])) / h
+    if len(tri):
+        p0, p1, p2 = tri[:, 0], tri[:, 1], tri[:, 2]
+        area2 = (p1[:, 0] - p0[:, 0]) * (p2[:, 1] - p0[:, 1]) - (p1[:, 1] - p0[:, 1]) * (p2[:, 0] - p0[:, 0])
+        longest = np.max(np.linalg.norm(tri - np.roll(tri, 1, axis=1), axis=2), axis=1)
+        tri = tri[np.abs(area2) > 1e-9 * np.maximum(longest, 1.0) ** 2]
+    if len(tri):
+        eps = 2e-6  # lattice units (half cells): 1e-6 cell
+        j0 = np.clip(np.ceil(tri[:, :, 1].min(axis=1) - eps).astype(np.int64), 0, ly)
+        j1 = np.clip(np.floor(tri[:, :, 1].max(axis=1) + eps).astype(np.int64), -1, ly - 1)
+        counts = np.maximum(j1 - j0 + 1, 0)
+        a = tri
+        b = np.roll(tri, -1, axis=1)
+        ends = np.cumsum(counts)
+        m = len(tri)
+        start = 0
+        while start < m:
+            base = ends[start - 1] if start else 0
+            stop = max(int(np.searchsorted(ends, base + chunk, side="right")), start + 1)
+            fi = np.arange(start, stop)
+            cnt = counts[fi]
+            total = int(cnt.sum())
+            if total:
+                f = np.repeat(fi, cnt)
+                j = j0[f] + np.arange(total) - np.repeat(np.cumsum(cnt) - cnt, cnt)
+                y = j.astype(float)
+                xl = np.full(total, np.inf)
+                xr = np.full(total, -np.inf)
+                for q in range(3):  # the row's crossings of each edge (both ends of a level one)
+                    ax, ay, bx, by = a[f, q, 0], a[f, q, 1], b[f, q, 0], b[f, q, 1]
+                    dy = by - ay
+                    level = np.abs(dy) < 1e-12
+                    t = np.where(level, 0.0, (y - ay) / np.where(level, 1.0, dy))
+                    hit = np.where(level, np.abs(y - ay) <= eps, (t >= -eps / np.maximum(np.abs(dy), 1e-12))
+                                   & (t <= 1.0 + eps / np.maximum(np.abs(dy), 1e-12)))
+                    x = ax + np.clip(t, 0.0, 1.0) * (bx - ax)
+                    lo_x = np.where(level, np.minimum(ax, bx), x)
+                    hi_x = np.where(level, np.maximum(ax, bx), x)
+                    xl = np.where(hit, np.minimum(xl, lo_x), xl)
+                    xr = np.where(hit, np.maximum(xr, hi_x), xr)
+                ok = xl <= xr
+                i0 = np.clip(np.ceil(xl[ok] - eps), 0, lx).astype(np.int64)
+                i1 = np.clip(np.floor(xr[ok] + eps), -1, lx - 1).astype(np.int64)
+                run = i1 >= i0
+                row = j[ok][run] * (lx + 1)
+                diff += np.bincount(row + i0[run], minlength=diff.size)
+                diff -= np.bincount(row + i1[run] + 1, minlength=diff.size)
+            start = stop
+    lat = np.cumsum(diff.reshape(ly, lx + 1), axis=1)[:, :lx] > 0
+    rows = lat[0:-1:2] & lat[1::2] & lat[2::2]
+    return rows[:, 0:-1:2] & rows[:, 1::2] & rows[:, 2::2]
 
 
 def _rasterize_boxes(buildings, grid: Grid) -> np.ndarray:
@@ -291,11 +366,15 @@ def build_obstacles(model, opts: SiteOptions, dsm=None, flight_area=None, view_d
         source = "dsm"
         stats.update({"cell_m": round(grid.cell, 3), "spike_cells_cut": n_cut, "nodata_cells_filled": n_holes})
     elif model.top is not None:
-        # mesh (or a height field without its DSM): the conservative rasterisation of the model
+        # mesh (or a height field without its DSM).  The obstacles are the conservative
+        # rasterisation of the model (``top``); it reaches up to 0.71 cell beyond the mesh,
+        # and so closes a gap of up to two cells between two parts of it (a bridge deck and
+        # a bank, an island and a bank): the extent is not taken from it, or the water behind
+        # such a gap would become a hole, filled and flown over.  The extent is the cells the
+        # mesh's plan footprint covers (not conservatively), the holes it encloses filled.
         covered = np.isfinite(model.top.z)
-        # the rasterisation reaches up to 0.71 cell beyond the mesh: one cell in is the mesh's
-        filled = ndimage.binary_erosion(ndimage.binary_fill_holes(covered), structure=np.ones((3, 3), bool))
-        extent = cells_to_polygons(filled, model.top)
+        inside = mesh_plan_cover(model.vertices, model.faces, model.top)
+        extent = cells_to_polygons(ndimage.binary_fill_holes(inside), model.top)
         grid, n_holes = fill_nodata_holes(model.top, covered, opts.nodata_holes)
         top = _above_ground(grid, model.ground, opts.obstacle_min_height)
         slack = model.top.cell * math.sqrt(2.0)
@@ -330,6 +409,15 @@ def build_obstacles(model, opts: SiteOptions, dsm=None, flight_area=None, view_d
         flyable = extent.buffer(-margin * _ARC - 0.01, join_style="mitre") if margin > 0 else extent
         flyable = simplify_inward(flyable, max(0.25, (top.cell if top is not None else 1.0) * 0.75))
         unknown = shapely.Polygon()
+    if opts.nodata_holes == "nofly" and top is not None:
+        # no-fly holes are holes of the flyable area too, so that routes go around them (as a
+        # column of the height field alone, a route would climb over it)
+        nofly = np.nan_to_num(top.z, nan=-np.inf) >= _NOFLY_Z
+        if nofly.any():
+            # as far out as the column's dilation in the safe-flying zone reaches (margin + slack,
+            # and a cell: the zone looks the dilated grid up by cell)
+            cut = cells_to_polygons(nofly, top).buffer(margin * _ARC + slack + top.cell, join_style="mitre")
+            flyable = polygons_only(flyable.difference(cut))
     if flyable.is_empty:
         raise InputError(
             "the area the data covers is narrower than twice the margin: no room to fly; give a larger DSM, "
