@@ -22,23 +22,28 @@ test: setup-qgis i18n lint test-core test-qgis
 lint: setup
 	$(VENV)/bin/ruff check .
 
+# The core tests in one process per core (pytest-xdist), a test file to a process, so that a
+# module's fixtures are made once; the fixtures shared by files are made once per run
+# (tests/core/conftest.py once_per_run).  XDIST= runs them in one process.
+XDIST ?= -n $(shell nproc 2>/dev/null || echo 2) --dist loadfile
+
 # As root (CI), setup-qgis installs chromium, and the report's browser test must not skip.
 test-core: setup
 	@if [ "$$(id -u)" = 0 ]; then export OVP_REQUIRE_BROWSER=1; fi; \
-	  $(VENV)/bin/pytest -p no:pytest_qgis tests/core
+	  $(VENV)/bin/pytest -p no:pytest_qgis $(XDIST) --durations=25 tests/core
 
 # The Hypothesis property tests on fresh random draws, N examples each (`make test-explore
 # N=200`; CI runs them derandomised, the same examples on every run of a commit, see
 # tests/conftest.py).  A failure prints the case: add it as an @example regression.
 PROPERTY_TESTS := $(addprefix tests/core/,test_overhang.py test_safety_property.py test_safezone.py \
-  test_separation.py test_trajectory.py)
+  test_separation.py test_trajectory.py test_channel_sites.py)
 test-explore: N ?= 1000
 test-explore: setup
 	OVP_RANDOM_SITES=$(N) $(VENV)/bin/pytest -p no:pytest_qgis $(PROPERTY_TESTS)
 
 test-qgis: setup
 	@if [ "$$(id -u)" = 0 ] || $(PY) -c 'import qgis.core' 2>/dev/null; then \
-	  OVP_REQUIRE_QGIS=1 $(VENV)/bin/pytest tests/qgis; \
+	  OVP_REQUIRE_QGIS=1 $(VENV)/bin/pytest --durations=15 tests/qgis; \
 	else echo "test-qgis: QGIS not installed and not root: real-QGIS tests not run"; fi
 
 i18n:

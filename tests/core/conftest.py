@@ -14,9 +14,37 @@ REPO = Path(__file__).resolve().parents[2]
 SHARED = Path(os.environ.get("OVP_SHARED", REPO.parent / "shared"))
 
 
+def once_per_run(tmp_path_factory, name: str, make) -> Path:
+    """``make(folder)`` run once per test run into a folder of its own, also when pytest-xdist
+    runs the tests in several processes (``make test-core`` does): the first process makes it
+    under a lock, the others wait and reuse it.  Returns the folder."""
+    import fcntl
+
+    root = tmp_path_factory.getbasetemp()
+    if os.environ.get("PYTEST_XDIST_WORKER"):
+        root = root.parent  # shared by the workers of one run
+    folder = root / f"shared-{name}"
+    with open(root / f"shared-{name}.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not (folder / ".done").exists():
+            if folder.exists():
+                import shutil
+
+                shutil.rmtree(folder)  # a failed attempt: make it again
+            folder.mkdir()
+            make(folder)
+            (folder / ".done").touch()
+    return folder
+
+
 @pytest.fixture(scope="session")
 def campus_files(tmp_path_factory) -> dict[str, str]:
-    return sample.write_campus(str(tmp_path_factory.mktemp("campus")))
+    import json
+
+    def make(folder):
+        (folder / "files.json").write_text(json.dumps(sample.write_campus(str(folder / "campus"))))
+
+    return json.loads((once_per_run(tmp_path_factory, "campus", make) / "files.json").read_text())
 
 
 @pytest.fixture(scope="session")
@@ -24,9 +52,10 @@ def demo_out(tmp_path_factory):
     """``ovp demo`` run once: the whole pipeline on the sample campus, through the CLI."""
     from ovp_planner.core import cli
 
-    out = tmp_path_factory.mktemp("demo") / "out"
-    assert cli.main(["demo", "--out", str(out), "-q"]) == 0
-    return out
+    def make(folder):
+        assert cli.main(["demo", "--out", str(folder / "out"), "-q"]) == 0
+
+    return once_per_run(tmp_path_factory, "demo", make) / "out"
 
 
 @pytest.fixture(scope="session")

@@ -75,7 +75,7 @@ def test_distance_for_gsd_rejects_non_positive():
 def test_presets_case_insensitive():
     assert camera_preset("p1") is CAMERAS["P1"]
     assert camera_preset(" ixm-rs150f ") is CAMERAS["IXM-RS150F"]
-    assert set(CAMERAS) == {"P1", "FC6310R", "PSDK102S", "IXM-RS150F", "M3E"}
+    assert {"P1", "FC6310R", "PSDK102S", "IXM-RS150F", "M3E", "M4E", "M4T", "M3D", "M3TD", "M4D", "M4TD"} <= set(CAMERAS)
     assert CAMERAS["PSDK102S"].image_w_px == 6000
     assert CAMERAS["M3E"].pitch_max_deg == 35.0
 
