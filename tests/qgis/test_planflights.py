@@ -63,7 +63,8 @@ def test_parameters(plugin):
         ), p.name()
     assert params["DRONES"].defaultValue() == 1
     assert params["DRONE"].defaultValue() == "M300" and params["DRONE"].usesStaticStrings()
-    assert params["DRONE"].options() == ["P4RTK", "M300", "M350", "M3E", "QUAD"]
+    assert params["DRONE"].options() == ["P4RTK", "M300", "M350", "M3E", "M4E", "M4T", "M400", "M3D", "M3TD", "M4D",
+                                         "M4TD", "QUAD"]
     defaults = {"PHOTO_INTERVAL": 3.0, "SHOT_TIME": 2.0, "SUBZONE_AREA": 20000.0,
                 "ENDURANCE_MIN": None, "RESERVE_MIN": None, "SPEED": None}
     for name, default in defaults.items():
@@ -117,7 +118,7 @@ def test_user_zones_and_one_takeoff_for_all(tiny):
     east = f"POLYGON(({X0 + 30} {Y0 - 200},{X0 + 260} {Y0 - 200},{X0 + 260} {Y0 + 260},{X0 + 30} {Y0 + 260},{X0 + 30} {Y0 - 200}))"
     tx, ty = X0 + 30, Y0 + 30
     res = run({"INPUT": tiny, **FAST, "ZONES": polygons("EPSG:32649", west, east), "TAKEOFF": points((tx, ty)),
-               "DRONE": "P4RTK", "SPEED": 4, **temporary(SINKS)})
+               "DRONE": "P4RTK", "CAMERA": "P1", "SPEED": 4, **temporary(SINKS)})
     zones = {z["zone"]: z for z in res["ZONES_OUT"].getFeatures()}
     assert set(zones) == {1, 2}
     assert {z["drone"] for z in zones.values()} == {"DJI Phantom 4 RTK"}

@@ -74,7 +74,7 @@ def test_parameters_share_the_site_parameters_of_roughmodel(plugin):
             b.type(), b.description(), b.defaultValue(), int(b.flags())
         ), name
     view_params = {
-        "CAMERA": "P1", "GSD": 0.01, "DISTANCE": None, "OVERLAP": 0.85, "TH": 3.0, "DMAX": None,
+        "CAMERA": None, "GSD": 0.01, "DISTANCE": None, "OVERLAP": 0.85, "TH": 3.0, "DMAX": None,
         "SEED": 0, "VIEW_SPACING": 0.5, "CONSTRAINT_SPACING": 2.0, "EVALUATION_SPACING": 1.5,
         "GROUND_MARGIN": 20.0, "MAX_AGL": 200.0, "MEMORY_BUDGET": None, "WORKERS": None, "SUBSTITUTION": True,
         "OPTIMIZE_ROUNDS": 2,
@@ -83,7 +83,8 @@ def test_parameters_share_the_site_parameters_of_roughmodel(plugin):
     }
     for name, default in view_params.items():
         assert params[name].defaultValue() == default, name
-    assert params["CAMERA"].options() == ["P1", "FC6310R", "PSDK102S", "IXM-RS150F", "M3E", "Custom"]
+    assert params["CAMERA"].options() == ["P1", "FC6310R", "PSDK102S", "IXM-RS150F", "M3E", "M3T", "M30T", "M3D", "M3TD",
+                                          "M4E", "M4T", "M4D", "M4TD", "Custom"]
     assert params["CAMERA"].usesStaticStrings()
     optional = {n for n, p in params.items() if p.flags() & FLAG_OPTIONAL}
     assert {"DISTANCE", "DMAX", "EVALUATION_POINTS", "REPORT", "MEMORY_BUDGET", "WORKERS"} <= optional

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import shutil
 import subprocess
 import sysconfig
@@ -458,7 +459,7 @@ def test_run_trajectories_then_exportmissions(qp, tiny_views, tmp_path):
     assert results["FILE_COUNT"] == len(files) == 2 * n_flights
     assert Path(results["MISSIONS"]).resolve() == missions.resolve()
     assert {Path(f).suffix for f in files} == {".plan", ".waypoints"}
-    assert all(f.startswith("zone_") and "/flight_" in f for f in files)
+    assert all(re.fullmatch(r"zone_(\d+)/z\1_f\d+\.(plan|waypoints)", f) for f in files)
     from ovp_planner.core.missions.qgc import read_plan, validate_plan
 
     plan = next(missions.rglob("*.plan"))

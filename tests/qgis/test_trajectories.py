@@ -160,7 +160,7 @@ def test_same_flights_as_planflights(site):
     """ovp:trajectories on ovp:planflights' views and zones flies what ovp:planflights flies:
     the same views per zone and sub-zone, about the same length.  (Not waypoint for waypoint:
     the views layer keeps headings to 0.001 degree, which can swap near-tied tour steps.)"""
-    theirs = run({**site, **FAST, "DRONES": 2, "DRONE": "M3E", **{k: "TEMPORARY_OUTPUT" for k in PLANFLIGHTS_SINKS}},
+    theirs = run({**site, **FAST, "DRONES": 2, "DRONE": "M3E", "CAMERA": "P1", **{k: "TEMPORARY_OUTPUT" for k in PLANFLIGHTS_SINKS}},
                  alg="ovp:planflights")
     ours = run({**site, "VIEWS": theirs["VIEWS"], "ZONES": theirs["ZONES_OUT"], "DRONES": 2, "DRONE": "M3E",
                 **temporary(SINKS)})

@@ -135,7 +135,7 @@ def test_three_drones(site, views, tmp_path):
 def test_planflights_zones_are_kept_by_zones(site):
     """ovp:planflights zones the site before it plans the views (each zone on its own); given
     its views and its zones, ovp:zones keeps those zones as drawn, with the same sub-zones."""
-    pf = run({**site, **FAST, "DRONES": 2, "DRONE": "P4RTK",
+    pf = run({**site, **FAST, "DRONES": 2, "DRONE": "P4RTK", "CAMERA": "P1",
               **{k: "TEMPORARY_OUTPUT" for k in ("ZONES_OUT", "SUBZONES", "FLIGHTS", "WAYPOINTS", "VIEWS")}},
              alg="ovp:planflights")
     res = run({**site, "VIEWS": pf["VIEWS"], "ZONES": pf["ZONES_OUT"], "DRONES": 2, "DRONE": "P4RTK",
