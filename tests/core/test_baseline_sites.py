@@ -69,7 +69,7 @@ def alexandria_grid(alexandria, tmp_path_factory):
 def test_real_site_grid_missions_score_in_every_format(alexandria_grid, tmp_path, ext):
     site, out, grid = alexandria_grid
     assert grid["safety"]["ok"]
-    files = sorted(out.glob(f"missions/zone_*/flight_*.{ext}"))
+    files = sorted(out.glob(f"missions/zone_*/z*_f*.{ext}"))
     assert files
     ev = tmp_path / ext
     assert main(["evaluate", *site, *(a for f in files for a in ("--mission", str(f))), "--out", str(ev), "-q"]) == 0
