@@ -353,6 +353,7 @@ def build_obstacles(model, opts: SiteOptions, dsm=None, flight_area=None, view_d
     stats: dict = {}
     notes: list[str] = []
     source = ""
+    mesh_holes = None
     if dsm is not None:
         grid, src_cell = dsm_obstacle_grid(dsm, model.frame, opts.grid_cell)
         covered = np.isfinite(grid.z)
@@ -378,6 +379,9 @@ def build_obstacles(model, opts: SiteOptions, dsm=None, flight_area=None, view_d
         grid, n_holes = fill_nodata_holes(model.top, covered, opts.nodata_holes)
         top = _above_ground(grid, model.ground, opts.obstacle_min_height)
         slack = model.top.cell * math.sqrt(2.0)
+        # the mesh's own holes (what its footprint encloses but does not cover): the conservative
+        # raster closes the narrow ones and narrows the others by a cell
+        mesh_holes = ndimage.binary_fill_holes(inside) & ~inside
         source = "mesh" if model.kind == "mesh" else "dsm"
         stats.update({"cell_m": round(grid.cell, 3), "nodata_cells_filled": n_holes})
     else:
@@ -413,6 +417,8 @@ def build_obstacles(model, opts: SiteOptions, dsm=None, flight_area=None, view_d
         # no-fly holes are holes of the flyable area too, so that routes go around them (as a
         # column of the height field alone, a route would climb over it)
         nofly = np.nan_to_num(top.z, nan=-np.inf) >= _NOFLY_Z
+        if mesh_holes is not None and mesh_holes.shape == nofly.shape:
+            nofly |= mesh_holes
         if nofly.any():
             # as far out as the column's dilation in the safe-flying zone reaches (margin + slack,
             # and a cell: the zone looks the dilated grid up by cell)

@@ -316,7 +316,10 @@ def zone_flights(shared: _ZoneShared, task: _ZoneTask, progress=None):
     groups = []
     parts = takeoff_parts(zone, xy)
     if task.takeoff is not None:
-        given = validate_takeoff(zone, task.region, task.takeoff, what=f"take-off point of zone {z.id}")
+        # anywhere the data covers (the zones' region is where the views are, which a take-off
+        # on the far bank of a channel may well be outside); the zone's region without data
+        where = zone.flyable if zone.flyable is not None else task.region
+        given = validate_takeoff(zone, where, task.takeoff, what=f"take-off point of zone {z.id}")
         mine = same_part(zone, given, xy)
         # the user's point flies its own part; other parts of the zone that it cannot reach
         # (across water) take off from a point of their own

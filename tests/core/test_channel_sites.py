@@ -46,7 +46,12 @@ N_CI = 104
 FORMS = ("dsm", "footprints", "footprints-heights", "mesh")
 #: ``OVP_RANDOM_SITES=N``: N other cases (seeds from 100000) instead of CI's
 _EXPLORE = random_sites() is not None
-CASES = list(range(100_000, 100_000 + examples(N_CI))) if _EXPLORE else list(range(N_CI))
+#: cases `make test-explore` found, kept in CI with their fixes: the no-fly holes of a mesh
+#: (100023, 100383, 100439: the mesh's own holes, not the conservative raster's narrower ones),
+#: take-off points on the far bank outside the zones' region (100610, 100677, 100754, 100962:
+#: accepted anywhere the data covers), a take-off by water speckled below the ground (100547)
+REGRESSIONS = [100023, 100383, 100439, 100547, 100610, 100677, 100754, 100962]
+CASES = list(range(100_000, 100_000 + examples(N_CI))) if _EXPLORE else list(range(N_CI)) + REGRESSIONS
 #: the property cases' site sizes (m): small enough to plan in about a second, large enough for
 #: channels, bridges, islands and courtyards with room to fly between them
 SIZE = (100, 140)
@@ -188,11 +193,13 @@ def _case(case: int):
     takeoff = site.takeoff is not None and rng.random() < 0.4
     nodata = [None, np.nan, -9999.0][int(rng.integers(3))]
     dtm = form != "mesh" and rng.random() < 0.2
-    if takeoff and not dtm and form in ("dsm", "mesh") and any(v < -0.25 for v in site.features["water_value"]):
+    low_water = any(v < -0.25 for v in site.features["water_value"]) or site.features.get("speckle")
+    if takeoff and not dtm and form in ("dsm", "mesh") and low_water:
         # Without footprints or a DTM the ground is estimated from the surface, and within its
         # 40 m opening it follows water returned below the ground: the bank then stands above
         # that ground as an obstacle, and a user's take-off point 12 m from the water is refused
-        # (one line naming it; README, "Water, channels and holes").  Such sites choose their own.
+        # (one line naming it; README, "Water, channels and holes"); so do returns speckled on
+        # the water.  Such sites choose their own.
         takeoff = False
     return site, form, margin, holes, flags, takeoff, nodata, dtm
 
