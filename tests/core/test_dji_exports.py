@@ -303,3 +303,54 @@ def test_cli_camera_defaults_to_the_drones(drone, camera):
     assert camera_from_args(argparse.Namespace(**base, camera=None, drone=drone)).name == camera
     assert camera_from_args(argparse.Namespace(**base, camera="P1", drone=drone)).name == "P1"
     assert camera_from_args(argparse.Namespace(**base, camera=None)).name == "P1"
+
+
+def test_smart_oblique_photographs_each_point_in_turn(tmp_path):
+    """A Smart Oblique window (``startSmartOblique`` ... ``stopSmartOblique``, DJI's
+    ``smartObliquePoint`` elements: ``smartObliqueRunningTime``, ``smartObliqueStayTime``,
+    ``smartObliqueEulerPitch/Roll/Yaw``) takes one photo per point in turn, a stay time after
+    the one before.  With every stay time equal to a time-lapse's ``minShootInterval`` it
+    photographs where that time-lapse does (whose count the independent count above checks),
+    and the pitches cycle through the points'."""
+    from ovp_planner.core.missions.read import read_mission_file
+
+    src = _export("m3d_mapping2d_timelapse.kmz")
+    ns = "http://www.dji.com/wpmz/1.0.2"
+    with zipfile.ZipFile(src) as z:
+        entries = {n: z.read(n) for n in z.namelist()}
+    root = etree.fromstring(entries["wpmz/waylines.wpml"])
+    ns = etree.QName(root.find(".//{*}actionActuatorFunc")).namespace or ns
+    pitches = [-90.0, -45.0, -60.0]
+    n_start = n_stop = 0
+    for func in root.iter(f"{{{ns}}}actionActuatorFunc"):
+        param = func.getnext()
+        if func.text == "startTimeLapse":
+            interval = param.find(f"{{{ns}}}minShootInterval").text
+            func.text = "startSmartOblique"
+            for c in list(param):
+                param.remove(c)
+            etree.SubElement(param, f"{{{ns}}}payloadPositionIndex").text = "0"
+            etree.SubElement(param, f"{{{ns}}}smartObliqueCycleMode").text = "unlimited"
+            for p in pitches:
+                pt = etree.SubElement(param, f"{{{ns}}}smartObliquePoint")
+                for tag, v in (("RunningTime", "0"), ("StayTime", interval), ("EulerPitch", f"{p:g}"),
+                               ("EulerRoll", "0"), ("EulerYaw", "0")):
+                    etree.SubElement(pt, f"{{{ns}}}smartOblique{tag}").text = v
+            n_start += 1
+        elif func.text == "stopTimeLapse":
+            func.text = "stopSmartOblique"
+            n_stop += 1
+    assert n_start >= 1 and n_stop >= 1
+    out = tmp_path / "oblique.kmz"
+    with zipfile.ZipFile(out, "w") as z:
+        for n, data in entries.items():
+            z.writestr(n, etree.tostring(root, xml_declaration=True, encoding="UTF-8") if n.endswith("waylines.wpml") else data)
+
+    def shots(path):
+        return [m for mission in read_mission_file(path) for m in mission.items if m.photo]
+
+    lapse, oblique = shots(src), shots(out)
+    assert len(oblique) == len(lapse) == independent_count(src) > 10
+    for a, b in zip(lapse, oblique):
+        assert (b.lat, b.lon, b.height) == pytest.approx((a.lat, a.lon, a.height), abs=1e-9)
+    assert [m.gimbal_pitch_deg for m in oblique] == [pitches[k % 3] for k in range(len(oblique))]
