@@ -499,10 +499,7 @@ def connect(zone: SafeZone, a, b, clearance: float = 2.0, area: FlightArea | Non
     else:
         corners = _plan_route(zone, area, ea, eb)
         if corners is None:
-            raise RouteError(
-                f"no route from ({a[0]:.1f}, {a[1]:.1f}, {a[2]:.1f}) to ({b[0]:.1f}, {b[1]:.1f}, {b[2]:.1f}) (local m) "
-                "inside the area the data covers: they lie on two sides of a gap in the data (water, a channel); "
-                "give a take-off point on the views' side or a {flight_area}", param="flight_area")
+            raise _across_gap(f"from ({a[0]:.1f}, {a[1]:.1f}, {a[2]:.1f}) to ({b[0]:.1f}, {b[1]:.1f}, {b[2]:.1f})")
         mid = _over(zone, ea, eb, corners, clearance)
     pts = np.vstack([out_a, mid, out_b[::-1]])
     path = np.vstack([a[None], pts, b[None]])
@@ -512,6 +509,13 @@ def connect(zone: SafeZone, a, b, clearance: float = 2.0, area: FlightArea | Non
             "(local m) even through open sky; drop that view or give another take-off point"
         )
     return pts, [DETOUR] * len(pts)
+
+
+def _across_gap(where: str) -> RouteError:
+    """No route ``where`` (two points, local m) inside the area the data covers."""
+    return RouteError(
+        f"no route {where} (local m) inside the area the data covers: they lie on two sides of a gap in the "
+        "data (water, a channel); give a take-off point on the views' side or a {flight_area}", param="flight_area")
 
 
 def _leg_times(path: np.ndarray, speed: float, drone: Drone) -> np.ndarray:
@@ -584,10 +588,7 @@ def _out_and_back(zone: SafeZone, takeoff: np.ndarray, view: np.ndarray, opts: F
     a, b = (view, takeoff) if back else (takeoff, view)
     corners = _plan_route(zone, area, a, b)
     if corners is None:
-        raise RouteError(
-            f"no route between the take-off point and the view at ({view[0]:.1f}, {view[1]:.1f}, {view[2]:.1f}) "
-            "(local m) inside the area the data covers: they lie on two sides of a gap in the data (water, a "
-            "channel); give a take-off point on the views' side or a {flight_area}", param="flight_area")
+        raise _across_gap(f"between the take-off point and the view at ({view[0]:.1f}, {view[1]:.1f}, {view[2]:.1f})")
     xy = np.vstack([a[None, :2], corners, b[None, :2]])
     over = max(safe_height_over(zone, xy[k], xy[k + 1]) for k in range(len(xy) - 1))
     z = max(over + opts.clearance, takeoff[2] + zone.min_agl)
