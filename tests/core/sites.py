@@ -226,8 +226,9 @@ class ChannelSite:
 
     def hole_tops(self, mode: str = "highest") -> np.ndarray:
         """The holes as the planner's ``--nodata-holes`` says, computed here: ``"highest"``
-        (each hole up to the highest valid cell around it) or ``"nofly"`` (a column without
-        top); NaN elsewhere."""
+        (each hole up to the highest valid cell around it, when that is an obstacle: more than
+        :data:`OBSTACLE_MIN_HEIGHT` above the ground) or ``"nofly"`` (a column without top);
+        NaN elsewhere."""
         from scipy import ndimage
 
         holes = self.holes()
@@ -240,7 +241,10 @@ class ChannelSite:
         for k in range(1, n + 1):
             m = lab == k
             ring = ndimage.binary_dilation(m, structure=np.ones((3, 3), bool)) & valid
-            out[m] = self.z[ring].max() if ring.any() else self.ground
+            top = self.z[ring].max() if ring.any() else self.ground
+            # as for every cell: a hole filled no more than OBSTACLE_MIN_HEIGHT above the ground
+            # is ground (a pond among low banks), not an obstacle
+            out[m] = top if top > self.ground + OBSTACLE_MIN_HEIGHT else np.nan
         return out
 
     def obstacle_tops(self) -> np.ndarray:

@@ -49,8 +49,10 @@ _EXPLORE = random_sites() is not None
 #: cases `make test-explore` found, kept in CI with their fixes: the no-fly holes of a mesh
 #: (100023, 100383, 100439: the mesh's own holes, not the conservative raster's narrower ones),
 #: take-off points on the far bank outside the zones' region (100610, 100677, 100754, 100962:
-#: accepted anywhere the data covers), a take-off by water speckled below the ground (100547)
-REGRESSIONS = [100023, 100383, 100439, 100547, 100610, 100677, 100754, 100962]
+#: accepted anywhere the data covers), a take-off by water speckled below the ground (100547),
+#: ponds filled less than 1 m above the ground, which are ground as any such cell (100177,
+#: 100488: the check had counted them as obstacles)
+REGRESSIONS = [100023, 100177, 100383, 100439, 100488, 100547, 100610, 100677, 100754, 100962]
 CASES = list(range(100_000, 100_000 + examples(N_CI))) if _EXPLORE else list(range(N_CI)) + REGRESSIONS
 #: the property cases' site sizes (m): small enough to plan in about a second, large enough for
 #: channels, bridges, islands and courtyards with room to fly between them
