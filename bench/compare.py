@@ -76,7 +76,9 @@ REPO = os.path.realpath(os.path.join(HERE, ".."))
 #: what every run executes: the planner's command line of the tree on PYTHONPATH
 RUN_CODE = "import sys; from ovp_planner.core import cli; sys.exit(cli.main(sys.argv[1:]))"
 #: where the subprocess finds ovp_planner (and its cli) and what its sys.path holds
-PROBE_CODE = ("import json, sys, ovp_planner, ovp_planner.core.cli.app as c; "
+#: (the cli is a package from 672a7f9 on, a module before: a REF from before that still runs)
+PROBE_CODE = ("import json, sys, importlib, ovp_planner, ovp_planner.core.cli as c; "
+              "c = importlib.import_module('ovp_planner.core.cli.app') if hasattr(c, '__path__') else c; "
               "print(json.dumps({'init': ovp_planner.__file__, 'cli': c.__file__, 'path': sys.path}))")
 #: tree RSS sampling period (s)
 POLL_S = 0.2
