@@ -63,6 +63,11 @@ class OptimizeOptions:
     #: removes such a point's views freely, and on a site where many points cannot reach
     #: ``t_h`` (a DSM's trees and walls along water at a coarse view spacing) most end unseen
     keep_below: float = 0.5
+    #: after the parts of a site merge, run step 1 once more over the views near their borders
+    #: (:func:`~.planning.sweep_borders`): each part keeps views for its own border points, and
+    #: the neighbour's views make some of them redundant (the generated 150-building town in two
+    #: parts: 61 of 1,406 views, level I 99.26 -> 99.18 %)
+    border_sweep: bool = True
 
     def __post_init__(self) -> None:
         if not (isinstance(self.rounds, (int, np.integer)) and self.rounds >= 0):
@@ -405,8 +410,8 @@ def _substitute_jitted(vis: Visibility, params: ReconParams, h: np.ndarray, guar
     packed = k.step1_pairs(vis.ray, vis.dist, vis.cos_normal, vis.view, useful, float(d_max))
     packed, indptr, view = k.compact_step1(packed, vis.indptr, vis.view, useful)
     cn = packed[:, 4].copy()
-    packed[~active[view], 4] = 0.0
     indptr_v, pair_ids, view_points = k.by_view(indptr, view, vis.n_views)
+    row, pair_at, nact = k.active_rows(packed, indptr, view, cn, active)
     near_ptr = np.zeros(len(kept) + 1, dtype=np.int64)
     np.cumsum([len(o) for o in omega], out=near_ptr[1:])
     near = np.concatenate(omega).astype(np.int64) if len(omega) else np.zeros(0, dtype=np.int64)
@@ -418,8 +423,8 @@ def _substitute_jitted(vis: Visibility, params: ReconParams, h: np.ndarray, guar
     for k0 in range(0, len(kept), step):
         if progress is not None:
             progress(k0 / max(len(kept), 1))
-        k.substitute_chunk(k0, min(k0 + step, len(kept)), kept, near_ptr, near, indptr, packed, cn, indptr_v,
-                           pair_ids, view_points, h, guard, floor, active, table, float(d_max), gbuf, stats)
+        k.substitute_rows(k0, min(k0 + step, len(kept)), kept, near_ptr, near, indptr, nact, packed, row, pair_at, cn,
+                          indptr_v, pair_ids, view_points, h, guard, floor, active, table, float(d_max), gbuf, stats)
     return active, h, {"substituted": int(stats[0]), "H_gain": round(float(stats[1]), 3)}
 
 
