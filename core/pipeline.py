@@ -114,7 +114,9 @@ def plan_site(site, view_options, flight_options=None, progress=None,
     >>> plan = plan_site(site, views, FlightPlanOptions(drone_preset("M3E"), n_drones=2),
     ...                  log=lambda line, ok: lines.append((line, ok)), engine_options=engine)
     >>> len(plan.views.views), len(plan.flights.flights), plan.views.report["zoning"]["zones"]
-    (12, 2, 2)
+    (9, 2, 2)
+    >>> plan.views.report["optimize"]["border_removed"]  # two zones kept views for their shared border
+    3
     >>> sorted(plan.timings)
     ['flights', 'plan_views', 'safety_audit']
     >>> lines
