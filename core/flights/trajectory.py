@@ -44,6 +44,7 @@ from ..site.routing import (
     leg,
     plan_route,
     reachable,
+    route_around,
     safe_height_over,
     same_part,
 )
@@ -383,8 +384,66 @@ def interpolated_images(length_m, speed: float, interval_s: float):
 
 
 def _out_and_back(zone: SafeZone, takeoff: np.ndarray, view: np.ndarray, opts: FlightOptions, back: bool,
-                  area: FlightArea | None = None):
-    """Waypoints and kinds from the take-off point to a view (or back), ground to ground."""
+                  area: FlightArea | None = None, drone: Drone | None = None):
+    """Waypoints and kinds from the take-off point to a view (or back), ground to ground: over
+    every obstacle along the plan route, or (with ``drone``, where it is faster) round the
+    obstacles that reach above the view at the view's height (:func:`_around_out_and_back`)."""
+    pts, kinds = _over_out_and_back(zone, takeoff, view, opts, back, area)
+    if drone is None:
+        return pts, kinds
+    z_over = float(pts[1, 2]) if not back else float(pts[-2, 2])
+    if z_over <= max(view[2], takeoff[2] + zone.min_agl) + opts.clearance:
+        return pts, kinds  # the way over is no higher than the view: nothing to go round
+    other = _around_out_and_back(zone, takeoff, view, opts, back, area)
+    if other is None:
+        return pts, kinds
+    speed = float(opts.speed if opts.speed is not None else drone.cruise_speed)
+
+    def seconds(p):
+        full = np.vstack([p, view[None]]) if not back else np.vstack([view[None], p])
+        return float(_leg_times(full, speed, drone).sum())
+
+    return other if seconds(other[0]) < seconds(pts) else (pts, kinds)
+
+
+def _around_out_and_back(zone: SafeZone, takeoff: np.ndarray, view: np.ndarray, opts: FlightOptions, back: bool,
+                         area: FlightArea | None = None):
+    """:func:`_out_and_back` round the tall obstacles: up at the take-off point to the view's
+    height (at least min AGL), along :func:`~ovp_planner.core.site.routing.route_around` at
+    that height, to the view (and the same back); None where no such route is clear."""
+    z = max(float(view[2]), float(takeoff[2]) + zone.min_agl)
+    a, b = (view, takeoff) if back else (takeoff, view)
+    corners = route_around(zone, area, a, b, z, opts.clearance)
+    if corners is None:
+        return None
+    above = np.array([takeoff[0], takeoff[1], z])
+    at_view = [np.array([view[0], view[1], z])] if z > view[2] + 1e-9 else []
+    if back:
+        mid = np.vstack([*at_view, corners]) if at_view else corners
+        pts = np.vstack([mid, above[None], takeoff[None]])
+        kinds = [RETURN] * len(mid) + [RETURN, LAND]
+        path = np.vstack([view[None], pts])
+        flown = path[:-1]  # the vertical landing leg is checked against the buildings only
+    else:
+        mid = np.vstack([corners, *at_view]) if at_view else corners
+        pts = np.vstack([takeoff[None], above[None], mid])
+        kinds = [TAKEOFF, CLIMB] + [TRANSIT] * len(mid)
+        path = np.vstack([pts, view[None]])
+        flown = path[1:]
+    if not buildings_only(zone).segments_clear(takeoff[None], above[None])[0]:
+        return None
+    if len(flown) > 1:
+        if not zone.segments_clear(flown[:-1], flown[1:]).all():
+            return None
+        if area is not None and not area.segments_inside(flown[:-1], flown[1:]).all():
+            return None
+    return pts, kinds
+
+
+def _over_out_and_back(zone: SafeZone, takeoff: np.ndarray, view: np.ndarray, opts: FlightOptions, back: bool,
+                       area: FlightArea | None = None):
+    """:func:`_out_and_back` over every obstacle along the plan route: up at the take-off point
+    above all of them, across at that height, to the view (and the same back)."""
     a, b = (view, takeoff) if back else (takeoff, view)
     corners = plan_route(zone, area, a, b)
     if corners is None:
@@ -525,7 +584,7 @@ def build_flights(
     flights: list[Flight] = []
     i = 0
     while i < len(order):
-        out_p, out_k = _out_and_back(zone, takeoff, pts[i], opts, back=False, area=area)
+        out_p, out_k = _out_and_back(zone, takeoff, pts[i], opts, back=False, area=area, drone=drone)
         t_out = piece_s(np.vstack([out_p, pts[i][None]]), list(out_k) + [VIEW])
         survey = first_hold
         n_wp = len(out_p) + 1
@@ -536,7 +595,7 @@ def build_flights(
         over_wp = False
         j = i
         while j < len(order) and (opts.max_views is None or j - i < opts.max_views):
-            back_p, back_k = _out_and_back(zone, takeoff, pts[j], opts, back=True, area=area)
+            back_p, back_k = _out_and_back(zone, takeoff, pts[j], opts, back=True, area=area, drone=drone)
             t_back = piece_s(np.vstack([pts[j][None], back_p]), [VIEW] + list(back_k))
             t = t_out + survey + t_back
             if t > budget:

@@ -39,6 +39,7 @@ __all__ = [
     "takeoff_parts",
     "column_clear",
     "buildings_only",
+    "route_around",
 ]
 
 
@@ -724,6 +725,97 @@ def plan_route(zone: SafeZone, area: FlightArea | None, a: np.ndarray, b: np.nda
     return None
 
 
+#: most rounds of :func:`route_around`: each adds the obstacles the route met at its height as
+#: holes of the area and routes again; a route still blocked after them climbs over instead
+AROUND_ROUNDS = 6
+
+
+def route_around(zone: SafeZone, area: FlightArea | None, a, b, z: float, clearance: float = 2.0) -> np.ndarray | None:
+    """Waypoints ``(k, 3)`` at height ``z``, strictly between the plan points ``a`` and ``b``,
+    of the shortest route around the obstacles that reach above ``z - clearance``; None where
+    there is none.
+
+    The safe zone's prisms (their dilated plan polygons) that the route meets at ``z`` become
+    holes of the area (``area``, else the flyable area, else anywhere) and the route is planned
+    again, up to :data:`AROUND_ROUNDS` times; the route found must then stay above everything
+    else along it (the ground, a DSM's cells: :func:`safe_height_over`) by ``clearance``.  A tall
+    building between the take-off point and a view low on its far side is flown round at the
+    view's height instead of climbed over.
+
+    Parameters
+    ----------
+    zone : SafeZone
+    area : FlightArea, optional
+        the plan area the route stays in
+    a, b : (2+,) float
+        the ends (local; only the plan position counts)
+    z : float
+        the route's height (local)
+    clearance : float
+        how far (m) the route stays above the obstacles it passes over
+
+    Returns
+    -------
+    (k, 3) float or None
+        the corners at ``z`` (``(0, 3)``: the straight plan line is clear at ``z``)
+
+    Examples
+    --------
+    A 40 m building (its safe zone 5 m wider and higher) between two points at 15 m: round its
+    side at 15 m, half a metre off the zone's rounded corners (the area's outline simplified
+    inward).
+
+    >>> import numpy as np, shapely
+    >>> from ovp_planner.core.site.build import SiteInputs, build_site
+    >>> from ovp_planner.core.site.sources import Footprints
+    >>> fp = Footprints([shapely.box(-10, -5, 10, 5)], ["a"], {"height": [40.0]}, "EPSG:32633")
+    >>> zone = build_site(SiteInputs(footprints=fp)).zone
+    >>> route_around(zone, None, [-5.0, -30.0], [-5.0, 30.0], 15.0).round(1).tolist()
+    [[-15.5, -5.0, 15.0], [-15.5, 5.0, 15.0]]
+    >>> route_around(zone, None, [-5.0, -30.0], [-5.0, 30.0], 60.0).shape  # above it: straight
+    (0, 3)
+    """
+    a = np.asarray(a, dtype=float)[:2]
+    b = np.asarray(b, dtype=float)[:2]
+    base = area.polygon if area is not None else getattr(zone, "flyable", None)
+    if base is None:
+        # anywhere: a box around the ends and the obstacles, wide enough to go round them
+        box = shapely.box(*np.minimum(a, b), *np.maximum(a, b))
+        if len(zone.polygons):
+            box = shapely.union_all([box, *zone.polygons]).envelope
+        base = box.buffer(100.0, join_style="mitre")
+    holes: frozenset = frozenset()
+    for _ in range(AROUND_ROUNDS):
+        if holes:
+            key = ("around", id(base), holes)
+            fa = zone.derived.get(key)
+            if fa is None:
+                cut = shapely.union_all(zone.polygons[sorted(holes)])
+                rest = base.difference(cut)
+                if rest.is_empty or rest.geom_type not in ("Polygon", "MultiPolygon"):
+                    return None
+                fa = zone.derived[key] = FlightArea(rest)
+            corners = fa.route(a, b)
+        else:
+            corners = area.route(a, b) if area is not None else np.zeros((0, 2))
+        if corners is None:
+            return None
+        xy = np.vstack([a[None], corners, b[None]])
+        line = shapely.LineString(xy) if len(xy) > 1 and np.ptp(xy, axis=0).any() else shapely.Point(a)
+        hit = zone.prisms_meeting(line)
+        block = hit[(zone.z_top[hit] + clearance > z) & (zone.z_bottom[hit] < z + clearance)]
+        new = frozenset(int(k) for k in block) - holes
+        if not new:
+            break
+        holes = holes | new
+    else:
+        return None
+    over = max(safe_height_over(zone, xy[k], xy[k + 1]) for k in range(len(xy) - 1))
+    if over + clearance > z:
+        return None
+    return np.column_stack([corners, np.full(len(corners), float(z))])
+
+
 def _lift(zone: SafeZone, xy: np.ndarray, z: np.ndarray, clearance: float) -> np.ndarray:
     """Route corners ``(k, 3)`` at heights ``z``, raised above the safe-flying zone where inside it."""
     pts = np.column_stack([xy, z])
@@ -746,14 +838,47 @@ def chain(zone: SafeZone, pts: np.ndarray, clearance: float, area: FlightArea | 
 
 
 def leg(zone: SafeZone, a: np.ndarray, b: np.ndarray, clearance: float, area: FlightArea | None) -> np.ndarray:
-    """Waypoints strictly between two views: through the area's interior, then clear of the zone."""
+    """Waypoints strictly between two views: through the area's interior, then clear of the zone;
+    where that climbs over an obstacle, round it at the higher view's height instead when that is
+    the shorter way (:func:`_around_leg`)."""
     corners = plan_route(zone, area, a, b)
     if corners is None or not len(corners):
-        return connect(zone, a, b, clearance, area)[0]
-    xy = np.vstack([a[None, :2], corners, b[None, :2]])
-    s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(xy, axis=0).T))])
-    z = a[2] + (b[2] - a[2]) * s[1:-1] / max(s[-1], 1e-12)  # as the straight leg would climb
-    return chain(zone, np.vstack([a[None], _lift(zone, corners, z, clearance), b[None]]), clearance, area)
+        pts = connect(zone, a, b, clearance, area)[0]
+    else:
+        xy = np.vstack([a[None, :2], corners, b[None, :2]])
+        s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(xy, axis=0).T))])
+        z = a[2] + (b[2] - a[2]) * s[1:-1] / max(s[-1], 1e-12)  # as the straight leg would climb
+        pts = chain(zone, np.vstack([a[None], _lift(zone, corners, z, clearance), b[None]]), clearance, area)
+    if not len(pts) or float(pts[:, 2].max()) <= max(a[2], b[2]) + clearance:
+        return pts  # straight, or no higher than the views: nothing to go round
+    other = _around_leg(zone, a, b, clearance, area)
+    if other is None:
+        return pts
+
+    def length(p):
+        path = np.vstack([a[None], p, b[None]])
+        return float(np.linalg.norm(np.diff(path, axis=0), axis=1).sum())
+
+    return other if length(other) < length(pts) else pts
+
+
+def _around_leg(zone: SafeZone, a: np.ndarray, b: np.ndarray, clearance: float, area: FlightArea | None):
+    """The waypoints of a leg between two views round the obstacles above the higher of them, at
+    its height (:func:`route_around`; up or down at the lower view first), or None where that
+    route is not clear."""
+    z = float(max(a[2], b[2]))
+    corners = route_around(zone, area, a, b, z, clearance)
+    if corners is None or not len(corners):
+        return None
+    ends = [np.array([a[0], a[1], z])] if a[2] < z - 1e-9 else []
+    tail = [np.array([b[0], b[1], z])] if b[2] < z - 1e-9 else []
+    pts = np.vstack([*ends, corners, *tail])
+    path = np.vstack([a[None], pts, b[None]])
+    if not zone.segments_clear(path[:-1], path[1:]).all():
+        return None
+    if area is not None and not area.segments_inside(path[:-1], path[1:]).all():
+        return None
+    return pts
 
 
 def column_clear(zone: SafeZone, xy: np.ndarray, height: float) -> np.ndarray:

@@ -10,7 +10,7 @@ from ovp_planner.core.errors import InputError
 from ovp_planner.core.flights.trajectory import FlightOptions, build_flights, interpolated_images
 from ovp_planner.core.site.build import SiteInputs, build_site
 from ovp_planner.core.site.options import SiteOptions
-from ovp_planner.core.site.routing import LAND, TAKEOFF, VIEW, RouteError, buildings_only
+from ovp_planner.core.site.routing import LAND, TAKEOFF, VIEW, RouteError, buildings_only, connect
 from ovp_planner.core.site.sources import Footprints
 
 from .property_runs import examples
@@ -64,7 +64,7 @@ def test_flights_on_a_small_site(site_views):
         assert f.stats["recorded_images"] == f.stats["view_images"] + f.stats["interpolated_images"]
 
 
-def test_blocked_leg_gets_an_up_and_over_detour(site_views):
+def test_blocked_leg_gets_a_detour_over_or_round(site_views):
     site, _ = site_views
     b = site.model.buildings[0]
     x0, y0, x1, y1 = b.footprint.bounds
@@ -75,7 +75,12 @@ def test_blocked_leg_gets_an_up_and_over_detour(site_views):
     [f] = build_flights(np.array([a, c]), np.array([0, 1]), takeoff, site.zone, drone_preset("P4RTK"))
     assert "detour" in set(f.kind)
     assert _legs_clear(site.zone, f)
-    assert f.path[:, 2].max() > b.top + site.zone.margin_v
+    # the leg is the shorter of up-and-over (connect) and round the L at the views' height
+    over = np.vstack([a[None], connect(site.zone, a, c)[0], c[None]])
+    i, j = np.flatnonzero(f.view >= 0)[[0, -1]]
+    flown = f.path[i:j + 1]
+    assert over[:, 2].max() > b.top + site.zone.margin_v
+    assert np.linalg.norm(np.diff(flown, axis=0), axis=1).sum() <= np.linalg.norm(np.diff(over, axis=0), axis=1).sum()
 
 
 def test_waypoint_limit_counts_detours(site_views):
