@@ -729,16 +729,21 @@ def plan_route(zone: SafeZone, area: FlightArea | None, a: np.ndarray, b: np.nda
 #: holes of the area and routes again; a route still blocked after them climbs over instead
 AROUND_ROUNDS = 6
 
+#: the box (m beyond the obstacles' hull) a route round them is planned in; ends outside it
+#: (a take-off point farther away) are joined straight to its corners
+AROUND_REACH = 2000.0
+
 
 def route_around(zone: SafeZone, area: FlightArea | None, a, b, z: float, clearance: float = 2.0) -> np.ndarray | None:
     """Waypoints ``(k, 3)`` at height ``z``, strictly between the plan points ``a`` and ``b``,
     of the shortest route around the obstacles that reach above ``z - clearance``; None where
     there is none.
 
-    The safe zone's prisms (their dilated plan polygons) that the route meets at ``z`` become
-    holes of the area (``area``, else the flyable area, else anywhere) and the route is planned
-    again, up to :data:`AROUND_ROUNDS` times; the route found must then stay above everything
-    else along it (the ground, a DSM's cells: :func:`safe_height_over`) by ``clearance``.  A tall
+    The safe zone's prisms (their dilated plan polygons) that the route meets at ``z`` are
+    gone round: the shortest route round their convex hull, planned again with the prisms that
+    route meets, up to :data:`AROUND_ROUNDS` times.  The route found must stay inside the area
+    (``area``, else the flyable area) and above everything else along it (the ground, a DSM's
+    cells: :func:`safe_height_over`) by ``clearance``.  A tall
     building between the take-off point and a view low on its far side is flown round at the
     view's height instead of climbed over.
 
@@ -777,30 +782,28 @@ def route_around(zone: SafeZone, area: FlightArea | None, a, b, z: float, cleara
     """
     a = np.asarray(a, dtype=float)[:2]
     b = np.asarray(b, dtype=float)[:2]
-    base = area.polygon if area is not None else getattr(zone, "flyable", None)
-    if base is None:
-        # anywhere: a box around the ends and the obstacles, wide enough to go round them
-        box = shapely.box(*np.minimum(a, b), *np.maximum(a, b))
-        if len(zone.polygons):
-            box = shapely.union_all([box, *zone.polygons]).envelope
-        base = box.buffer(100.0, join_style="mitre")
+    where = area if area is not None else flyable_area(zone)
     holes: frozenset = frozenset()
     for _ in range(AROUND_ROUNDS):
         if holes:
-            key = ("around", id(base), holes)
+            key = ("around", holes)
             fa = zone.derived.get(key)
             if fa is None:
-                cut = shapely.union_all(zone.polygons[sorted(holes)])
-                rest = base.difference(cut)
-                if rest.is_empty or rest.geom_type not in ("Polygon", "MultiPolygon"):
-                    return None
-                fa = zone.derived[key] = FlightArea(rest)
+                # round the convex hull of the obstacles met: one hole, whose corners are the
+                # whole graph (the area's own outline is checked afterwards), so the graph is
+                # small and shared by every route round the same obstacles
+                hull = shapely.union_all(zone.polygons[sorted(holes)]).convex_hull
+                x0, y0, x1, y1 = hull.bounds
+                box = shapely.box(x0 - AROUND_REACH, y0 - AROUND_REACH, x1 + AROUND_REACH, y1 + AROUND_REACH)
+                fa = zone.derived[key] = FlightArea(box.difference(hull))
             corners = fa.route(a, b)
         else:
-            corners = area.route(a, b) if area is not None else np.zeros((0, 2))
+            corners = where.route(a, b) if where is not None else np.zeros((0, 2))
         if corners is None:
             return None
         xy = np.vstack([a[None], corners, b[None]])
+        if where is not None and not where.segments_inside(xy[:-1], xy[1:]).all():
+            return None
         line = shapely.LineString(xy) if len(xy) > 1 and np.ptp(xy, axis=0).any() else shapely.Point(a)
         hit = zone.prisms_meeting(line)
         block = hit[(zone.z_top[hit] + clearance > z) & (zone.z_bottom[hit] < z + clearance)]
