@@ -690,26 +690,30 @@ def _merge(results: list[UnitResult], tasks: list[UnitTask], n_views: int, n_poi
     return OptimizeResult(active, step1, h, h0, excluded, stats), pairs
 
 
-def sweep_borders(res: OptimizeResult, task_points: list[np.ndarray], views: Views, cp: SurfacePoints,
-                  shared: UnitShared, t_h: np.ndarray | None = None) -> tuple[OptimizeResult, dict]:
+def sweep_borders(res: OptimizeResult, task_points: list[np.ndarray], task_views: list[np.ndarray], views: Views,
+                  cp: SurfacePoints, shared: UnitShared, t_h: np.ndarray | None = None, fixed: Views | None = None,
+                  ) -> tuple[OptimizeResult, dict]:
     """Step 1 once more across the parts' borders, after they merge: the views each part kept
-    for its own points, less those that the neighbour part's views make redundant.
+    for its own points, less those that the neighbour parts' views make redundant.
 
     A part chooses among the views made for its own model points and guards only its own
     constraint points, so along a border both parts keep views for the points there and the
-    views of one never count for the other's points.  Here the views within ``2 d_max`` of
-    another part (only those can see a point that another part's views see too) are
-    removable, the most redundant first (:func:`~.optimize.remove_redundant`), while every
-    constraint point they see keeps ``h`` above the floor its part gave it (``t_h``, or a
-    share of its initial ``h``; :func:`~.optimize.point_floor`), counting every kept view within
-    ``d_max`` of it, of any part.
+    views of one never count for the other's points.  Here, part by part in order, the views the
+    part kept that can see another part's constraint points (both within ``d_max`` in plan:
+    visibility reaches ``d_max`` in 3D, never further in plan) are removable, the most
+    redundant first (:func:`~.optimize.remove_redundant`), while every constraint point they
+    see keeps ``h`` above the floor its part gave it (``t_h``, or a share of its initial ``h``;
+    :func:`~.optimize.point_floor`), counting every view still kept within ``d_max`` of it, of
+    any part.  One part at a time bounds the memory by a part's kept views, not the site's.
 
     Parameters
     ----------
     res : OptimizeResult
         the merged result over ``views`` (the site's initial views) and ``cp``
     task_points : list of (n_k,) int
-        each part's constraint points (ids into ``cp``), one list per part
+        each part's constraint points (ids into ``cp``)
+    task_views : list of (m_k,) int
+        the views each part kept (ids into ``views``)
     views : Views
         the initial views ``res.active`` indexes
     cp : SurfacePoints
@@ -718,57 +722,73 @@ def sweep_borders(res: OptimizeResult, task_points: list[np.ndarray], views: Vie
         camera, params, occluder and optimiser options
     t_h : (n_points,) float, optional
         each point's threshold (focus areas), else ``shared.params.t_h``
+    fixed : Views, optional
+        views there already (a supplementary plan's photos): they count in every ``h`` and are
+        never removed
 
     Returns
     -------
     OptimizeResult
         with the views removed here off ``active`` and ``h`` of the points they saw recomputed
     stats : dict
-        ``removable`` (views near a border), ``removed``, ``points`` (constraint points checked)
+        ``removable`` (views near a border), ``removed``, ``points`` (constraint points checked,
+        summed over the parts)
     """
     from .optimize import point_floor, remove_redundant
 
     p = shared.params
     reach = float(p.d_max)
-    kept = np.flatnonzero(res.active)
     stats = {"removable": 0, "removed": 0, "points": 0}
-    if len(task_points) < 2 or len(kept) == 0:
+    if len(task_points) < 2 or not res.active.any():
         return res, stats
-    xy = views.position[kept, :2]
+    active = res.active.copy()
+    h_out = res.h.copy()
     cp_xy = cp.points[:, :2]
-    # a kept view is near a border when it can see the constraint points of two parts (its own
-    # and another's), that is when both come within d_max of it in plan (visibility reaches d_max
-    # in 3D, so never further in plan)
-    reaches = np.zeros(len(kept), dtype=np.int64)
-    for ids in task_points:
-        if len(ids):
-            reaches += cKDTree(cp_xy[ids]).query(xy, distance_upper_bound=reach)[0] <= reach
-    near_border = reaches > 1
-    if not near_border.any():
-        return res, stats
-    # the points those views can see, and every kept view that can see one of those points
-    pts = np.flatnonzero(cKDTree(xy[near_border]).query(cp_xy, distance_upper_bound=reach)[0] <= reach)
-    cand = np.flatnonzero(cKDTree(cp_xy[pts]).query(xy, distance_upper_bound=reach)[0] <= reach)
-    sub = views.subset(kept[cand])
-    vis = compute_visibility(sub, cp.subset(pts), shared.camera, p.d_max, shared.occluder(), p.max_normal_angle)
-    h = point_h(vis, None, p)
-    th = p.t_h if t_h is None else np.asarray(t_h, dtype=np.float64)[pts]
+    trees = [cKDTree(cp_xy[ids]) if len(ids) else None for ids in task_points]
     opts = shared.optimize or OptimizeOptions()
-    floor = point_floor(res.h_initial[pts], th, opts.keep_below)
-    guard = ~res.excluded[pts]
-    # what the parts promised holds already; a point below it (the parts' own rounding) only
-    # keeps what it has
-    floor = np.minimum(floor, np.nextafter(h, -np.inf))
-    fixed = ~near_border[cand]
-    active, h1, s1 = remove_redundant(vis, p, h, guard, np.ones(len(cand), dtype=bool), floor=floor, fixed=fixed)
-    gone = kept[cand[~active]]
-
-    out_active = res.active.copy()
-    out_active[gone] = False
-    out_h = res.h.copy()
-    out_h[pts] = h1
-    stats = {"removable": int(near_border.sum()), "removed": int(len(gone)), "points": int(len(pts))}
-    return OptimizeResult(out_active, res.step1, out_h, res.h_initial, res.excluded, dict(res.stats)), stats
+    th_all = None if t_h is None else np.asarray(t_h, dtype=np.float64)
+    for k, own in enumerate(task_views):
+        own = np.asarray(own, dtype=np.int64)
+        own = own[active[own]]
+        if not len(own):
+            continue
+        xy = views.position[own, :2]
+        near = np.zeros(len(own), dtype=bool)
+        for j, tree in enumerate(trees):
+            if j != k and tree is not None:
+                near |= tree.query(xy, distance_upper_bound=reach)[0] <= reach
+        if not near.any():
+            continue
+        removable = own[near]
+        # the points those views can see, and every view still kept that can see one of them
+        pts = np.flatnonzero(cKDTree(views.position[removable, :2]).query(cp_xy, distance_upper_bound=reach)[0]
+                             <= reach)
+        kept = np.flatnonzero(active)
+        near_pts = cKDTree(cp_xy[pts])
+        cand = kept[near_pts.query(views.position[kept, :2], distance_upper_bound=reach)[0] <= reach]
+        sub = views.subset(cand)
+        n_fixed = 0
+        if fixed is not None and len(fixed):
+            there = fixed.subset(np.flatnonzero(near_pts.query(fixed.position[:, :2], distance_upper_bound=reach)[0]
+                                                <= reach))
+            sub, n_fixed = sub.concat(there), len(there)
+        vis = compute_visibility(sub, cp.subset(pts), shared.camera, p.d_max, shared.occluder(), p.max_normal_angle)
+        h = point_h(vis, None, p)
+        th = p.t_h if th_all is None else th_all[pts]
+        floor = point_floor(res.h_initial[pts], th, opts.keep_below)
+        # what the parts promised holds already; a point below it (one no part's own views
+        # lifted) keeps what it has
+        floor = np.minimum(floor, np.nextafter(h, -np.inf))
+        stay = np.concatenate([~np.isin(cand, removable), np.ones(n_fixed, dtype=bool)])
+        left, h1, _ = remove_redundant(vis, p, h, ~res.excluded[pts], np.ones(len(stay), dtype=bool), floor=floor,
+                                       fixed=stay)
+        left = left[:len(cand)]
+        active[cand[~left]] = False
+        h_out[pts] = h1
+        stats["removable"] += int(len(removable))
+        stats["removed"] += int((~left).sum())
+        stats["points"] += int(len(pts))
+    return OptimizeResult(active, res.step1, h_out, res.h_initial, res.excluded, dict(res.stats)), stats
 
 
 def _near(views: Views, pts: SurfacePoints, reach: float) -> np.ndarray:
@@ -940,9 +960,10 @@ def plan_views(site: Site, options: ViewPlanOptions, progress=None, zones: ViewZ
                              prog.sub(0.12, 0.9), names)
         timings["optimize_parts"] = time.perf_counter() - t
         res, pairs = _merge(results, tasks, len(init), len(cp))
-        if fixed is None and len(tasks) > 1 and (opts.optimize or OptimizeOptions()).border_sweep:
+        if len(tasks) > 1 and (opts.optimize or OptimizeOptions()).border_sweep:
             t = time.perf_counter()
-            res, sweep = sweep_borders(res, [tk.point_ids for tk in tasks], init, cp, shared, prep.t_h_constraint)
+            res, sweep = sweep_borders(res, [tk.point_ids for tk in tasks], [r.kept for r in results], init, cp, shared,
+                                       prep.t_h_constraint, fixed)
             res.stats.update({"border_" + k: v for k, v in sweep.items()}, views=int(res.active.sum()))
             timings["border_sweep"] = time.perf_counter() - t
         memory["optimize"] = max([peak_rss_mb()] + [r.peak_rss_mb for r in results])
@@ -980,7 +1001,9 @@ def plan_views(site: Site, options: ViewPlanOptions, progress=None, zones: ViewZ
         , param="takeoff" if cut else "max_agl")
     prog(1.0)
     parts = [
-        {"part": n, "initial_views": len(tk.view_ids), "constraint_points": len(tk.point_ids), "views": len(r.kept),
+        {"part": n, "initial_views": len(tk.view_ids), "constraint_points": len(tk.point_ids),
+         # the part's views that the sweep over the borders left
+         "views": int(res.active[r.kept].sum()),
          "visibility_pairs": r.pairs, "seconds": round(r.seconds["visibility"] + r.seconds["optimize"], 3),
          "peak_rss_mb": r.peak_rss_mb}
         for n, tk, r in zip(names, tasks, results)
