@@ -684,7 +684,7 @@ def substitute_rows(k0, k1, kept, near_ptr, near, indptr, nact, packed, row, pai
 
 
 @numba.njit(cache=True, nogil=True, fastmath=True)
-def _shortfall_gain(w, indptr, packed, cn, indptr_v, pair_ids, view_points, h, need, table, inv):
+def _shortfall_gain(w, indptr, nact, packed, row, cn, indptr_v, pair_ids, view_points, h, need, table, inv):
     """What adding the inactive view ``w`` gives the points still short of ``need``: the sum
     over its points of ``min(gain, need - h)`` (a point at ``h >= need`` counts 0)."""
     a = indptr_v[w]
@@ -695,22 +695,23 @@ def _shortfall_gain(w, indptr, packed, cn, indptr_v, pair_ids, view_points, h, n
         if d <= 0.0:
             continue
         e = pair_ids[a + t]
-        g = _pair_sum(indptr, packed, table, inv, p, e, np.float64(cn[e]))
+        g = _row_sum(indptr, nact, packed, table, inv, p, row[e], np.float64(cn[e]))
         s += min(g, d)
     return s
 
 
 @numba.njit(cache=True, nogil=True, parallel=True)
-def add_greedy(cands, indptr, packed, cn, view, indptr_v, pair_ids, view_points, h, need, active, table, d_max):
+def add_greedy(cands, indptr, nact, packed, row, pair_at, cn, view, indptr_v, pair_ids, view_points, h, need, active,
+               table, d_max):
     """Greedy addition for a supplementary plan: the candidate view that most reduces the
     points' shortfall ``sum max(0, need - h)`` (each point's gain capped at its shortfall) is
     added, again and again, until no candidate reduces it.  The gains of a view are those of
-    step 2 (q with every active view at each point, :func:`_pair_sum`; a point seen by no
-    active view gains nothing from one view alone: the caller settles those).  ``packed``'s
-    cosines (0 for inactive views, ``cn`` for active ones), ``h`` and ``active`` are updated
-    in place; only the candidates that see a point the added view changed are scored again,
-    in parallel, so the result is that of the serial loop (ties: the first candidate).
-    Returns the added views in order and how many points each lifted to ``need``."""
+    step 2 (q with every active view at each point, on the active rows of :func:`active_rows`;
+    a point seen by no active view gains nothing from one view alone: the caller settles those).
+    The active rows, ``h`` and ``active`` are updated in place; only the candidates that see a
+    point the added view changed are scored again, in parallel, so the result is that of the
+    serial loop (ties: the first candidate).  Returns the added views in order and how many
+    points each lifted to ``need``."""
     inv = 1.0 / d_max
     nc = cands.shape[0]
     score = np.zeros(nc)
@@ -732,7 +733,7 @@ def add_greedy(cands, indptr, packed, cn, view, indptr_v, pair_ids, view_points,
         for i in numba.prange(m):
             c = idx[i]
             w = cands[c]
-            score[c] = -1.0 if active[w] else _shortfall_gain(w, indptr, packed, cn, indptr_v, pair_ids,
+            score[c] = -1.0 if active[w] else _shortfall_gain(w, indptr, nact, packed, row, cn, indptr_v, pair_ids,
                                                                  view_points, h, need, table, inv)
         best = -1
         best_s = 1e-12
@@ -748,7 +749,7 @@ def add_greedy(cands, indptr, packed, cn, view, indptr_v, pair_ids, view_points,
         gains = np.empty(k)
         for t in range(k):
             e = pair_ids[a + t]
-            gains[t] = _pair_sum(indptr, packed, table, inv, view_points[a + t], e, np.float64(cn[e]))
+            gains[t] = _row_sum(indptr, nact, packed, table, inv, view_points[a + t], row[e], np.float64(cn[e]))
         for t in range(k):
             p = view_points[a + t]
             if need[p] - h[p] > 0.0:
@@ -761,7 +762,7 @@ def add_greedy(cands, indptr, packed, cn, view, indptr_v, pair_ids, view_points,
             h[p] += gains[t]
             if was and need[p] - h[p] <= 0.0:
                 lifted[n_added] += 1
-            packed[pair_ids[a + t], 4] = cn[pair_ids[a + t]]
+        set_active_rows(packed, row, pair_at, nact, indptr, cn, indptr_v, pair_ids, view_points, w, True)
         active[w] = True
         score[best] = -1.0
         added[n_added] = w

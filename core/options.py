@@ -561,8 +561,9 @@ INTERNAL_FIELDS = {
     # the candidate view set of the paper (tilts, azimuths, distance factors) and its dedup
     "ViewOptions": ("tilts_deg", "azimuths", "distance_factors", "duplicate_distance", "duplicate_angle_deg"),
     # step 2's neighbourhood; the floor of the points below t_h (0.5; 0 is the paper's exclusion); the
-    # sweep over the parts' borders (on; off only to measure what it removes)
-    "OptimizeOptions": ("neighbour_radius", "neighbour_angle_deg", "keep_below", "border_sweep"),
+    # sweep over the parts' borders and the reseed rounds (on; off only to measure what they remove)
+    "OptimizeOptions": ("neighbour_radius", "neighbour_angle_deg", "keep_below", "border_sweep", "reseed_rounds",
+                        "reseed_margin_loss"),
     # the memory part size; camera/views/optimize are nested options with their own Options
     "ViewPlanOptions": ("part_pairs", "views", "optimize"),
     # zoning geometry tolerances

@@ -68,6 +68,18 @@ class OptimizeOptions:
     #: the neighbour's views make some of them redundant (the generated 150-building town in two
     #: parts: 61 of 1,406 views, level I 99.26 -> 99.18 %)
     border_sweep: bool = True
+    #: after the rounds, this many times: drop every third kept view, add views again greedily
+    #: where the points fall short (:func:`add_views`), then steps 1 and 2; kept when it ends
+    #: with fewer views.  Step 1 removes views one at a time and stops at the first view each
+    #: point needs, so the views it keeps are those the removal order left last; adding into
+    #: the gaps of a thinned plan puts views where several points need them at once
+    reseed_rounds: int = 2
+    #: ... and kept only while the share of the constraint points at ``h > 1.25 t_h`` stays within
+    #: this of what it was before the first (a plan that only just keeps every point above t_h
+    #: loses level I on the points between them: on the small test site a second round saved
+    #: 2 of 208 views and cost 1.3 points of level I on the evaluation points, its share fell 2.6
+    #: points where the first round's fell 1.0)
+    reseed_margin_loss: float = 0.02
 
     def __post_init__(self) -> None:
         if not (isinstance(self.rounds, (int, np.integer)) and self.rounds >= 0):
@@ -491,11 +503,12 @@ def add_views(vis: Visibility, params: ReconParams, h: np.ndarray, floor: np.nda
     if kernels is not None:
         k = kernels
         everything = np.ones(vis.n_views, dtype=bool)
-        cn = k.step1_pairs(vis.ray, vis.dist, vis.cos_normal, vis.view, everything, float(d_max))[:, 4].copy()
-        packed = k.step1_pairs(vis.ray, vis.dist, vis.cos_normal, vis.view, active, float(d_max))
+        packed = k.step1_pairs(vis.ray, vis.dist, vis.cos_normal, vis.view, everything, float(d_max))
+        cn = packed[:, 4].copy()
         indptr_v, pair_ids, view_points = k.by_view(vis.indptr, vis.view, vis.n_views)
-        added, _ = k.add_greedy(cands, vis.indptr, packed, cn, vis.view, indptr_v, pair_ids, view_points, h, need,
-                             active, table, float(d_max))
+        row, pair_at, nact = k.active_rows(packed, vis.indptr, vis.view, cn, active)
+        added, _ = k.add_greedy(cands, vis.indptr, nact, packed, row, pair_at, cn, vis.view, indptr_v, pair_ids,
+                                view_points, h, need, active, table, float(d_max))
         n_added = len(added)
     else:
         n_added = 0
@@ -629,6 +642,33 @@ def optimize_views(
             final, h2 = again, h3
         stats.update({"substituted": swaps, "H_gain": round(gain, 3), "rounds": done, "removed_in_rounds": removed})
         stats["step2_s"] = round(time.perf_counter() - t0, 3)
+    reseeded = 0
+    th_g = np.broadcast_to(np.asarray(th, dtype=np.float64), h2.shape)[guard]
+
+    def margin_share(h: np.ndarray) -> float:
+        return float(np.mean(h[guard] > 1.25 * th_g)) if guard.any() else 1.0
+
+    share0 = margin_share(h2)
+    for k in range(int(opts.reseed_rounds)):
+        t0 = time.perf_counter()
+        movable = final if fixed is None else final & ~fixed
+        ids = np.flatnonzero(movable)
+        if len(ids) < 3:
+            break
+        thin = final.copy()
+        thin[ids[np.arange(len(ids)) % 3 == k % 3]] = False
+        cand = ~thin if fixed is None else ~thin & ~fixed
+        again, h3, _ = add_views(vis, params, point_h(vis, thin, params), floor, thin, cand)
+        again, h3, _ = remove_redundant(vis, params, h3, guard, again, None, floor, fixed)
+        if opts.substitute:
+            again, h3, _ = substitute_views(vis, params, h3, guard, again, positions, directions, opts, None, floor,
+                                            fixed)
+        if (int(again.sum()) < int(final.sum()) and np.all(h3[guard] > floor[guard])
+                and margin_share(h3) >= share0 - opts.reseed_margin_loss):
+            reseeded += int(final.sum()) - int(again.sum())
+            final, h2 = again, h3
+        stats["reseed_s"] = round(stats.get("reseed_s", 0.0) + time.perf_counter() - t0, 3)
+    stats["reseed_removed"] = reseeded
     if fixed is not None:
         final, step1 = final & ~fixed, step1 & ~fixed
         stats["initial_views"] = int((~fixed).sum())

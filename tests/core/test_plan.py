@@ -76,7 +76,9 @@ def test_views_read_back_from_a_layer_fly_the_same(planned):
     again = plan_flights(site, back, opts)
     assert [(f.zone, f.id, list(f.view_ids)) for f in again.flights] == [(f.zone, f.id, list(f.view_ids)) for f in fp.flights]
     for a, b in zip(again.flights, fp.flights):
-        assert np.abs(a.path - b.path).max() < 1e-6
+        # to 0.1 mm: a view moved off a zone border moves along its viewing direction, which
+        # the layer holds to 0.001 degree (1.7e-5 rad: 1e-5 m over a move of 0.6 m)
+        assert np.abs(a.path - b.path).max() < 1e-4
     assert not np.array_equal(heading, v.heading_deg)  # the views did change
 
 

@@ -162,7 +162,7 @@ def test_step2_raises_H_and_keeps_constraints(plan):
     assert np.all(res.h[guard] > plan.params.t_h)
     # a substitution keeps the count; the rounds of step 1 after it only remove views
     assert res.stats["views"] == int(res.active.sum()) <= int(res.step1.sum())
-    assert res.stats["views"] == int(res.step1.sum()) - res.stats["removed_in_rounds"]
+    assert res.stats["views"] == int(res.step1.sum()) - res.stats["removed_in_rounds"] - res.stats["reseed_removed"]
     assert res.stats["H_gain"] >= 0
     assert res.stats["excluded_points"] == int(res.excluded.sum())
 
@@ -175,8 +175,8 @@ def test_rounds_remove_views_the_single_pass_keeps(site, plan):
     vis = compute_visibility(plan.initial, plan.constraint, camera_preset("P1"), plan.params.d_max,
                              Occluder(site.model.vertices, site.model.faces), plan.params.max_normal_angle)
     pos, dirs = plan.initial.position, plan.initial.direction
-    one = optimize_views(vis, plan.params, pos, dirs, OptimizeOptions(rounds=0))
-    more = optimize_views(vis, plan.params, pos, dirs, OptimizeOptions(rounds=3))
+    one = optimize_views(vis, plan.params, pos, dirs, OptimizeOptions(rounds=0, reseed_rounds=0))
+    more = optimize_views(vis, plan.params, pos, dirs, OptimizeOptions(rounds=3, reseed_rounds=0))
     np.testing.assert_array_equal(one.step1, more.step1)
     assert more.stats["rounds"] >= 1 and more.stats["removed_in_rounds"] > 0
     assert more.active.sum() < one.active.sum() == one.step1.sum()
@@ -184,6 +184,32 @@ def test_rounds_remove_views_the_single_pass_keeps(site, plan):
     guard = ~more.excluded
     np.testing.assert_allclose(h, more.h, atol=1e-6)
     assert np.all(h[guard] > plan.params.t_h)
+
+
+def test_reseed_rounds_end_with_fewer_views_every_point_kept(site, plan):
+    """After the rounds, dropping every third view and adding views again where the points fall
+    short (OptimizeOptions.reseed_rounds) ends with fewer views, every constraint point above
+    its floor, h as recomputed from the views, and the evaluation points' level I held."""
+    from ovp_planner.core.views.optimize import OptimizeOptions, point_floor
+
+    occ = Occluder(site.model.vertices, site.model.faces)
+    vis = compute_visibility(plan.initial, plan.constraint, camera_preset("P1"), plan.params.d_max, occ,
+                             plan.params.max_normal_angle)
+    pos, dirs = plan.initial.position, plan.initial.direction
+    plain = optimize_views(vis, plan.params, pos, dirs, OptimizeOptions(reseed_rounds=0))
+    again = optimize_views(vis, plan.params, pos, dirs, OptimizeOptions(reseed_rounds=2))
+    assert again.stats["reseed_removed"] > 0
+    assert again.active.sum() == plain.active.sum() - again.stats["reseed_removed"]
+    h = point_h(vis, again.active, plan.params)
+    np.testing.assert_allclose(h, again.h, atol=1e-6)
+    guard = ~again.excluded
+    floor = point_floor(again.h_initial, plan.params.t_h, OptimizeOptions().keep_below)
+    assert np.all(h[guard] > floor[guard])
+    # on the independent evaluation points: within a point of level I of the plain result
+    ev = [compute_visibility(plan.initial.subset(np.flatnonzero(r.active)), plan.evaluation, camera_preset("P1"),
+                             plan.params.d_max, occ, plan.params.max_normal_angle) for r in (plain, again)]
+    level_i = [float(np.mean(point_h(v, None, plan.params) > plan.params.t_h)) for v in ev]
+    assert level_i[1] > level_i[0] - 0.01
 
 
 def test_plan_report_and_levels(plan):
