@@ -294,6 +294,11 @@ _VIEW = (
     _o("optimize_rounds", "int", QT_TRANSLATE_NOOP("OvpOptions", "Rounds of step 1 again after step 2, then step 2 (0: one pass)"),
        QT_TRANSLATE_NOOP("OvpOptions", "Run step 1 again after step 2, then step 2, up to this many times (0 = one pass)."),
        default=2, minimum=0, metavar="N", advanced=True, target="OptimizeOptions.rounds"),
+    _o("reseed_rounds", "int", QT_TRANSLATE_NOOP("OvpOptions", "Reseed rounds: drop every third view, add views again (0: none)"),
+       QT_TRANSLATE_NOOP("OvpOptions", "After the rounds, this many times: drop every third kept view, add views again "
+                        "where points fall short, then steps 1 and 2; kept when it ends with fewer views (0 = none: "
+                        "faster, more photos)."),
+       default=2, minimum=0, metavar="N", advanced=True, target="OptimizeOptions.reseed_rounds"),
     _o("focus", "vector", QT_TRANSLATE_NOOP("OvpOptions", "Focus areas (polygons with optional t_h, gsd_m)"),
        QT_TRANSLATE_NOOP("OvpOptions", "Focus area polygons: the points inside a feature get its t_h field as their "
                         "reconstructability threshold and the views aimed at them its gsd_m field as their GSD (empty "
@@ -561,8 +566,9 @@ INTERNAL_FIELDS = {
     # the candidate view set of the paper (tilts, azimuths, distance factors) and its dedup
     "ViewOptions": ("tilts_deg", "azimuths", "distance_factors", "duplicate_distance", "duplicate_angle_deg"),
     # step 2's neighbourhood; the floor of the points below t_h (0.5; 0 is the paper's exclusion); the
-    # sweep over the parts' borders and the reseed rounds (on; off only to measure what they remove)
-    "OptimizeOptions": ("neighbour_radius", "neighbour_angle_deg", "keep_below", "border_sweep", "reseed_rounds",
+    # sweep over the parts' borders (on; off only to measure what it removes) and how much of the
+    # points' margin above t_h a reseed round may cost
+    "OptimizeOptions": ("neighbour_radius", "neighbour_angle_deg", "keep_below", "border_sweep",
                         "reseed_margin_loss"),
     # the memory part size; camera/views/optimize are nested options with their own Options
     "ViewPlanOptions": ("part_pairs", "views", "optimize"),

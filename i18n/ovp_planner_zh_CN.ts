@@ -819,7 +819,7 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
         <translation>航线须位于其内的多边形，取代数据覆盖范围减去安全距离的区域；超出数据范围处，航线在 50 米内已知最高障碍物之上保持 {min_agl}。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="391"/>
+        <location filename="../core/options.py" line="396"/>
         <source>Camera</source>
         <translation>相机</translation>
     </message>
@@ -884,7 +884,7 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
         <translation>自定义相机：云台俯仰范围。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="391"/>
+        <location filename="../core/options.py" line="396"/>
         <source>Ground sampling distance (m per pixel)</source>
         <translation>地面采样距离（米/像素）</translation>
     </message>
@@ -1029,407 +1029,407 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
         <translation>第 2 步之后再运行第 1 步、然后第 2 步，最多重复此次数（0 = 只运行一遍）。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="304"/>
+        <location filename="../core/options.py" line="309"/>
         <source>Dask worker processes for the zones (empty: automatic; 0: in this process)</source>
         <translation>规划各分区的 Dask 工作进程数（留空：自动；0：在本进程内）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="304"/>
+        <location filename="../core/options.py" line="309"/>
         <source>Dask worker processes for the zones (0 = plan the zones one after another in this process).</source>
         <translation>用于各区域的 Dask 工作进程数（0 = 在本进程中逐个规划区域）。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="304"/>
+        <location filename="../core/options.py" line="309"/>
         <source>a local cluster of one per core when Dask is installed and the site is large</source>
         <translation>已安装 Dask 且场地较大时，每个核心一个进程的本地集群</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="304"/>
+        <location filename="../core/options.py" line="309"/>
         <source>Threads of each Dask worker</source>
         <translation>每个 Dask 工作进程的线程数</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="304"/>
+        <location filename="../core/options.py" line="309"/>
         <source>Threads of each Dask worker.</source>
         <translation>每个 Dask 工作进程的线程数。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="304"/>
+        <location filename="../core/options.py" line="309"/>
         <source>Running Dask scheduler (tcp://host:8786; empty: a local cluster)</source>
         <translation>正在运行的 Dask 调度器（tcp://host:8786；留空：本地集群）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="304"/>
+        <location filename="../core/options.py" line="309"/>
         <source>Use a running Dask scheduler (tcp://host:8786) instead of a local cluster.</source>
         <translation>使用正在运行的 Dask 调度器（tcp://host:8786），而非本地集群。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="304"/>
+        <location filename="../core/options.py" line="309"/>
         <source>Zone halo (m)</source>
         <translation>区域外延（米）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="304"/>
+        <location filename="../core/options.py" line="309"/>
         <source>A zone&apos;s optimiser may also keep views made for model points this far outside it (0: its own only; the next zones&apos; views count for its border points once the zones are merged).</source>
         <translation>区域的优化器也可保留为区域外此距离内模型点生成的视角（0：仅限本区域；区域合并后，相邻区域的视角也计入其边界点）。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="304"/>
+        <location filename="../core/options.py" line="309"/>
         <source>Memory budget of the run (GB; empty: 60 % of the RAM)</source>
         <translation>本次运行的内存预算（GB；留空：内存的 60 %）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="304"/>
+        <location filename="../core/options.py" line="309"/>
         <source>Memory the run may take; a zone whose visibility (estimated before allocating) exceeds its share is split into smaller parts.</source>
         <translation>本次运行可用的内存；可见性（分配前估算）超出其份额的区域会被拆分为更小的部分。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="304"/>
+        <location filename="../core/options.py" line="309"/>
         <source>60 % of the RAM</source>
         <translation>内存的 60 %</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="327"/>
+        <location filename="../core/options.py" line="332"/>
         <source>Number of drones (zones)</source>
         <translation>无人机数量（分区数）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="327"/>
+        <location filename="../core/options.py" line="332"/>
         <source>Number of drones = zones.</source>
         <translation>无人机数量 = 区域数量。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="327"/>
+        <location filename="../core/options.py" line="332"/>
         <source>Drone</source>
         <translation>无人机</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="327"/>
+        <location filename="../core/options.py" line="332"/>
         <source>Your own zones (polygons; empty: automatic)</source>
         <translation>自定义分区（多边形；留空：自动）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="327"/>
+        <location filename="../core/options.py" line="332"/>
         <source>Your own zone polygons (a vector layer) instead of automatic zones.</source>
         <translation>用自己的区域多边形（矢量图层）代替自动划分的区域。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="327"/>
+        <location filename="../core/options.py" line="332"/>
         <source>Take-off points (one for all zones or one per zone)</source>
         <translation>起飞点（所有分区共用一个或每个分区一个）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="327"/>
+        <location filename="../core/options.py" line="332"/>
         <source>Take-off point(s): a point layer (one per zone, or one for all) or LON,LAT.</source>
         <translation>起飞点：点图层（每个区域一个，或全部共用一个）或 LON,LAT。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="327"/>
+        <location filename="../core/options.py" line="332"/>
         <source>Battery endurance (min; empty: the drone&apos;s)</source>
         <translation>电池续航（分钟；留空：按无人机预设）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="327"/>
+        <location filename="../core/options.py" line="332"/>
         <source>Battery endurance.</source>
         <translation>电池续航时间。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="327"/>
+        <location filename="../core/options.py" line="332"/>
         <source>from the drone preset</source>
         <translation>取自无人机预设</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="327"/>
+        <location filename="../core/options.py" line="332"/>
         <source>Battery reserve at landing (min; empty: the drone&apos;s)</source>
         <translation>降落时保留电量（分钟；留空：按无人机预设）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="327"/>
+        <location filename="../core/options.py" line="332"/>
         <source>Battery reserve at landing.</source>
         <translation>降落时的电池余量。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="327"/>
+        <location filename="../core/options.py" line="332"/>
         <source>Cruise speed (m/s; empty: the drone&apos;s)</source>
         <translation>巡航速度（米/秒；留空：按无人机预设）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="327"/>
+        <location filename="../core/options.py" line="332"/>
         <source>Cruise speed.</source>
         <translation>巡航速度。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="327"/>
+        <location filename="../core/options.py" line="332"/>
         <source>Seconds between photos on survey legs</source>
         <translation>测量航段上的拍照间隔（秒）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="327"/>
+        <location filename="../core/options.py" line="332"/>
         <source>Seconds between interpolated photos on survey legs.</source>
         <translation>测量航段上插值拍照的间隔秒数。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="327"/>
+        <location filename="../core/options.py" line="332"/>
         <source>Hover at every view for the shot (s; empty: shoot on the move)</source>
         <translation>每个视角拍照悬停时间（秒；留空：飞行中拍照）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="327"/>
+        <location filename="../core/options.py" line="332"/>
         <source>Hover this long at every view for the shot, instead of shooting on the move (slowing down through each view so that the motion blur stays under half a pixel, and hovering only where the turn to the view needs it).</source>
         <translation>在每个视角悬停这么长时间拍照，而不是飞行中拍照（飞行中拍照：经过每个视角时减速，使运动模糊小于半个像素，仅在转向该视角需要时悬停）。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="327"/>
+        <location filename="../core/options.py" line="332"/>
         <source>shoot on the move</source>
         <translation>飞行中拍照</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="327"/>
+        <location filename="../core/options.py" line="332"/>
         <source>Exposure time of the photos (s; empty: the camera&apos;s)</source>
         <translation>照片曝光时间（秒；留空：相机预设值）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="327"/>
+        <location filename="../core/options.py" line="332"/>
         <source>Exposure time the photos are shot with: the speed through a view is 0.5 pixel x GSD / exposure.</source>
         <translation>拍照所用的曝光时间：经过视角的速度为 0.5 像素 × GSD / 曝光时间。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="327"/>
+        <location filename="../core/options.py" line="332"/>
         <source>from the camera preset, 1/1000 s</source>
         <translation>取自相机预设，1/1000 秒</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="327"/>
+        <location filename="../core/options.py" line="332"/>
         <source>Building footprint per sub-zone (m2)</source>
         <translation>每个子分区的建筑占地面积（平方米）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="327"/>
+        <location filename="../core/options.py" line="332"/>
         <source>Building footprint per sub-zone.</source>
         <translation>每个子区域的建筑占地面积。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="369"/>
+        <location filename="../core/options.py" line="374"/>
         <source>Mission formats (empty: every one the drone can fly)</source>
         <translation>任务格式（留空：无人机可飞行的所有格式）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="369"/>
+        <location filename="../core/options.py" line="374"/>
         <source>Mission formats, comma-separated: kml, wpml (DJI KMZ), plan (QGroundControl), wpl (QGC WPL 110), or all; auto = all the drone and camera can fly (wpml only for DJI drone/payload presets).</source>
         <translation>任务格式，以逗号分隔：kml、wpml（DJI KMZ）、plan（QGroundControl）、wpl（QGC WPL 110）或 all；auto = 该无人机和相机可执行的所有格式（wpml 仅适用于 DJI 无人机/负载预设）。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="369"/>
+        <location filename="../core/options.py" line="374"/>
         <source>Autopilot of the .plan and .waypoints files</source>
         <translation>.plan 与 .waypoints 文件的飞控</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="369"/>
+        <location filename="../core/options.py" line="374"/>
         <source>Autopilot of the .plan/.waypoints files.</source>
         <translation>.plan/.waypoints 文件所用的飞控。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="369"/>
+        <location filename="../core/options.py" line="374"/>
         <source>Heights in the mission files</source>
         <translation>任务文件中的高度</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="369"/>
+        <location filename="../core/options.py" line="374"/>
         <source>Heights in the mission files: relative to the take-off point&apos;s ground, egm96 (orthometric/AMSL) or wgs84 (ellipsoidal; DJI WPML and KML only); absolute heights need the vertical datum of the site&apos;s heights and an EGM96 geoid grid.</source>
         <translation>任务文件中的高度：相对起飞点地面、egm96（正高/海拔）或 wgs84（椭球高；仅 DJI WPML 和 KML）；绝对高度需要场地高度的垂直基准和 EGM96 大地水准面格网。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="423"/>
+        <location filename="../core/options.py" line="428"/>
         <source>Vertical datum of the site&apos;s heights</source>
         <translation>场地高程的垂直基准</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="369"/>
+        <location filename="../core/options.py" line="374"/>
         <source>Datum of the site&apos;s heights (DSM/DTM/footprint/mesh).</source>
         <translation>场地高度（DSM/DTM/轮廓/网格）的基准。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="369"/>
+        <location filename="../core/options.py" line="374"/>
         <source>from a compound or 3D input CRS, else unknown</source>
         <translation>取自复合或三维输入坐标参考系，否则未知</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="369"/>
+        <location filename="../core/options.py" line="374"/>
         <source>EGM96 geoid grid (.gtx or GeoTIFF; empty: the system&apos;s)</source>
         <translation>EGM96 大地水准面格网（.gtx 或 GeoTIFF；留空：系统自带）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="369"/>
+        <location filename="../core/options.py" line="374"/>
         <source>EGM96 geoid grid (.gtx or GeoTIFF).</source>
         <translation>EGM96 大地水准面格网（.gtx 或 GeoTIFF）。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="391"/>
+        <location filename="../core/options.py" line="396"/>
         <source>Grid pattern</source>
         <translation>网格模式</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="391"/>
+        <location filename="../core/options.py" line="396"/>
         <source>penta: nadir + 4 obliques from every station in one pass; single: a nadir pass and four oblique passes (gimbal -45°).</source>
         <translation>penta：每个站点一次飞行拍摄垂直 + 4 个倾斜影像；single：一次垂直飞行加四次倾斜飞行（云台 -45°）。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="391"/>
+        <location filename="../core/options.py" line="396"/>
         <source>penta for PSDK102S and IXM-RS150F, else single</source>
         <translation>PSDK102S 和 IXM-RS150F 为 penta，其余为 single</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="391"/>
+        <location filename="../core/options.py" line="396"/>
         <source>Nadir GSD on the ground, as ovp plan&apos;s.</source>
         <translation>地面上的垂直 GSD，与 ovp plan 相同。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="391"/>
+        <location filename="../core/options.py" line="396"/>
         <source>Forward and side overlap F,S (%)</source>
         <translation>航向和旁向重叠度 F,S（%）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="391"/>
+        <location filename="../core/options.py" line="396"/>
         <source>Forward and side overlap in percent (the usual grid defaults; the paper&apos;s oblique flights used 85,85).</source>
         <translation>航向和旁向重叠度百分比（常用网格默认值；论文中的倾斜飞行用 85,85）。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="391"/>
+        <location filename="../core/options.py" line="396"/>
         <source>Heading of the grid lines (deg)</source>
         <translation>网格航线方向（度）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="391"/>
+        <location filename="../core/options.py" line="396"/>
         <source>Heading of the lines, degrees clockwise from north.</source>
         <translation>航线方向，自正北顺时针的度数。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="391"/>
+        <location filename="../core/options.py" line="396"/>
         <source>along the site&apos;s longest side</source>
         <translation>沿场地最长边</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="391"/>
+        <location filename="../core/options.py" line="396"/>
         <source>Grid buffer beyond the buildings (m)</source>
         <translation>网格超出建筑的缓冲距离（米）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="391"/>
+        <location filename="../core/options.py" line="396"/>
         <source>How far the grid reaches beyond the buildings.</source>
         <translation>网格超出建筑的距离。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="391"/>
+        <location filename="../core/options.py" line="396"/>
         <source>the flight height x tan 45°, so the obliques see the outer facades</source>
         <translation>飞行高度 x tan 45°，使倾斜影像能拍到外立面</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="391"/>
+        <location filename="../core/options.py" line="396"/>
         <source>Highest flight above the ground (m)</source>
         <translation>离地最高飞行高度（米）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="391"/>
+        <location filename="../core/options.py" line="396"/>
         <source>Highest flight above the ground.</source>
         <translation>离地最高飞行高度。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="423"/>
+        <location filename="../core/options.py" line="428"/>
         <source>Mission files</source>
         <translation>任务文件</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="423"/>
+        <location filename="../core/options.py" line="428"/>
         <source>Mission file (.kmz, .plan, .waypoints, .kml) or a folder of them.</source>
         <translation>任务文件（.kmz、.plan、.waypoints、.kml）或包含它们的文件夹。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="423"/>
+        <location filename="../core/options.py" line="428"/>
         <source>Views layer</source>
         <translation>视角图层</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="423"/>
+        <location filename="../core/options.py" line="428"/>
         <source>A views layer (PointZ + heading_deg, pitch_deg) as ovp views/plan write it.</source>
         <translation>视角图层（PointZ + heading_deg、pitch_deg），格式同 ovp views/plan 的输出。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="423"/>
+        <location filename="../core/options.py" line="428"/>
         <source>Layer of the views file</source>
         <translation>视角文件中的图层</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="423"/>
+        <location filename="../core/options.py" line="428"/>
         <source>Layer of the views file.</source>
         <translation>视角文件中的图层。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="423"/>
+        <location filename="../core/options.py" line="428"/>
         <source>Datum of the site&apos;s heights.</source>
         <translation>场地高度的基准。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="423"/>
+        <location filename="../core/options.py" line="428"/>
         <source>from a compound or 3D input CRS, else taken as the missions&apos;</source>
         <translation>取自复合或三维输入坐标参考系，否则采用任务的基准</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="423"/>
+        <location filename="../core/options.py" line="428"/>
         <source>EGM96 geoid grid (empty: the system&apos;s)</source>
         <translation>EGM96 大地水准面格网（留空：使用系统自带的）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="423"/>
+        <location filename="../core/options.py" line="428"/>
         <source>EGM96 geoid grid for missions whose absolute heights are in another datum than the site&apos;s.</source>
         <translation>用于绝对高度基准与场地不同的任务的 EGM96 大地水准面格网。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="423"/>
+        <location filename="../core/options.py" line="428"/>
         <source>Home height tolerance (m)</source>
         <translation>起飞点高度容差（米）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="423"/>
+        <location filename="../core/options.py" line="428"/>
         <source>A declared home height further than this from the site&apos;s ground at home is flagged.</source>
         <translation>声明的返航点高度与场地在该处的地面相差超过此值时予以标记。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="423"/>
+        <location filename="../core/options.py" line="428"/>
         <source>Exit with status 3 when the audit finds a problem</source>
         <translation>审核发现问题时以状态 3 退出</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="423"/>
+        <location filename="../core/options.py" line="428"/>
         <source>Exit with status 3 when the audit finds a problem.</source>
         <translation>审核发现问题时以状态 3 退出。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="454"/>
+        <location filename="../core/options.py" line="459"/>
         <source>Plan folders</source>
         <translation>规划文件夹</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="454"/>
+        <location filename="../core/options.py" line="459"/>
         <source>Plan folders, each with report.json and site.gpkg.</source>
         <translation>规划文件夹，每个包含 report.json 和 site.gpkg。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="454"/>
+        <location filename="../core/options.py" line="459"/>
         <source>Labels (comma-separated)</source>
         <translation>标签（逗号分隔）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="454"/>
+        <location filename="../core/options.py" line="459"/>
         <source>One label per plan (default: the folder names); KIND:LABEL also sets the family drawn as one line in the trade-off curve.</source>
         <translation>每个规划一个标签（默认：文件夹名）；KIND:LABEL 还设置在权衡曲线中画成一条线的类别。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="454"/>
+        <location filename="../core/options.py" line="459"/>
         <source>Reference t_h of the levels.</source>
         <translation>各等级的参考 t_h。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="454"/>
+        <location filename="../core/options.py" line="459"/>
         <source>the first plan&apos;s t_h</source>
         <translation>第一个规划的 t_h</translation>
     </message>
@@ -1449,7 +1449,7 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
         <translation>CityJSON 文件 (*.json)</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="454"/>
+        <location filename="../core/options.py" line="459"/>
         <source>Reference reconstructability threshold TH (empty: the first plan&apos;s)</source>
         <translation>参考可重建性阈值 TH（留空：取第一个方案的）</translation>
     </message>
@@ -1474,22 +1474,22 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
         <translation>相机预设：P1、FC6310R、PSDK102S、IXM-RS150F、M3E、M3T、M30T、M3D、M3TD、M4E、M4T、M4D、M4TD，或按参数自定义相机。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="327"/>
+        <location filename="../core/options.py" line="332"/>
         <source>Drone preset: P4RTK, M300, M350, M400, M3E, M4E, M4T, M3D, M3TD, M4D, M4TD, QUAD.</source>
         <translation>无人机预设：P4RTK、M300、M350、M400、M3E、M4E、M4T、M3D、M3TD、M4D、M4TD、QUAD。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="391"/>
+        <location filename="../core/options.py" line="396"/>
         <source>Camera preset: P1, FC6310R, M3E, M3T, M30T, M3D, M3TD, M4E, M4T, M4D, M4TD (one camera), PSDK102S, IXM-RS150F (five lenses).</source>
         <translation>相机预设：P1、FC6310R、M3E、M3T、M30T、M3D、M3TD、M4E、M4T、M4D、M4TD（单相机），PSDK102S、IXM-RS150F（五镜头）。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="423"/>
+        <location filename="../core/options.py" line="428"/>
         <source>Folder of photos (JPEG)</source>
         <translation>照片文件夹（JPEG）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="423"/>
+        <location filename="../core/options.py" line="428"/>
         <source>A folder of JPEGs whose poses are scored: their EXIF GPS position and camera, and the gimbal angles and altitudes of the DJI XMP packet.</source>
         <translation>用于评分其位姿的 JPEG 照片文件夹：照片 EXIF 中的 GPS 位置和相机，以及 DJI XMP 数据包中的云台角度和高度。</translation>
     </message>
@@ -1514,14 +1514,24 @@ Run time: the view planning takes most of it (about 30 s for the sample campus).
         <translation>重点区域多边形：要素内的点以其 t_h 字段作为可重建性阈值，瞄准这些点的视点以其 gsd_m 字段作为地面采样距离（字段为空：使用规划的设置）；等级也按区域报告。</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="468"/>
+        <location filename="../core/options.py" line="473"/>
         <source>Existing missions (a supplementary flight)</source>
         <translation>已有任务（补充航线）</translation>
     </message>
     <message>
-        <location filename="../core/options.py" line="468"/>
+        <location filename="../core/options.py" line="473"/>
         <source>Mission files or folders of the flights already flown (any format ovp evaluate reads), or folders of their photos (JPEGs with EXIF GPS and DJI XMP): their photos count as views already taken, and the plan adds only the views that the points they leave below level I need, as missions of their own.</source>
         <translation>已飞航线的任务文件或文件夹（ovp evaluate 可读的任意格式），或其照片文件夹（带 EXIF GPS 和 DJI XMP 的 JPEG）：其照片作为已拍摄的视点，规划只添加这些照片未达到 I 级的点所需的视点，作为单独的任务。</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="253"/>
+        <source>Reseed rounds: drop every third view, add views again (0: none)</source>
+        <translation>重播轮数：去掉每三个视点中的一个，再补充视点（0：不进行）</translation>
+    </message>
+    <message>
+        <location filename="../core/options.py" line="253"/>
+        <source>After the rounds, this many times: drop every third kept view, add views again where points fall short, then steps 1 and 2; kept when it ends with fewer views (0 = none: faster, more photos).</source>
+        <translation>在各轮之后重复此次数：去掉保留视点中的每第三个，在点不足之处重新补充视点，再执行第 1 步和第 2 步；结果视点更少时才采用（0 = 不进行：更快，照片更多）。</translation>
     </message>
 </context>
 <context>

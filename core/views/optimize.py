@@ -84,6 +84,9 @@ class OptimizeOptions:
     def __post_init__(self) -> None:
         if not (isinstance(self.rounds, (int, np.integer)) and self.rounds >= 0):
             raise InputError(f"{{optimize_rounds}} must be an integer >= 0, got {self.rounds!r}", param="optimize_rounds")
+        if not (isinstance(self.reseed_rounds, (int, np.integer)) and self.reseed_rounds >= 0):
+            raise InputError(f"{{reseed_rounds}} must be an integer >= 0, got {self.reseed_rounds!r}",
+                             param="reseed_rounds")
         if not (0.0 <= float(self.keep_below) < 1.0):
             raise InputError(f"keep_below must be in [0, 1), got {self.keep_below!r}")
 

@@ -77,7 +77,7 @@ def test_parameters_share_the_site_parameters_of_roughmodel(plugin):
         "CAMERA": None, "GSD": 0.01, "DISTANCE": None, "OVERLAP": 0.85, "TH": 3.0, "DMAX": None,
         "SEED": 0, "VIEW_SPACING": 0.5, "CONSTRAINT_SPACING": 2.0, "EVALUATION_SPACING": 1.5,
         "GROUND_MARGIN": 20.0, "MAX_AGL": 200.0, "MEMORY_BUDGET": None, "WORKERS": None, "SUBSTITUTION": True,
-        "OPTIMIZE_ROUNDS": 2,
+        "OPTIMIZE_ROUNDS": 2, "RESEED_ROUNDS": 2,
         "FOCAL_MM": 35.0, "SENSOR_W_MM": 35.9, "SENSOR_H_MM": 24.0, "IMAGE_W_PX": 8192,
         "IMAGE_H_PX": 5460,
     }
@@ -91,8 +91,8 @@ def test_parameters_share_the_site_parameters_of_roughmodel(plugin):
     assert not {"GSD", "OVERLAP", "TH", "VIEWS", "INITIAL_VIEWS", "MODEL_POINTS"} & optional
     advanced = {n for n, p in params.items() if p.flags() & FLAG_ADVANCED}
     assert {"VIEW_SPACING", "CONSTRAINT_SPACING", "EVALUATION_SPACING", "GROUND_MARGIN", "MAX_AGL",
-            "MEMORY_BUDGET", "WORKERS", "SUBSTITUTION", "OPTIMIZE_ROUNDS", "FOCAL_MM", "SENSOR_W_MM", "SENSOR_H_MM",
-            "IMAGE_W_PX", "IMAGE_H_PX"} <= advanced
+            "MEMORY_BUDGET", "WORKERS", "SUBSTITUTION", "OPTIMIZE_ROUNDS", "RESEED_ROUNDS", "FOCAL_MM", "SENSOR_W_MM",
+            "SENSOR_H_MM", "IMAGE_W_PX", "IMAGE_H_PX"} <= advanced
     assert not {"CAMERA", "GSD", "DISTANCE", "OVERLAP", "TH", "DMAX", "SEED"} & advanced
     assert params["REPORT"].defaultFileExtension() == "json"
     outputs = {o.name() for o in alg.outputDefinitions()}
@@ -294,6 +294,19 @@ def test_cancel_stops_without_outputs(tiny, tmp_path, make_feedback):
     if make_feedback is CancelMidway:
         assert max(fb.progress) > 30 and any("model with 3 buildings" in m for m in fb.infos)
     assert any("Cancelled" in m for m in fb.infos)
+
+
+def test_reseed_rounds_reach_the_optimiser(tiny, tmp_path):
+    """RESEED_ROUNDS (a string, as qgis_process passes it) is the optimiser's reseed rounds: 0
+    runs none, the default 2 never keeps more views."""
+    reports = {}
+    for rounds in ("0", "2"):
+        report = tmp_path / f"report_{rounds}.json"
+        res = run({"INPUT": tiny, **FAST, "RESEED_ROUNDS": rounds, "REPORT": str(report), **temporary(SINKS)})
+        reports[rounds] = (res["VIEW_COUNT"], json.loads(report.read_text())["optimize"])
+    assert reports["0"][1]["reseed_removed"] == 0 and "reseed_s" not in reports["0"][1]
+    assert "reseed_s" in reports["2"][1]
+    assert reports["2"][0] == reports["0"][0] - reports["2"][1]["reseed_removed"]
 
 
 def test_optimize_rounds_reach_the_optimiser(tiny, tmp_path):
