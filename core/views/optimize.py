@@ -66,7 +66,7 @@ class OptimizeOptions:
     #: after the parts of a site merge, run step 1 once more over the views near their borders
     #: (:func:`~.planning.sweep_borders`): each part keeps views for its own border points, and
     #: the neighbour's views make some of them redundant (the generated 150-building town in two
-    #: parts: 61 of 1,406 views, level I 99.26 -> 99.18 %)
+    #: parts, no reseed rounds: 66 of 1,406 views, level I 99.26 -> 99.18 %)
     border_sweep: bool = True
     #: after the rounds, this many times: drop every third kept view, add views again greedily
     #: where the points fall short (:func:`add_views`), then steps 1 and 2; kept when it ends
