@@ -14,6 +14,11 @@ Then (``rounds``) step 1 runs again on step 2's views and step 2 once more: a su
 raises ``h`` around its new view, so some views step 1 had to keep are redundant now; step 2
 always runs last.
 
+Then (``reseed_rounds``) twice: every third kept view is dropped, views are added greedily
+where the points fall short (:func:`add_views`), and steps 1 and 2 run again; a round stands when
+it ends with fewer views and the points' margin above ``t_h`` holds.  Step 1 keeps the views its
+removal order leaves last; adding into a thinned plan puts views where several points need them.
+
 Both steps update ``h`` incrementally: removing or adding one view touches only the points it
 sees, at ``O(sum of their view counts)``.
 """
