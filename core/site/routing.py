@@ -729,8 +729,8 @@ def plan_route(zone: SafeZone, area: FlightArea | None, a: np.ndarray, b: np.nda
 #: holes of the area and routes again; a route still blocked after them climbs over instead
 AROUND_ROUNDS = 6
 
-#: the box (m beyond the obstacles' hull) a route round them is planned in; ends outside it
-#: (a take-off point farther away) are joined straight to its corners
+#: the box (m beyond the obstacles' hull) a route round them is planned in; with an end outside
+#: it (a take-off point farther away) there is no way round, and the leg climbs over
 AROUND_REACH = 2000.0
 
 
