@@ -376,22 +376,38 @@ def heap_init(ids, indptr_v, view_points, h, guard):
     return hk, hv, size
 
 
-@numba.njit(cache=True, nogil=True, fastmath=True)
-def _pair_sum(indptr, packed, table, inv_d_max, p, e, ce):
-    """Sum of q over the couples of the pair ``e`` (of point ``p``) with each of p's pairs, ``e``
-    included, ``ce`` standing for e's cosine: one branch-free loop (pairs with ``cn = 0``, of
-    removed views, add exactly 0)."""
+@numba.njit(cache=True, nogil=True, fastmath=True, inline="always")
+def _couples(packed, table, inv_d_max, r, ce, lo, hi):
+    """Sum of q over the couples of the row ``r`` with the rows ``lo:hi`` (of one point), ``ce``
+    standing for r's cosine: one branch-free loop (rows with ``cn = 0`` add exactly 0)."""
     if ce <= 0.0:
         return 0.0
-    x = np.float64(packed[e, 0])
-    y = np.float64(packed[e, 1])
-    z = np.float64(packed[e, 2])
-    we = 1.0 - packed[e, 3] * inv_d_max
+    x = np.float64(packed[r, 0])
+    y = np.float64(packed[r, 1])
+    z = np.float64(packed[r, 2])
+    we = 1.0 - packed[r, 3] * inv_d_max
     s = 0.0
-    for f in range(indptr[p], indptr[p + 1]):
+    for f in range(lo, hi):
         dot = x * packed[f, 0] + y * packed[f, 1] + z * packed[f, 2]
         s += _w13(dot, table) * min(we, 1.0 - packed[f, 3] * inv_d_max) * min(ce, np.float64(packed[f, 4]))
     return s
+
+
+@numba.njit(cache=True, nogil=True, fastmath=True, inline="always")
+def _self_q(packed, table, inv_d_max, r, ce):
+    """q of the row ``r``'s couple with itself (what a sum that includes r counts for it)."""
+    x = np.float64(packed[r, 0])
+    y = np.float64(packed[r, 1])
+    z = np.float64(packed[r, 2])
+    return _w13(x * x + y * y + z * z, table) * (1.0 - packed[r, 3] * inv_d_max) * ce
+
+
+@numba.njit(cache=True, nogil=True, fastmath=True)
+def _pair_sum(indptr, packed, table, inv_d_max, p, e, ce):
+    """Sum of q over the couples of the pair ``e`` (of point ``p``) with each of p's pairs, ``e``
+    included, ``ce`` standing for e's cosine (pairs with ``cn = 0``, of removed views, add
+    exactly 0)."""
+    return _couples(packed, table, inv_d_max, e, ce, indptr[p], indptr[p + 1])
 
 
 @numba.njit(cache=True, nogil=True, fastmath=True)
@@ -401,11 +417,7 @@ def _loss(indptr, packed, table, inv_d_max, p, e):
     ce = np.float64(packed[e, 4])
     if ce <= 0.0:
         return 0.0
-    x = np.float64(packed[e, 0])
-    y = np.float64(packed[e, 1])
-    z = np.float64(packed[e, 2])
-    self_q = _w13(x * x + y * y + z * z, table) * (1.0 - packed[e, 3] * inv_d_max) * ce
-    return _pair_sum(indptr, packed, table, inv_d_max, p, e, ce) - self_q
+    return _pair_sum(indptr, packed, table, inv_d_max, p, e, ce) - _self_q(packed, table, inv_d_max, e, ce)
 
 
 @numba.njit(cache=True, nogil=True)
@@ -564,17 +576,7 @@ def set_active_rows(packed, row, pair_at, nact, indptr, cn, indptr_v, pair_ids, 
 @numba.njit(cache=True, nogil=True, fastmath=True)
 def _row_sum(indptr, nact, packed, table, inv_d_max, p, r, ce):
     """:func:`_pair_sum` over p's active rows only, for the pair at row ``r``."""
-    if ce <= 0.0:
-        return 0.0
-    x = np.float64(packed[r, 0])
-    y = np.float64(packed[r, 1])
-    z = np.float64(packed[r, 2])
-    we = 1.0 - packed[r, 3] * inv_d_max
-    s = 0.0
-    for f in range(indptr[p], indptr[p] + nact[p]):
-        dot = x * packed[f, 0] + y * packed[f, 1] + z * packed[f, 2]
-        s += _w13(dot, table) * min(we, 1.0 - packed[f, 3] * inv_d_max) * min(ce, np.float64(packed[f, 4]))
-    return s
+    return _couples(packed, table, inv_d_max, r, ce, indptr[p], indptr[p] + nact[p])
 
 
 @numba.njit(cache=True, nogil=True, fastmath=True)
@@ -583,11 +585,7 @@ def _row_loss(indptr, nact, packed, table, inv_d_max, p, r):
     ce = np.float64(packed[r, 4])
     if ce <= 0.0 or r >= indptr[p] + nact[p]:
         return 0.0
-    x = np.float64(packed[r, 0])
-    y = np.float64(packed[r, 1])
-    z = np.float64(packed[r, 2])
-    self_q = _w13(x * x + y * y + z * z, table) * (1.0 - packed[r, 3] * inv_d_max) * ce
-    return _row_sum(indptr, nact, packed, table, inv_d_max, p, r, ce) - self_q
+    return _row_sum(indptr, nact, packed, table, inv_d_max, p, r, ce) - _self_q(packed, table, inv_d_max, r, ce)
 
 
 @numba.njit(cache=True, nogil=True)
